@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(dcshape VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(DCSHAPE_BUILD_TESTS "Build the tests" ON)
+option(DCSHAPE_BUILD_BENCH "Build the benchmarks" ON)
+option(DCSHAPE_BUILD_EXAMPLES "Build the numbered examples" ON)
+option(DCSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+if(DCSHAPE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies: Debian 12 packages only (scripts/install-deps.sh installs them).
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(pugixml REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 QUIET CONFIG)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+# Paths baked into tests and benchmarks.
+set(DCSHAPE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+get_filename_component(DCSHAPE_SHARED_DATASETS "${CMAKE_CURRENT_SOURCE_DIR}/../shared/datasets" ABSOLUTE)
+
+# ---------------------------------------------------------------------------------------------
+# The core library: model and formats, render (later: mesh, weights, deform, edit). No UI.
+file(GLOB_RECURSE DCSHAPE_CORE_SOURCES CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/src/dcshape/*.cpp")
+add_library(dcshape_core STATIC ${DCSHAPE_CORE_SOURCES})
+add_library(dcshape::core ALIAS dcshape_core)
+target_include_directories(dcshape_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE pugixml::pugixml PNG::PNG)
+target_compile_options(dcshape_core PRIVATE -Wall -Wextra -Wpedantic)
+if(NOT DCSHAPE_SANITIZE)
+  # Vectorize the solver's inner loops for the build machine's baseline (x86-64-v2 is on every
+  # machine this runs on; -march=native would make binaries non-portable).
+  target_compile_options(dcshape_core PRIVATE $<$<CONFIG:Release>:-O3>)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Apps: thin layers over the core.
+file(GLOB DCSHAPE_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/dcshape/*.cpp")
+add_executable(dcshape ${DCSHAPE_CLI_SOURCES})
+target_include_directories(dcshape PRIVATE "${CLI11_INCLUDE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/apps")
+target_link_libraries(dcshape PRIVATE dcshape::core nlohmann_json::nlohmann_json)
+target_compile_options(dcshape PRIVATE -Wall -Wextra)
+
+if(DCSHAPE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DCSHAPE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(DCSHAPE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

@@ -1,0 +1,2 @@
+// Temporary entry point; replaced by the command-line tool.
+int main() { return 0; }

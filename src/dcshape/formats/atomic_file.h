@@ -1,0 +1,20 @@
+// Atomic file writing: a write that fails never destroys the file it replaces.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "dcshape/util/result.h"
+
+namespace dcshape {
+
+/// Writes `bytes` to `path` atomically: a temporary file in the same folder, fsync, rename over
+/// `path`, fsync of the folder. On any failure the temporary file is removed, `path` is left as
+/// it was, and the Error names the path and the OS's reason.
+Status write_file_atomically(const std::string& path, std::string_view bytes);
+
+/// Reads a whole file. Fails with a message naming the path if it cannot be opened or is larger
+/// than `max_bytes`.
+Result<std::string> read_file(const std::string& path, std::size_t max_bytes = std::size_t(1) << 30);
+
+}  // namespace dcshape

@@ -1,0 +1,2 @@
+// placeholder until the geometry helper lands
+#include "dcshape/model/cubic.h"

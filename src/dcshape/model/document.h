@@ -1,0 +1,29 @@
+// Document: a diffusion curve image — a canvas and its paths. The single source of truth that
+// the renderer, the rig and the editor read.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dcshape/model/path.h"
+
+namespace dcshape {
+
+struct Document {
+  int width = 0;   ///< canvas columns (display x extent), pixels
+  int height = 0;  ///< canvas rows (display y extent), pixels
+  std::vector<Path> paths;
+  /// Unknown attributes of the root / <curve_set> element, kept for a round trip.
+  std::vector<KeptAttribute> kept_attributes;
+
+  int segment_count() const;
+  int closed_path_count(double tol = 0.5) const;
+  std::size_t color_stop_count() const;  ///< left + right, all paths
+  std::size_t blur_stop_count() const;
+  /// Bounding box of every control point of every path (may exceed the canvas).
+  Box2 control_bounds() const;
+
+  bool operator==(const Document&) const = default;
+};
+
+}  // namespace dcshape

@@ -1,0 +1,1 @@
+#include "dcshape/model/junctions.h"

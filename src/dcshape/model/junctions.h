@@ -1,0 +1,60 @@
+// Junctions and joints: where segments meet, and whether they meet smoothly.
+//
+// A *joint* is the point shared by segments s−1 and s inside one path (s = 1..m−1).
+// A *junction* is a cluster of path endpoints that coincide within a tolerance: endpoints of
+// different paths, and the two ends of a closed path. Each is classified smooth (the tangents
+// are collinear and opposite within an angle tolerance) or a corner. The refit of the global
+// deformation keeps C0 at all of them and C1 at the smooth ones; local editing keeps angles.
+#pragma once
+
+#include <vector>
+
+#include "dcshape/model/document.h"
+
+namespace dcshape {
+
+struct JunctionOptions {
+  double distance_tolerance = 0.5;  ///< endpoints closer than this (pixels) form a junction
+  double angle_tolerance_deg = 5.0; ///< tangents within this angle of collinear are smooth
+};
+
+/// One endpoint of a path.
+struct PathEnd {
+  int path = 0;
+  bool at_end = false;  ///< false: point 0 (u = 0); true: last point (u = m)
+  bool operator==(const PathEnd&) const = default;
+};
+
+struct Junction {
+  std::vector<PathEnd> ends;  ///< ≥ 2 ends; sorted by (path, at_end)
+  Vec2 position;              ///< mean of the ends' positions, pixels
+  /// Pairs of indices into `ends` whose tangents are collinear and opposite (C1 pairs). Each end
+  /// is in at most one pair (greedy by best angle).
+  std::vector<std::pair<int, int>> smooth_pairs;
+  /// True when every end belongs to a smooth pair (two ends meeting smoothly, typically).
+  bool smooth = false;
+};
+
+struct Joint {
+  int path = 0;
+  int index = 0;  ///< the joint between segments index−1 and index; its point is points[3·index]
+  bool smooth = false;
+};
+
+struct Topology {
+  std::vector<Junction> junctions;
+  std::vector<Joint> joints;
+  int smooth_junction_count() const;
+  int corner_junction_count() const;
+  int smooth_joint_count() const;
+};
+
+/// Outgoing unit tangent at a path end, pointing into the path (from the end toward its
+/// neighbours). Falls back to the next distinct control point when handles are degenerate;
+/// (0, 0) when the whole segment is a point.
+Vec2 end_tangent(const Path& path, bool at_end);
+
+/// Finds junctions (spatial grid, O(n) expected) and classifies joints and junctions.
+Topology find_topology(const Document& doc, const JunctionOptions& options = {});
+
+}  // namespace dcshape

@@ -1,0 +1,88 @@
+#include "dcshape/model/path.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace dcshape {
+
+namespace {
+
+// Index of the last stop with stop.u <= u, or -1. Stops are sorted by u; for repeated u the
+// last one wins (a step).
+template <class Stop>
+std::ptrdiff_t last_at_or_before(const std::vector<Stop>& stops, double u) {
+  auto it = std::upper_bound(stops.begin(), stops.end(), u,
+                             [](double value, const Stop& s) { return value < s.u; });
+  return (it - stops.begin()) - 1;
+}
+
+template <class Stop, class Value, class Get, class Mix>
+Value interpolate(const std::vector<Stop>& stops, double u, Value empty, Get get, Mix mix) {
+  if (stops.empty()) return empty;
+  if (u <= stops.front().u) return get(stops.front());
+  if (u >= stops.back().u) return get(stops.back());
+  const std::ptrdiff_t i = last_at_or_before(stops, u);
+  const Stop& a = stops[static_cast<std::size_t>(i)];
+  const Stop& b = stops[static_cast<std::size_t>(i) + 1];
+  const double span = b.u - a.u;
+  if (span <= 0.0) return get(b);
+  return mix(get(a), get(b), (u - a.u) / span);
+}
+
+}  // namespace
+
+Cubic Path::segment(int s) const {
+  assert(s >= 0 && s < segment_count());
+  const std::size_t i = 3 * static_cast<std::size_t>(s);
+  return Cubic{{points[i], points[i + 1], points[i + 2], points[i + 3]}};
+}
+
+Vec2 Path::eval(double u) const {
+  const int m = segment_count();
+  assert(m > 0);
+  u = std::clamp(u, 0.0, static_cast<double>(m));
+  int s = std::min(static_cast<int>(std::floor(u)), m - 1);
+  return segment(s).eval(u - s);
+}
+
+bool Path::is_closed(double tol) const {
+  return segment_count() > 0 && distance(points.front(), points.back()) <= tol;
+}
+
+Rgb interpolate_color(const std::vector<ColorStop>& stops, double u) {
+  return interpolate(
+      stops, u, Rgb{}, [](const ColorStop& s) { return s.color; },
+      [](const Rgb& a, const Rgb& b, double t) {
+        return Rgb{a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
+      });
+}
+
+double interpolate_blur(const std::vector<BlurStop>& stops, double u) {
+  return interpolate(
+      stops, u, 0.0, [](const BlurStop& s) { return s.sigma; },
+      [](double a, double b, double t) { return a + (b - a) * t; });
+}
+
+Rgb Path::left_color(double u) const { return interpolate_color(left, u); }
+Rgb Path::right_color(double u) const { return interpolate_color(right, u); }
+double Path::blur_at(double u) const { return interpolate_blur(blur, u); }
+
+void Path::normalize_stops() {
+  const double m = segment_count();
+  auto fix = [m](auto& stops) {
+    for (auto& s : stops) s.u = std::clamp(s.u, 0.0, m);
+    std::stable_sort(stops.begin(), stops.end(), [](const auto& a, const auto& b) { return a.u < b.u; });
+  };
+  fix(left);
+  fix(right);
+  fix(blur);
+}
+
+Box2 Path::control_bounds() const {
+  Box2 box;
+  for (const Vec2& p : points) box.add(p);
+  return box;
+}
+
+}  // namespace dcshape

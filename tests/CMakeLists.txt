@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per pipeline folder; tests/<part>/x_test.cpp mirrors src/dcshape/<part>/x.cpp.
+file(GLOB DCSHAPE_TEST_PARTS LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(part ${DCSHAPE_TEST_PARTS})
+  if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${part}")
+    file(GLOB part_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp")
+    if(part_sources)
+      set(target "test_${part}")
+      add_executable(${target} ${part_sources})
+      target_link_libraries(${target} PRIVATE dcshape::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+      target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+      target_compile_definitions(${target} PRIVATE
+        DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}"
+        DCSHAPE_SHARED_DATASETS="${DCSHAPE_SHARED_DATASETS}"
+        DCSHAPE_CLI_PATH="$<TARGET_FILE:dcshape>")
+      add_dependencies(${target} dcshape)
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    endif()
+  endif()
+endforeach()
