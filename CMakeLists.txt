@@ -28,6 +28,9 @@ find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 QUIET CONFIG)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+# CHOLMOD (SuiteSparse 5): Debian ships no CMake config for it, so find the library directly.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 # Paths baked into tests and benchmarks.
 set(DCSHAPE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -40,7 +43,9 @@ file(GLOB_RECURSE DCSHAPE_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(dcshape_core STATIC ${DCSHAPE_CORE_SOURCES})
 add_library(dcshape::core ALIAS dcshape_core)
 target_include_directories(dcshape_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE pugixml::pugixml PNG::PNG)
+target_include_directories(dcshape_core SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
+target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE pugixml::pugixml PNG::PNG ${CHOLMOD_LIBRARY})
 target_compile_options(dcshape_core PRIVATE -Wall -Wextra -Wpedantic)
 if(NOT DCSHAPE_SANITIZE)
   # Vectorize the solver's inner loops for the build machine's baseline (x86-64-v2 is on every

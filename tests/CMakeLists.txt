@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per pipeline folder; tests/<part>/x_test.cpp mirrors src/dcshape/<part>/x.cpp.
 file(GLOB DCSHAPE_TEST_PARTS LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(part ${DCSHAPE_TEST_PARTS})
-  if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${part}")
+  if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${part}" AND NOT part STREQUAL "common")
     file(GLOB part_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp")
     if(part_sources)
       set(target "test_${part}")

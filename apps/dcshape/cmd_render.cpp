@@ -1,0 +1,80 @@
+// dcshape render FILE -o OUT.png: diffuse the curves' colours and write a PNG.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "dcshape/command.h"
+#include "dcshape/render/renderer.h"
+
+namespace dcshape::cli {
+
+Runner add_render_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Render a document to PNG (converged Laplace solve, blur)");
+  struct Args {
+    std::string file, out;
+    int width = 0, height = 0, threads = 0;
+    double scale = 1.0;
+    bool no_blur = false, no_aa = false, json = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("FILE", args->file, "CurveSetXML or SceneXML file")->required();
+  cmd->add_option("-o,--output", args->out, "output PNG (written atomically)")->required();
+  auto* w = cmd->add_option("--width", args->width, "output width in pixels (height follows the aspect unless given)");
+  auto* h = cmd->add_option("--height", args->height, "output height in pixels");
+  auto* s = cmd->add_option("--scale", args->scale, "output size as a multiple of the canvas")->capture_default_str();
+  s->excludes(w)->excludes(h);
+  w->check(CLI::PositiveNumber);
+  h->check(CLI::PositiveNumber);
+  s->check(CLI::PositiveNumber);
+  cmd->add_flag("--no-blur", args->no_blur, "skip the blur stops");
+  cmd->add_flag("--no-antialias", args->no_aa, "hard curve edges");
+  cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", args->json, "Print one JSON object with the timings on stdout");
+  return [args]() -> int {
+    Result<LoadedDocument> loaded = load_and_warn(args->file);
+    if (!loaded) return fail(loaded.error());
+    RenderOptions ro;
+    ro.width = args->width;
+    ro.height = args->height;
+    ro.scale = args->scale;
+    ro.blur = !args->no_blur;
+    ro.antialias = !args->no_aa;
+    // A progress line on stderr once a render has taken more than a second.
+    const auto start = std::chrono::steady_clock::now();
+    bool progress_shown = false;
+    ro.solver.on_iteration = [&](int it, f4 change) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (s < 1.0) return;
+      progress_shown = true;
+      std::fprintf(stderr, "\rrendering: solve iteration %d, largest change %.3f/255, %.1f s   ", it,
+                   double(change[0]) * 255.0, s);
+      std::fflush(stderr);
+    };
+    Renderer renderer(args->threads);
+    Result<Image> img = renderer.render(loaded->document, ro);
+    if (progress_shown) std::fprintf(stderr, "\n");
+    if (!img) return fail(args->file + ": " + img.error().message);
+    if (Status st = write_png(to_rgb8(*img), args->out); !st) return fail(st.error());
+    const RenderStats& rs = renderer.stats();
+    if (args->json) {
+      print_json({{"file", args->file},
+                  {"output", args->out},
+                  {"width", rs.width},
+                  {"height", rs.height},
+                  {"iterations", rs.solve.iterations},
+                  {"levels", rs.solve.levels},
+                  {"crossings", rs.crossings},
+                  {"raster_ms", rs.raster_ms},
+                  {"setup_ms", rs.setup_ms},
+                  {"solve_ms", rs.solve_ms},
+                  {"finish_ms", rs.finish_ms},
+                  {"total_ms", rs.total_ms}});
+    } else {
+      std::fprintf(stderr, "wrote %s (%d x %d, %d iterations, %.1f ms)\n", args->out.c_str(), rs.width,
+                   rs.height, rs.solve.iterations, rs.total_ms);
+    }
+    return 0;
+  };
+}
+
+}  // namespace dcshape::cli

@@ -1,0 +1,35 @@
+// The pieces every dcshape subcommand shares: registration, error reporting, JSON output.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <functional>
+#include <string>
+
+#include "dcshape/formats/document_io.h"
+#include "dcshape/util/result.h"
+
+namespace dcshape::cli {
+
+/// Exit statuses: 0 success, 1 a failure of the work (bad input file, I/O, solver), 2 a usage
+/// error (unknown flag, missing argument).
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 2;
+
+/// A subcommand adds itself to the app and returns the function to run when it is chosen.
+using Runner = std::function<int()>;
+Runner add_info_command(CLI::App& app);
+Runner add_convert_command(CLI::App& app);
+Runner add_render_command(CLI::App& app);
+
+/// Prints "dcshape: error: MESSAGE" to stderr and returns kExitFailure.
+int fail(const Error& error);
+int fail(const std::string& message);
+
+/// Loads a document and prints its warnings to stderr.
+Result<LoadedDocument> load_and_warn(const std::string& path);
+
+/// Prints one JSON object on stdout (what --json promises scripts).
+void print_json(const nlohmann::json& object);
+
+}  // namespace dcshape::cli

@@ -1,0 +1,189 @@
+// Rendering benchmark: cold render, warm re-render while dragging, a large export, and the
+// direct sparse solve of the same system as the baseline, for the bundled datasets.
+//
+// Usage: render_bench [--frames N] [--threads N] [--data DIR] [FILE ...]
+// Without FILEs it runs poivron, lady_bug, roses and dolphin from the bundled data folder.
+// Each dataset runs in a child process so that its peak memory is its own.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench_common.h"
+#include "dcshape/formats/document_io.h"
+#include "dcshape/render/direct_solver.h"
+#include "dcshape/render/renderer.h"
+
+using namespace dcshape;
+using namespace dcshape::bench;
+
+namespace {
+
+struct Row {
+  char name[64];
+  int width, height, segments;
+  double cold_ms;
+  int cold_iterations;
+  double warm_ms, warm_noblur_ms, warm_iterations;
+  double direct_ms, max_error_255;
+  double export_ms;  // 2048² export, < 0 if not run
+  double peak_mb;
+  int ok;
+  char error[256];
+};
+
+Row run(const std::string& path, int frames, int threads, bool export_2048) {
+  Row row{};
+  std::snprintf(row.name, sizeof row.name, "%s", path.substr(path.find_last_of('/') + 1).c_str());
+  row.export_ms = -1;
+  Result<LoadedDocument> loaded = load_document(path);
+  if (!loaded) {
+    std::snprintf(row.error, sizeof row.error, "%s", loaded.error().message.c_str());
+    return row;
+  }
+  Document doc = loaded->document;
+  row.width = doc.width;
+  row.height = doc.height;
+  row.segments = doc.segment_count();
+  Renderer r(threads);
+  RenderOptions o;
+
+  double t = now_ms();
+  Result<Image> cold = r.render(doc, o);
+  row.cold_ms = now_ms() - t;
+  row.cold_iterations = r.stats().solve.iterations;
+  if (!cold) {
+    std::snprintf(row.error, sizeof row.error, "%s", cold.error().message.c_str());
+    return row;
+  }
+
+  // Baseline: the same discrete system by a sparse Cholesky factorization (CHOLMOD).
+  {
+    DirectSolveStats ds;
+    t = now_ms();
+    Result<std::vector<f4>> direct = solve_direct(r.system(), 1e-9, &ds);
+    row.direct_ms = now_ms() - t;
+    row.max_error_255 = -1;
+    if (direct) {
+      const GridSystem& s = r.system();
+      double m = 0;
+      for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x)
+          for (int c = 0; c < 3; ++c)
+            m = std::max(m, double(std::fabs((*direct)[s.index(x, y)][c] - r.solution()[s.index(x, y)][c])));
+      row.max_error_255 = m * 255.0;
+    }
+  }
+
+  // Warm frames: every control point takes a random step of up to 2 px per frame, the renderer
+  // starts from the previous frame. With and without the blur pass (the editor's drag preview).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ang(0.0, 6.283185307179586), len(0.0, 2.0);
+  auto step = [&] {
+    for (Path& p : doc.paths)
+      for (Vec2& q : p.points) {
+        const double a = ang(rng), l = len(rng);
+        q += Vec2{l * std::cos(a), l * std::sin(a)};
+      }
+  };
+  std::vector<double> warm, warm_nb, iters;
+  for (int f = 0; f < frames; ++f) {
+    step();
+    t = now_ms();
+    Result<Image> img = r.render(doc, o);
+    warm.push_back(now_ms() - t);
+    iters.push_back(r.stats().solve.iterations);
+  }
+  RenderOptions nb = o;
+  nb.blur = false;
+  for (int f = 0; f < frames; ++f) {
+    step();
+    t = now_ms();
+    Result<Image> img = r.render(doc, nb);
+    warm_nb.push_back(now_ms() - t);
+  }
+  row.warm_ms = median(warm);
+  row.warm_noblur_ms = median(warm_nb);
+  row.warm_iterations = median(iters);
+
+  if (export_2048) {
+    Renderer big(threads);
+    RenderOptions e;
+    e.width = 2048;
+    e.height = 2048;
+    t = now_ms();
+    Result<Image> img = big.render(loaded->document, e);
+    if (img) {
+      Result<std::string> png = encode_png(to_rgb8(*img));
+      (void)png;
+    }
+    row.export_ms = now_ms() - t;
+  }
+  row.peak_mb = peak_rss_mb();
+  row.ok = 1;
+  return row;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 30, threads = 0;
+  std::string data = DCSHAPE_DATA_DIR "/examples";
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
+    else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
+    else if (a == "--data" && i + 1 < argc) data = argv[++i];
+    else if (a == "--help" || a == "-h") {
+      std::printf("usage: render_bench [--frames N] [--threads N] [--data DIR] [FILE ...]\n");
+      return 0;
+    } else files.push_back(a);
+  }
+  if (files.empty())
+    for (const char* f : {"poivron.xml", "lady_bug.xml", "roses.xml", "dolphin.xml"}) files.push_back(data + "/" + f);
+
+  std::printf("# Rendering benchmark\n\nmachine: %s; build: %s; threads: %d; warm frames: %d\n\n",
+              machine_name().c_str(), kBuildType, threads, frames);
+  std::printf("| dataset | size | segments | cold ms (iter) | warm ms | warm ms, no blur | warm iter | direct solve ms | direct / cold | max diff vs direct (1/255) | 2048² export ms | peak MiB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+  int failures = 0;
+  for (const std::string& f : files) {
+    int fd[2];
+    if (pipe(fd) != 0) return 1;
+    const pid_t pid = fork();
+    if (pid == 0) {
+      close(fd[0]);
+      const bool is_poivron = f.find("poivron") != std::string::npos;
+      Row row = run(f, frames, threads, is_poivron);
+      if (write(fd[1], &row, sizeof row) != ssize_t(sizeof row)) _exit(2);
+      _exit(0);
+    }
+    close(fd[1]);
+    Row row{};
+    const bool got = read(fd[0], &row, sizeof row) == ssize_t(sizeof row);
+    close(fd[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!got || !row.ok) {
+      std::printf("| %s | failed: %s |\n", f.c_str(), got ? row.error : "benchmark process died");
+      ++failures;
+      continue;
+    }
+    char exp[32] = "–";
+    if (row.export_ms >= 0) std::snprintf(exp, sizeof exp, "%.0f", row.export_ms);
+    std::printf("| %s | %d×%d | %d | %.1f (%d) | %.1f | %.1f | %.0f | %.0f | %.1f× | %.2f | %s | %.0f |\n", row.name,
+                row.width, row.height, row.segments, row.cold_ms, row.cold_iterations, row.warm_ms,
+                row.warm_noblur_ms, row.warm_iterations, row.direct_ms, row.direct_ms / row.cold_ms,
+                row.max_error_255, exp, row.peak_mb);
+    std::fflush(stdout);
+  }
+  std::printf("\nTargets (issue 3): warm ≤ 16 ms for poivron at 512², ≤ 33 ms for roses at its size, 2048² export of poivron ≤ 1500 ms.\n");
+  return failures ? 1 : 0;
+}

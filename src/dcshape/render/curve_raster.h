@@ -1,0 +1,65 @@
+// CurveRasterizer: turns a document's paths into the cut links and Dirichlet terms of a
+// GridSystem at a chosen output size, plus the per-pixel data for anti-aliased curve edges.
+//
+// Each segment is flattened to a polyline fine enough that its chords stay within
+// `flatten_tolerance` output pixels of the curve. Every crossing of a polyline edge with a link
+// between two pixel centres cuts that link; each of the two pixels takes the colour on its own
+// side of the nearest crossing (left = viewer's left walking along the path on the y-down
+// screen). Work is proportional to the curves' length: only links touched in the previous
+// frame are reset, so a warm frame never clears the whole grid.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dcshape/model/document.h"
+#include "dcshape/render/grid_system.h"
+
+namespace dcshape {
+
+struct RasterOptions {
+  int width = 0;                   ///< output columns; the canvas is scaled to fill them
+  int height = 0;                  ///< output rows
+  double flatten_tolerance = 0.05; ///< max chord deviation, output pixels
+  double min_theta = 1e-3;         ///< clamps crossing distances (pixel units) away from 0
+};
+
+/// Per output pixel (padded index, as GridSystem): the distance from the pixel centre to the
+/// nearest curve crossing one of its links (output pixels; +inf if none) and the colour on the
+/// far side of that curve, for coverage-based anti-aliasing. other[p][3] < 0 marks a far side
+/// without a value (Neumann), where the neighbour pixel's colour is used instead.
+struct EdgeCoverage {
+  std::vector<float> distance;
+  std::vector<f4> other;
+  std::vector<std::int32_t> neighbour;  ///< padded index of the pixel across that curve
+};
+
+class CurveRasterizer {
+ public:
+  /// Rasterizes `doc` into `system` (reset to the output size if it differs; otherwise only
+  /// the previously cut links are restored first) and fills `coverage`.
+  /// Channels: R, G, B in [0, 1] (file value / 255), blur σ in output pixels.
+  void rasterize(const Document& doc, const RasterOptions& options, GridSystem& system,
+                 EdgeCoverage& coverage);
+
+  /// Number of link crossings found by the last call.
+  std::size_t crossing_count() const { return crossings_.size(); }
+
+ private:
+  struct Crossing {
+    float theta_a;   // distance from side A's pixel (left / upper) to the crossing, pixel units
+    float normal;    // |n · e|: cosine between the curve normal and the link direction
+    bool a_is_left;  // side A lies on the curve's left
+    bool has_left, has_right;
+    f4 left, right;  // R, G, B, blur on each side
+  };
+  void add_crossing(bool horizontal_link, std::size_t link, const Crossing& c);
+
+  std::vector<Crossing> crossings_;
+  // Best crossing per link and side (index into crossings_, −1 if none), padded indices.
+  std::vector<std::int32_t> best_xa_, best_xb_, best_ya_, best_yb_;
+  std::vector<std::size_t> touched_x_, touched_y_, touched_pixels_;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace dcshape

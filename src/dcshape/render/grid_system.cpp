@@ -1,0 +1,21 @@
+#include "dcshape/render/grid_system.h"
+
+namespace dcshape {
+
+void GridSystem::reset(int w, int h) {
+  width = w;
+  height = h;
+  stride = w + 2;
+  const std::size_t n = padded_size();
+  wx.assign(n, 0.0f);
+  wy.assign(n, 0.0f);
+  dir.assign(n, 0.0f);
+  rhs.assign(n, f4{0, 0, 0, 0});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (x + 1 < w) wx[index(x, y)] = 1.0f;
+      if (y + 1 < h) wy[index(x, y)] = 1.0f;
+    }
+}
+
+}  // namespace dcshape

@@ -1,0 +1,48 @@
+// Image: a float raster with interleaved channels, and PNG input/output.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dcshape/util/result.h"
+
+namespace dcshape {
+
+/// width × height pixels, `channels` floats each, row-major from the top-left pixel.
+/// Colour values are in [0, 1].
+struct Image {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  std::vector<float> data;  ///< width·height·channels
+
+  Image() = default;
+  Image(int w, int h, int c) : width(w), height(h), channels(c), data(std::size_t(w) * h * c, 0.0f) {}
+  float* pixel(int x, int y) { return &data[(std::size_t(y) * width + x) * channels]; }
+  const float* pixel(int x, int y) const { return &data[(std::size_t(y) * width + x) * channels]; }
+};
+
+/// 8-bit RGB(A) pixels as read from or written to a PNG.
+struct Image8 {
+  int width = 0;
+  int height = 0;
+  int channels = 0;           ///< 3 (RGB) or 4 (RGBA)
+  std::vector<std::uint8_t> data;
+};
+
+/// Rounds an RGB(A) float image (values clamped to [0, 1]) to 8 bits; keeps the first 3 channels.
+Image8 to_rgb8(const Image& image);
+
+/// PNG bytes of an 8-bit image (libpng).
+Result<std::string> encode_png(const Image8& image);
+/// Encodes and writes atomically.
+Status write_png(const Image8& image, const std::string& path);
+/// Reads a PNG as 8-bit RGB (alpha, palette, grey and 16-bit are converted).
+Result<Image8> read_png(const std::string& path);
+
+/// Peak signal-to-noise ratio in dB of two RGB images of equal size over the R, G, B channels.
+/// Returns +inf for identical images.
+double psnr_rgb(const Image8& a, const Image8& b);
+
+}  // namespace dcshape

@@ -1,0 +1,394 @@
+// Index: Level (one grid of the hierarchy) · sweeps and residual · coarsening (Galerkin,
+// piecewise constant) · dense coarsest solve · V-cycle · preconditioned conjugate gradients.
+#include "dcshape/render/multigrid.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace dcshape {
+
+namespace {
+
+inline f4 splat(float v) { return f4{v, v, v, v}; }
+inline f4 abs4(f4 v) { return f4{std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2]), std::fabs(v[3])}; }
+inline f4 max4(f4 a, f4 b) {
+  return f4{std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2]), std::max(a[3], b[3])};
+}
+
+// Runs body(y0, y1) over the rows [0, ny), in parallel when the level is large enough.
+template <class Body>
+void for_rows(ThreadPool* pool, int nx, int ny, int min_pixels, Body&& body) {
+  if (pool == nullptr || pool->size() == 1 || std::int64_t(nx) * ny < min_pixels) {
+    body(0, ny);
+    return;
+  }
+  pool->parallel_for(ny, [&](std::int64_t a, std::int64_t b) { body(int(a), int(b)); });
+}
+
+}  // namespace
+
+// One grid: the operator (links, diagonal) and the work vectors of the V-cycle.
+struct MultigridSolver::Level {
+  int nx = 0, ny = 0, stride = 0;
+  std::vector<float> wx, wy, dir, inv_diag;
+  std::vector<f4> x, b, r;
+
+  std::size_t size() const { return std::size_t(stride) * (ny + 2); }
+  std::size_t index(int i, int j) const { return std::size_t(j + 1) * stride + (i + 1); }
+
+  void resize(int w, int h) {
+    nx = w;
+    ny = h;
+    stride = w + 2;
+    wx.assign(size(), 0.0f);
+    wy.assign(size(), 0.0f);
+    dir.assign(size(), 0.0f);
+    inv_diag.assign(size(), 0.0f);
+    x.assign(size(), splat(0));
+    b.assign(size(), splat(0));
+    r.assign(size(), splat(0));
+  }
+
+  // The full diagonal and its inverse. A pixel with no links and no Dirichlet term (an empty
+  // 1×1 region) gets a unit diagonal so that it stays at 0 instead of dividing by zero.
+  void finish_diagonal() {
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t p = index(i, j);
+        const float d = dir[p] + wx[p] + wx[p - 1] + wy[p] + wy[p - stride];
+        inv_diag[p] = d > 0.0f ? 1.0f / d : 1.0f;
+      }
+  }
+};
+
+// Sweeps and residual on raw padded arrays (shared by the levels and the CG driver).
+namespace {
+
+struct LevelOps {
+  static void sweep(const float* wx, const float* wy, const float* inv, const f4* b, f4* x, int nx,
+                    int stride, int colour, int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      const int i0 = (j + colour) & 1;
+      std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
+      for (int i = i0; i < nx; i += 2, p += 2) {
+        const f4 s = b[p] + wx[p - 1] * x[p - 1] + wx[p] * x[p + 1] + wy[p - stride] * x[p - stride] +
+                     wy[p] * x[p + stride];
+        x[p] = s * inv[p];
+      }
+    }
+  }
+
+  // r = b − A x on rows [j0, j1).
+  static void residual(const float* wx, const float* wy, const float* dir, const f4* b, const f4* x,
+                       f4* r, int nx, int stride, int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t p = std::size_t(j + 1) * stride + 1;
+      for (int i = 0; i < nx; ++i, ++p) {
+        const float wW = wx[p - 1], wE = wx[p], wN = wy[p - stride], wS = wy[p];
+        const f4 ax = (dir[p] + wW + wE + wN + wS) * x[p] - wW * x[p - 1] - wE * x[p + 1] -
+                      wN * x[p - stride] - wS * x[p + stride];
+        r[p] = b[p] - ax;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+MultigridSolver::MultigridSolver(MultigridOptions options) : options_(options) {}
+MultigridSolver::~MultigridSolver() = default;
+MultigridSolver::MultigridSolver(MultigridSolver&&) noexcept = default;
+MultigridSolver& MultigridSolver::operator=(MultigridSolver&&) noexcept = default;
+
+void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
+  // Level 0 copies the fine operator; its vectors are the PCG's work vectors.
+  if (levels_.empty()) levels_.push_back(std::make_unique<Level>());
+  Level& L0 = *levels_[0];
+  if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height);
+  L0.wx = sys.wx;
+  L0.wy = sys.wy;
+  L0.dir = sys.dir;
+  L0.finish_diagonal();
+
+  // Coarsen by 2×2 aggregation until the grid is small enough for a dense factorization.
+  std::size_t l = 0;
+  while (std::int64_t(levels_[l]->nx) * levels_[l]->ny > options_.coarsest_unknowns &&
+         (levels_[l]->nx > 1 || levels_[l]->ny > 1)) {
+    const Level& F = *levels_[l];
+    if (levels_.size() <= l + 1) levels_.push_back(std::make_unique<Level>());
+    Level& C = *levels_[l + 1];
+    const int cnx = (F.nx + 1) / 2, cny = (F.ny + 1) / 2;
+    if (C.nx != cnx || C.ny != cny) C.resize(cnx, cny);
+    for_rows(pool, cnx, cny, options_.parallel_min_pixels, [&](int j0, int j1) {
+      for (int J = j0; J < j1; ++J)
+        for (int I = 0; I < cnx; ++I) {
+          const std::size_t q = C.index(I, J);
+          // Fine pixels 2I..2I+1 × 2J..2J+1; indices past the fine grid land on its ghost
+          // ring, whose links and values are all zero.
+          const std::size_t f00 = F.index(2 * I, 2 * J);
+          const std::size_t f10 = f00 + 1, f01 = f00 + F.stride, f11 = f01 + 1;
+          const bool has_x1 = 2 * I + 1 < F.nx, has_y1 = 2 * J + 1 < F.ny;
+          float d = F.dir[f00];
+          if (has_x1) d += F.dir[f10];
+          if (has_y1) d += F.dir[f01];
+          if (has_x1 && has_y1) d += F.dir[f11];
+          C.dir[q] = d;
+          // Links leaving the aggregate to the east and to the south.
+          C.wx[q] = I + 1 < cnx ? F.wx[f10] + (has_y1 ? F.wx[f11] : 0.0f) : 0.0f;
+          C.wy[q] = J + 1 < cny ? F.wy[f01] + (has_x1 ? F.wy[f11] : 0.0f) : 0.0f;
+        }
+    });
+    C.finish_diagonal();
+    ++l;
+  }
+  levels_.resize(l + 1);
+
+  // Dense Cholesky of the coarsest operator (double precision). A tiny relative shift keeps it
+  // definite when a region has no curve at all (pure Neumann: the solution is then 0 there).
+  const Level& K = *levels_.back();
+  const int n = K.nx * K.ny;
+  coarse_n_ = n;
+  coarse_factor_.assign(std::size_t(n) * n, 0.0);
+  auto at = [&](int r, int c) -> double& { return coarse_factor_[std::size_t(c) * n + r]; };
+  double max_diag = 0.0;
+  for (int j = 0; j < K.ny; ++j)
+    for (int i = 0; i < K.nx; ++i) {
+      const std::size_t p = K.index(i, j);
+      const int a = j * K.nx + i;
+      const double diag = K.dir[p] + K.wx[p] + K.wx[p - 1] + K.wy[p] + K.wy[p - K.stride];
+      at(a, a) = diag;
+      max_diag = std::max(max_diag, diag);
+      if (i + 1 < K.nx) at(a + 1, a) = at(a, a + 1) = -K.wx[p];
+      if (j + 1 < K.ny) at(a + K.nx, a) = at(a, a + K.nx) = -K.wy[p];
+    }
+  const double shift = 1e-9 * std::max(max_diag, 1.0);
+  for (int a = 0; a < n; ++a) at(a, a) += shift;
+  for (int c = 0; c < n; ++c) {  // in-place lower Cholesky, column by column
+    double d = at(c, c);
+    for (int k = 0; k < c; ++k) d -= at(c, k) * at(c, k);
+    d = std::sqrt(std::max(d, shift));
+    at(c, c) = d;
+    for (int r = c + 1; r < n; ++r) {
+      double s = at(r, c);
+      for (int k = 0; k < c; ++k) s -= at(r, k) * at(c, k);
+      at(r, c) = s / d;
+    }
+  }
+}
+
+void MultigridSolver::vcycle(int l, ThreadPool* pool) {
+  Level& L = *levels_[static_cast<std::size_t>(l)];
+  const int minpx = options_.parallel_min_pixels;
+  if (static_cast<std::size_t>(l) + 1 == levels_.size()) {
+    // Coarsest: forward and back substitution with the dense factor, per channel.
+    const int n = coarse_n_;
+    std::vector<double> y(static_cast<std::size_t>(n));
+    auto at = [&](int r, int c) { return coarse_factor_[std::size_t(c) * n + r]; };
+    for (int ch = 0; ch < 4; ++ch) {
+      for (int a = 0; a < n; ++a) {
+        double s = L.b[L.index(a % L.nx, a / L.nx)][ch];
+        for (int k = 0; k < a; ++k) s -= at(a, k) * y[k];
+        y[a] = s / at(a, a);
+      }
+      for (int a = n - 1; a >= 0; --a) {
+        double s = y[a];
+        for (int k = a + 1; k < n; ++k) s -= at(k, a) * y[k];
+        y[a] = s / at(a, a);
+      }
+      for (int a = 0; a < n; ++a) L.x[L.index(a % L.nx, a / L.nx)][ch] = float(y[a]);
+    }
+    return;
+  }
+
+  std::fill(L.x.begin(), L.x.end(), splat(0));
+  auto sweep = [&](int colour) {
+    for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
+      LevelOps::sweep(L.wx.data(), L.wy.data(), L.inv_diag.data(), L.b.data(), L.x.data(), L.nx,
+                      L.stride, colour, j0, j1);
+    });
+  };
+  for (int s = 0; s < options_.pre_smooth; ++s) {
+    sweep(0);
+    sweep(1);
+  }
+  for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
+    LevelOps::residual(L.wx.data(), L.wy.data(), L.dir.data(), L.b.data(), L.x.data(), L.r.data(),
+                       L.nx, L.stride, j0, j1);
+  });
+
+  Level& C = *levels_[static_cast<std::size_t>(l) + 1];
+  for_rows(pool, C.nx, C.ny, minpx, [&](int j0, int j1) {
+    for (int J = j0; J < j1; ++J)
+      for (int I = 0; I < C.nx; ++I) {
+        const std::size_t f = L.index(2 * I, 2 * J);
+        // Ghost residuals are zero, so the sum needs no bounds checks.
+        C.b[C.index(I, J)] = L.r[f] + L.r[f + 1] + L.r[f + L.stride] + L.r[f + L.stride + 1];
+      }
+  });
+  vcycle(l + 1, pool);
+  const f4 alpha = splat(options_.coarse_scale);
+  for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t p = L.index(0, j);
+      const std::size_t crow = C.index(0, j / 2);
+      for (int i = 0; i < L.nx; ++i, ++p) L.x[p] += alpha * C.x[crow + i / 2];
+    }
+  });
+  for (int s = 0; s < options_.post_smooth; ++s) {
+    sweep(1);
+    sweep(0);
+  }
+}
+
+void MultigridSolver::apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z,
+                                           ThreadPool* pool) {
+  Level& L0 = *levels_[0];
+  L0.b = r;
+  vcycle(0, pool);
+  z = L0.x;
+}
+
+// The V-cycle's level-0 vectors are swapped with the caller's (no copies on the hot path).
+void MultigridSolver::precondition_in_place(std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool) {
+  Level& L0 = *levels_[0];
+  L0.b.swap(r);
+  L0.x.swap(z);
+  vcycle(0, pool);
+  L0.b.swap(r);
+  L0.x.swap(z);
+}
+
+void apply_operator(const GridSystem& s, const std::vector<f4>& x, std::vector<f4>& y) {
+  std::vector<f4> zero(s.padded_size(), splat(0));
+  y.assign(s.padded_size(), splat(0));
+  LevelOps::residual(s.wx.data(), s.wy.data(), s.dir.data(), zero.data(), x.data(), y.data(),
+                     s.width, s.stride, 0, s.height);
+  for (f4& v : y) v = -v;
+}
+
+SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, ThreadPool* pool) {
+  assert(!levels_.empty() && levels_[0]->nx == sys.width && levels_[0]->ny == sys.height);
+  Level& L0 = *levels_[0];
+  const std::size_t n = L0.size();
+  const int nx = L0.nx, ny = L0.ny, stride = L0.stride;
+  const int minpx = options_.parallel_min_pixels;
+  if (u.size() != n) u.assign(n, splat(0));
+
+  SolveStats stats;
+  stats.levels = static_cast<int>(levels_.size());
+  std::vector<f4>& r = r_;
+  std::vector<f4>& p = p_;
+  std::vector<f4>& q = q_;
+  if (r.size() != n) {
+    r.assign(n, splat(0));
+    p.assign(n, splat(0));
+    q.assign(n, splat(0));
+  }
+
+  // Per-chunk partial sums for the dot products (double accumulation, per channel).
+  const int chunks = pool ? pool->size() : 1;
+  struct alignas(64) Partial {
+    double v[4];
+    f4 maxv;
+  };
+  std::vector<Partial> part(static_cast<std::size_t>(chunks));
+  auto reduce = [&](auto&& row_body) {
+    for (Partial& c : part) c = Partial{{0, 0, 0, 0}, splat(0)};
+    if (pool == nullptr || pool->size() == 1 || std::int64_t(nx) * ny < minpx) {
+      row_body(0, ny, part[0]);
+    } else {
+      pool->parallel_for(ny, [&](std::int64_t a, std::int64_t b) {
+        row_body(int(a), int(b), part[std::size_t(pool->chunk_index(ny, a))]);
+      });
+    }
+    Partial total{{0, 0, 0, 0}, splat(0)};
+    for (const Partial& c : part) {
+      for (int ch = 0; ch < 4; ++ch) total.v[ch] += c.v[ch];
+      total.maxv = max4(total.maxv, c.maxv);
+    }
+    return total;
+  };
+
+  for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
+    LevelOps::residual(L0.wx.data(), L0.wy.data(), L0.dir.data(), sys.rhs.data(), u.data(),
+                       r.data(), nx, stride, j0, j1);
+  });
+  precondition_in_place(r, p, pool);  // p = z0
+  Partial rz = reduce([&](int j0, int j1, Partial& acc) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t k = L0.index(0, j);
+      for (int i = 0; i < nx; ++i, ++k)
+        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += double(r[k][ch]) * p[k][ch];
+    }
+  });
+
+  bool active[4] = {true, true, true, true};
+  for (int it = 0; it < options_.max_iterations; ++it) {
+    // q = A p and p·q
+    Partial pq = reduce([&](int j0, int j1, Partial& acc) {
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        for (int i = 0; i < nx; ++i, ++k) {
+          const float wW = L0.wx[k - 1], wE = L0.wx[k], wN = L0.wy[k - stride], wS = L0.wy[k];
+          const f4 a = (L0.dir[k] + wW + wE + wN + wS) * p[k] - wW * p[k - 1] - wE * p[k + 1] -
+                       wN * p[k - stride] - wS * p[k + stride];
+          q[k] = a;
+          for (int ch = 0; ch < 4; ++ch) acc.v[ch] += double(p[k][ch]) * a[ch];
+        }
+      }
+    });
+    // Per channel: a channel that has converged is frozen (α = 0), so that float round-off
+    // in a finished channel cannot blow up while the others go on.
+    f4 alpha = splat(0);
+    for (int ch = 0; ch < 4; ++ch)
+      if (active[ch] && pq.v[ch] > 0.0 && std::isfinite(pq.v[ch])) alpha[ch] = float(rz.v[ch] / pq.v[ch]);
+    // u += α p, r −= α q, and the largest change.
+    Partial upd = reduce([&](int j0, int j1, Partial& acc) {
+      f4 m = splat(0);
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        for (int i = 0; i < nx; ++i, ++k) {
+          const f4 du = alpha * p[k];
+          u[k] += du;
+          r[k] -= alpha * q[k];
+          m = max4(m, abs4(du));
+        }
+      }
+      acc.maxv = max4(acc.maxv, m);
+    });
+    stats.iterations = it + 1;
+    stats.max_update = upd.maxv;
+    if (options_.on_iteration) options_.on_iteration(it + 1, upd.maxv);
+    bool done = true;
+    for (int ch = 0; ch < 4; ++ch) {
+      if (upd.maxv[ch] <= options_.tolerance[ch]) active[ch] = false;
+      done = done && !active[ch];
+    }
+    if (done) {
+      stats.converged = true;
+      break;
+    }
+    std::vector<f4>& z = q;  // q is free until the next A p
+    precondition_in_place(r, z, pool);
+    Partial rz_new = reduce([&](int j0, int j1, Partial& acc) {
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        for (int i = 0; i < nx; ++i, ++k)
+          for (int ch = 0; ch < 4; ++ch) acc.v[ch] += double(r[k][ch]) * z[k][ch];
+      }
+    });
+    f4 beta;
+    for (int ch = 0; ch < 4; ++ch) beta[ch] = active[ch] && rz.v[ch] > 0.0 ? float(rz_new.v[ch] / rz.v[ch]) : 0.0f;
+    rz = rz_new;
+    for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        for (int i = 0; i < nx; ++i, ++k) p[k] = z[k] + beta * p[k];
+      }
+    });
+  }
+  return stats;
+}
+
+}  // namespace dcshape

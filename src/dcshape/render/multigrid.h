@@ -1,0 +1,80 @@
+// MultigridSolver: solves a GridSystem by conjugate gradients preconditioned with an
+// aggregation multigrid V-cycle, for the four channels at once.
+//
+// Coarse levels are Galerkin products P^T A P of the fine operator with piecewise-constant 2×2
+// aggregation (Braess 1995; Notay 2010), so every level is again a 5-point operator whose links
+// are sums of fine links: a cut stays a cut on the coarse grids, and colour does not leak
+// across curves through the coarse correction. The smoother is red-black Gauss–Seidel,
+// symmetric (red-black before, black-red after), so the V-cycle is an SPD preconditioner.
+// The solve is warm-started from the caller's previous solution: while an image is dragged
+// the solution changes little and a few iterations suffice.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "dcshape/render/grid_system.h"
+#include "dcshape/util/thread_pool.h"
+
+namespace dcshape {
+
+struct MultigridOptions {
+  int pre_smooth = 1;            ///< red-black sweeps before each restriction
+  int post_smooth = 1;           ///< black-red sweeps after each prolongation
+  int coarsest_unknowns = 256;   ///< stop coarsening below this many pixels; dense Cholesky there
+  float coarse_scale = 1.6f;     ///< over-correction of the piecewise-constant coarse correction
+  int max_iterations = 200;
+  /// Converged when no pixel changes by more than this in one iteration, per channel:
+  /// R, G, B in colour units [0, 1], blur in output pixels.
+  f4 tolerance = {0.25f / 255, 0.25f / 255, 0.25f / 255, 0.01f};
+  int parallel_min_pixels = 16384;  ///< levels smaller than this run on the calling thread
+  /// Called after every iteration with the iteration count and the largest change (R, G, B, σ);
+  /// for progress lines. May be empty.
+  std::function<void(int iteration, f4 max_update)> on_iteration;
+};
+
+struct SolveStats {
+  int iterations = 0;
+  bool converged = false;
+  f4 max_update = {0, 0, 0, 0};  ///< of the last iteration, per channel
+  int levels = 0;
+};
+
+class MultigridSolver {
+ public:
+  explicit MultigridSolver(MultigridOptions options = {});
+  ~MultigridSolver();
+  MultigridSolver(MultigridSolver&&) noexcept;
+  MultigridSolver& operator=(MultigridSolver&&) noexcept;
+
+  /// Builds the level hierarchy for the links and Dirichlet terms of `system` (not its rhs).
+  /// Cost O(width · height); call again whenever the curves move.
+  void set_operator(const GridSystem& system, ThreadPool* pool = nullptr);
+
+  /// Solves A u = system.rhs. `u` holds the initial guess on entry (resized and zeroed if its
+  /// size does not match) and the solution on return; padded layout as in GridSystem.
+  SolveStats solve(const GridSystem& system, std::vector<f4>& u, ThreadPool* pool = nullptr);
+
+  /// u ← M⁻¹ r: one V-cycle from a zero guess (exposed for tests of the preconditioner).
+  void apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool);
+
+  const MultigridOptions& options() const { return options_; }
+  MultigridOptions& options() { return options_; }
+
+ private:
+  struct Level;
+  void vcycle(int level, ThreadPool* pool);
+  void precondition_in_place(std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool);
+
+  MultigridOptions options_;
+  std::vector<std::unique_ptr<Level>> levels_;
+  std::vector<double> coarse_factor_;  // dense Cholesky of the coarsest level, n × n column-major
+  int coarse_n_ = 0;
+  std::vector<f4> r_, p_, q_;  // conjugate-gradient work vectors, kept between solves
+};
+
+/// y = A x for the operator of `system` (padded layout), for tests and the residual.
+void apply_operator(const GridSystem& system, const std::vector<f4>& x, std::vector<f4>& y);
+
+}  // namespace dcshape

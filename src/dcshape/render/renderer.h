@@ -1,0 +1,76 @@
+// Renderer: a diffusion curve image to pixels — rasterize the two sides of every curve, solve
+// Laplace's equation for colour and blur, anti-alias the curve edges, blur.
+//
+// The object keeps its buffers, its multigrid hierarchy and the previous solution between
+// calls: rendering the same document again after a small change of shape starts from the
+// previous frame and needs few iterations (what the editor does while a handle is dragged).
+#pragma once
+
+#include <memory>
+
+#include "dcshape/model/document.h"
+#include "dcshape/render/curve_raster.h"
+#include "dcshape/render/image.h"
+#include "dcshape/render/multigrid.h"
+#include "dcshape/util/result.h"
+#include "dcshape/util/thread_pool.h"
+
+namespace dcshape {
+
+struct RenderOptions {
+  int width = 0;           ///< output columns; 0: the canvas width × scale
+  int height = 0;          ///< output rows; 0: the canvas height × scale (or kept aspect)
+  double scale = 1.0;      ///< used where width/height are 0
+  bool blur = true;        ///< apply the blur stops
+  bool antialias = true;   ///< coverage-weighted curve edges
+  bool warm_start = true;  ///< start from the previous frame when the size is unchanged
+  long long max_pixels = 64LL * 1024 * 1024;  ///< refuse larger outputs (memory guard)
+  MultigridOptions solver;
+  RasterOptions raster;    ///< width/height here are ignored (taken from above)
+};
+
+struct RenderStats {
+  int width = 0, height = 0;
+  double raster_ms = 0, setup_ms = 0, solve_ms = 0, finish_ms = 0, total_ms = 0;
+  std::size_t crossings = 0;  ///< cut links found
+  SolveStats solve;
+};
+
+/// Output size for `doc` under `options` (width, height ≥ 1), or an Error if too large.
+Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions& options);
+
+class Renderer {
+ public:
+  /// threads ≤ 0: all hardware threads.
+  explicit Renderer(int threads = 0);
+  ~Renderer();
+
+  /// Renders `doc` to an RGB float image (values in [0, 1]).
+  Result<Image> render(const Document& doc, const RenderOptions& options = {});
+
+  /// Statistics of the last render().
+  const RenderStats& stats() const { return stats_; }
+  /// The discrete system of the last render (for oracle tests and the direct-solve baseline).
+  const GridSystem& system() const { return system_; }
+  /// The last solution, padded layout (4 channels: R, G, B, blur σ).
+  const std::vector<f4>& solution() const { return solution_; }
+  /// Forget the previous frame: the next render starts cold.
+  void reset_warm_start() { solution_.clear(); }
+  ThreadPool& pool() { return *pool_; }
+
+ private:
+  std::unique_ptr<ThreadPool> pool_;
+  CurveRasterizer rasterizer_;
+  GridSystem system_;
+  EdgeCoverage coverage_;
+  MultigridSolver solver_;
+  std::vector<f4> solution_;
+  RenderStats stats_;
+};
+
+/// Composes the final image from a solution: anti-aliased edges, then (optionally) the blur.
+/// `solution` is in the padded layout of `system`.
+Image compose_image(const GridSystem& system, const std::vector<f4>& solution,
+                    const EdgeCoverage* coverage, bool blur, ThreadPool* pool);
+
+}  // namespace dcshape

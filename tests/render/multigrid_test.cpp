@@ -1,0 +1,93 @@
+// The multigrid solver against a direct sparse solve of the same discrete system.
+#include "dcshape/render/multigrid.h"
+
+#include <gtest/gtest.h>
+
+#include "common/shapes.h"
+#include "dcshape/render/curve_raster.h"
+#include "dcshape/render/direct_solver.h"
+
+namespace dcshape {
+namespace {
+
+double max_abs_difference(const GridSystem& s, const std::vector<f4>& a, const std::vector<f4>& b) {
+  double m = 0.0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      for (int c = 0; c < 4; ++c) m = std::max(m, double(std::fabs(a[s.index(x, y)][c] - b[s.index(x, y)][c])));
+  return m;
+}
+
+struct Case {
+  int w, h, curves;
+  unsigned seed;
+};
+
+class MultigridOracle : public ::testing::TestWithParam<Case> {};
+
+TEST_P(MultigridOracle, MatchesDirectSolve) {
+  const Case c = GetParam();
+  const Document doc = testing::random_document(c.w, c.h, c.curves, c.seed);
+  GridSystem sys;
+  EdgeCoverage cov;
+  CurveRasterizer raster;
+  RasterOptions ro;
+  ro.width = c.w;
+  ro.height = c.h;
+  raster.rasterize(doc, ro, sys, cov);
+
+  MultigridOptions mo;
+  mo.tolerance = f4{1e-7f, 1e-7f, 1e-7f, 1e-7f};
+  mo.max_iterations = 500;
+  MultigridSolver mg(mo);
+  ThreadPool pool(2);
+  mg.set_operator(sys, &pool);
+  std::vector<f4> u;
+  const SolveStats st = mg.solve(sys, u, &pool);
+  EXPECT_TRUE(st.converged) << st.iterations;
+
+  // Regions that touch no curve are singular in the direct solve; a tiny shift picks 0 there
+  // as the multigrid's coarsest solve does. Random curves over the whole canvas leave none.
+  Result<std::vector<f4>> direct = solve_direct(sys, 0.0);
+  ASSERT_TRUE(direct.ok()) << direct.error().message;
+  EXPECT_LT(max_abs_difference(sys, u, *direct), 1e-4) << "iterations " << st.iterations;
+}
+
+INSTANTIATE_TEST_SUITE_P(SmallCanvases, MultigridOracle,
+                         ::testing::Values(Case{17, 13, 6, 1}, Case{40, 30, 12, 2}, Case{64, 64, 25, 3},
+                                           Case{33, 65, 10, 4}, Case{100, 7, 8, 5}, Case{128, 96, 60, 6}));
+
+TEST(Multigrid, SameResultOnOneAndTwoThreads) {
+  const Document doc = testing::random_document(200, 180, 40, 9);
+  GridSystem sys;
+  EdgeCoverage cov;
+  CurveRasterizer raster;
+  RasterOptions ro{200, 180};
+  raster.rasterize(doc, ro, sys, cov);
+  MultigridSolver a, b;
+  ThreadPool one(1), two(2);
+  a.set_operator(sys, &one);
+  b.set_operator(sys, &two);
+  std::vector<f4> ua, ub;
+  a.solve(sys, ua, &one);
+  b.solve(sys, ub, &two);
+  EXPECT_LT(max_abs_difference(sys, ua, ub), 1e-5);
+}
+
+TEST(Multigrid, WarmStartFromTheSolutionStopsAtOnce) {
+  const Document doc = testing::random_document(96, 96, 20, 11);
+  GridSystem sys;
+  EdgeCoverage cov;
+  CurveRasterizer raster;
+  raster.rasterize(doc, RasterOptions{96, 96}, sys, cov);
+  MultigridSolver mg;
+  mg.set_operator(sys);
+  std::vector<f4> u;
+  const SolveStats cold = mg.solve(sys, u);
+  const SolveStats warm = mg.solve(sys, u);
+  EXPECT_GT(cold.iterations, 1);
+  EXPECT_EQ(warm.iterations, 1);
+}
+
+}  // namespace
+}  // namespace dcshape

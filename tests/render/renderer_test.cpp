@@ -1,0 +1,166 @@
+// The renderer against analytic solutions, and its conventions (sides, sizes, warm start).
+#include "dcshape/render/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/shapes.h"
+
+namespace dcshape {
+namespace {
+
+using testing::circle_path;
+using testing::line_path;
+
+// Two concentric circles on a 512² canvas: colour A on the ring side of the inner circle (r = 64),
+// B on the ring side of the outer one (r = 200). In the ring the harmonic solution is
+// u(r) = A + (B − A) · ln(r / 64) / ln(200 / 64).
+TEST(Renderer, ConcentricCirclesMatchTheLogarithmicSolution) {
+  const Vec2 c{256.0, 256.0};
+  const Rgb A{230, 40, 10}, B{20, 90, 250}, inside{0, 255, 0}, outside{255, 255, 0};
+  Document doc;
+  doc.width = doc.height = 512;
+  doc.paths.push_back(circle_path(c, 64.0, 16, /*left (outside)*/ A, /*right*/ inside));
+  doc.paths.push_back(circle_path(c, 200.0, 16, /*left*/ outside, /*right (inside)*/ B));
+  Renderer r(2);
+  RenderOptions o;
+  o.blur = false;
+  Result<Image> img = r.render(doc, o);
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  double worst = 0.0;
+  int checked = 0;
+  for (int y = 0; y < 512; ++y)
+    for (int x = 0; x < 512; ++x) {
+      const double rad = distance(Vec2{x + 0.5, y + 0.5}, c);
+      const float* px = img->pixel(x, y);
+      Rgb expect;
+      if (rad > 64.0 + 3.0 && rad < 200.0 - 3.0) {
+        const double s = std::log(rad / 64.0) / std::log(200.0 / 64.0);
+        expect = Rgb{A.r + (B.r - A.r) * s, A.g + (B.g - A.g) * s, A.b + (B.b - A.b) * s};
+      } else if (rad < 64.0 - 3.0) {
+        expect = inside;  // no leakage into the disk
+      } else if (rad > 200.0 + 3.0) {
+        expect = outside;  // nor out of the ring
+      } else {
+        continue;
+      }
+      const double e = std::max({std::fabs(px[0] * 255.0 - expect.r), std::fabs(px[1] * 255.0 - expect.g),
+                                 std::fabs(px[2] * 255.0 - expect.b)});
+      worst = std::max(worst, e);
+      ++checked;
+    }
+  EXPECT_GT(checked, 200000);
+  EXPECT_LT(worst, 2.0) << "max error in 1/255 units";
+}
+
+// Walking left to right along a horizontal line, the viewer's left is up on the y-down screen.
+TEST(Renderer, LeftIsTheViewersLeftOnTheDisplayedPath) {
+  Document doc;
+  doc.width = 64;
+  doc.height = 64;
+  doc.paths.push_back(line_path({-10, 32.3}, {74, 32.3}, /*left*/ {255, 0, 0}, /*right*/ {0, 0, 255}));
+  Renderer r(1);
+  RenderOptions o;
+  o.blur = false;
+  Result<Image> img = r.render(doc, o);
+  ASSERT_TRUE(img.ok());
+  EXPECT_NEAR(img->pixel(30, 10)[0], 1.0f, 1e-3);  // above: left, red
+  EXPECT_NEAR(img->pixel(30, 10)[2], 0.0f, 1e-3);
+  EXPECT_NEAR(img->pixel(30, 50)[2], 1.0f, 1e-3);  // below: right, blue
+  EXPECT_NEAR(img->pixel(30, 50)[0], 0.0f, 1e-3);
+}
+
+// Two curves 1.5 px apart with opposite colours: nothing leaks between them.
+TEST(Renderer, ThinGapBetweenCurvesDoesNotLeak) {
+  Document doc;
+  doc.width = 80;
+  doc.height = 80;
+  doc.paths.push_back(line_path({-5, 39.2}, {85, 40.1}, {255, 255, 255}, {0, 0, 0}));
+  doc.paths.push_back(line_path({-5, 40.7}, {85, 41.6}, {0, 0, 0}, {255, 0, 0}));
+  Renderer r(1);
+  RenderOptions o;
+  o.blur = false;
+  o.antialias = false;
+  Result<Image> img = r.render(doc, o);
+  ASSERT_TRUE(img.ok());
+  EXPECT_NEAR(img->pixel(40, 5)[1], 1.0f, 1e-3);   // white above
+  EXPECT_NEAR(img->pixel(40, 75)[0], 1.0f, 1e-3);  // red below
+  EXPECT_NEAR(img->pixel(40, 75)[1], 0.0f, 1e-3);
+}
+
+TEST(Renderer, OutputSizeFollowsScaleAndAspect) {
+  Document doc;
+  doc.width = 200;
+  doc.height = 100;
+  RenderOptions o;
+  o.scale = 2.5;
+  EXPECT_EQ(*output_size(doc, o), (std::pair<int, int>{500, 250}));
+  o.width = 300;
+  EXPECT_EQ(*output_size(doc, o), (std::pair<int, int>{300, 150}));
+  o.width = 0;
+  o.height = 40;
+  EXPECT_EQ(*output_size(doc, o), (std::pair<int, int>{80, 40}));
+  o.width = 100000;
+  o.height = 100000;
+  Result<std::pair<int, int>> big = output_size(doc, o);
+  ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.error().message.find("limit"), std::string::npos);
+}
+
+TEST(Renderer, ScaledRenderMatchesTheCanvasRenderDownsampled) {
+  const Document doc = testing::random_document(64, 48, 10, 21);
+  Renderer r(2);
+  RenderOptions o;
+  o.blur = false;
+  o.antialias = false;
+  Result<Image> small = r.render(doc, o);
+  o.scale = 4.0;
+  Result<Image> big = r.render(doc, o);
+  ASSERT_TRUE(small.ok() && big.ok());
+  ASSERT_EQ(big->width, 256);
+  // Compare away from curves: the median pixel error is small.
+  std::vector<double> err;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      double s = 0;
+      for (int dy = 0; dy < 4; ++dy)
+        for (int dx = 0; dx < 4; ++dx) s += big->pixel(4 * x + dx, 4 * y + dy)[1];
+      err.push_back(std::fabs(s / 16.0 - small->pixel(x, y)[1]));
+    }
+  std::nth_element(err.begin(), err.begin() + err.size() / 2, err.end());
+  EXPECT_LT(err[err.size() / 2], 2.0 / 255.0);
+}
+
+TEST(Renderer, WarmRenderEqualsColdRender) {
+  Document doc = testing::random_document(128, 128, 30, 5);
+  Renderer r(2);
+  RenderOptions o;
+  o.blur = false;
+  ASSERT_TRUE(r.render(doc, o).ok());
+  for (Path& p : doc.paths)
+    for (Vec2& q : p.points) q += Vec2{1.3, -0.7};
+  Result<Image> warm = r.render(doc, o);
+  const int warm_iterations = r.stats().solve.iterations;
+  r.reset_warm_start();
+  Result<Image> cold = r.render(doc, o);
+  ASSERT_TRUE(warm.ok() && cold.ok());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < warm->data.size(); ++i)
+    worst = std::max(worst, double(std::fabs(warm->data[i] - cold->data[i])));
+  EXPECT_LT(worst, 3.0 / 255.0);
+  EXPECT_LE(warm_iterations, r.stats().solve.iterations);
+}
+
+TEST(Renderer, EmptyDocumentRendersBlack) {
+  Document doc;
+  doc.width = 32;
+  doc.height = 16;
+  Renderer r(1);
+  Result<Image> img = r.render(doc, {});
+  ASSERT_TRUE(img.ok()) << img.error().message;
+  for (float v : img->data) EXPECT_EQ(v, 0.0f);
+}
+
+}  // namespace
+}  // namespace dcshape
