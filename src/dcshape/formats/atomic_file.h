@@ -1,6 +1,7 @@
 // Atomic file writing: a write that fails never destroys the file it replaces.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -13,8 +14,12 @@ namespace dcshape {
 /// it was, and the Error names the path and the OS's reason.
 Status write_file_atomically(const std::string& path, std::string_view bytes);
 
-/// Reads a whole file. Fails with a message naming the path if it cannot be opened or is larger
-/// than `max_bytes`.
-Result<std::string> read_file(const std::string& path, std::size_t max_bytes = std::size_t(1) << 30);
+/// read_file's default size limit: 1 GiB, far beyond any diffusion-curve file.
+inline constexpr std::size_t kDefaultMaxFileBytes = std::size_t(1) << 30;
+
+/// Reads a whole file. Fails with a message naming the path if it cannot be opened, is a folder
+/// or is larger than `max_bytes`.
+Result<std::string> read_file(const std::string& path,
+                              std::size_t max_bytes = kDefaultMaxFileBytes);
 
 }  // namespace dcshape

@@ -18,10 +18,16 @@ struct LoadedDocument {
   std::vector<std::string> warnings;  ///< what was skipped or repaired, one sentence each
 };
 
-/// Reads a file, detecting the format from its DOCTYPE / root element.
+/// Reads a file, detecting the format from its DOCTYPE (<!DOCTYPE CurveSetXML>,
+/// <!DOCTYPE SceneXML>) or, without one, its root element (<curve_set>, <scene>). Messages name
+/// `path` as given. Parts of the file that were not read become warnings ("pepper.xml: skipped
+/// 3 Poisson curves (not supported)"); the document is still returned.
 Result<LoadedDocument> load_document(const std::string& path, const ReadLimits& limits = {});
 
-/// Writes CurveSetXML atomically (the only format written so far).
+/// Writes CurveSetXML atomically (the only format written so far): on failure the file at
+/// `path` is left as it was. Fails without writing if the document could not be read back
+/// (canvas not positive, a path without 3m+1 ≥ 4 points, a non-finite number, a colour outside
+/// 0..255, a negative blur).
 Status save_document(const Document& doc, const std::string& path);
 
 }  // namespace dcshape

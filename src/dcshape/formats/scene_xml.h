@@ -14,7 +14,9 @@
 namespace dcshape {
 
 struct SceneReadReport {
-  std::vector<std::string> skipped;  ///< one line per skipped element kind, e.g. "3 Poisson curves"
+  /// One sentence per skipped element, in file order, e.g. "skipped 12 Poisson curves (not
+  /// supported)", "skipped 1 gradient mesh (not supported)". Empty sets are not mentioned.
+  std::vector<std::string> skipped;
 };
 
 struct SceneDocument {
@@ -22,6 +24,9 @@ struct SceneDocument {
   SceneReadReport report;
 };
 
+/// Parses SceneXML text into the document model (display coordinates, true RGB, viewer's
+/// left/right, stops clamped and sorted as for CurveSetXML). `name` is used in messages, which
+/// have the same form as parse_curveset_xml's.
 Result<SceneDocument> parse_scene_xml(std::string_view text, const std::string& name,
                                       const ReadLimits& limits = {});
 
