@@ -77,7 +77,9 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     touched_pixels_.clear();
     width_ = W;
     height_ = H;
+    reset_ = true;
   } else {
+    reset_ = false;
     // Undo the previous frame's cuts only.
     for (std::size_t k : touched_x_) {
       sys.wx[k] = 1.0f;
@@ -87,6 +89,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
       sys.wy[k] = 1.0f;
       best_ya_[k] = best_yb_[k] = -1;
     }
+    changed_ = touched_pixels_;
     for (std::size_t p : touched_pixels_) {
       sys.dir[p] = 0.0f;
       sys.rhs[p] = f4{0, 0, 0, 0};
@@ -202,6 +205,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     impose(k, k + stride, crossings_[std::size_t(best_ya_[k])], true);
     impose(k + stride, k, crossings_[std::size_t(best_yb_[k])], false);
   }
+  if (!reset_) changed_.insert(changed_.end(), touched_pixels_.begin(), touched_pixels_.end());
 }
 
 }  // namespace dcshape

@@ -45,6 +45,12 @@ class CurveRasterizer {
   /// Number of link crossings found by the last call.
   std::size_t crossing_count() const { return crossings_.size(); }
 
+  /// Pixels (padded indices, may repeat) whose Dirichlet term or links changed in the last call:
+  /// those touched by the previous and by this call. Meaningful only if !was_reset().
+  const std::vector<std::size_t>& changed_pixels() const { return changed_; }
+  /// True when the last call rebuilt the whole system (first call, or a new output size).
+  bool was_reset() const { return reset_; }
+
  private:
   struct Crossing {
     float theta_a;   // distance from side A's pixel (left / upper) to the crossing, pixel units
@@ -58,7 +64,8 @@ class CurveRasterizer {
   std::vector<Crossing> crossings_;
   // Best crossing per link and side (index into crossings_, −1 if none), padded indices.
   std::vector<std::int32_t> best_xa_, best_xb_, best_ya_, best_yb_;
-  std::vector<std::size_t> touched_x_, touched_y_, touched_pixels_;
+  std::vector<std::size_t> touched_x_, touched_y_, touched_pixels_, changed_;
+  bool reset_ = true;
   int width_ = 0, height_ = 0;
 };
 

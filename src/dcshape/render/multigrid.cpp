@@ -33,6 +33,8 @@ struct MultigridSolver::Level {
   int nx = 0, ny = 0, stride = 0;
   std::vector<float> wx, wy, dir, inv_diag;
   std::vector<f4> x, b, r;
+  std::vector<std::uint32_t> stamp;  // marks aggregates already recomputed in update_operator
+  std::uint32_t stamp_generation = 0;
 
   std::size_t size() const { return std::size_t(stride) * (ny + 2); }
   std::size_t index(int i, int j) const { return std::size_t(j + 1) * stride + (i + 1); }
@@ -48,10 +50,20 @@ struct MultigridSolver::Level {
     x.assign(size(), splat(0));
     b.assign(size(), splat(0));
     r.assign(size(), splat(0));
+    stamp.assign(size(), 0);
+    stamp_generation = 0;
   }
 
   // The full diagonal and its inverse. A pixel with no links and no Dirichlet term (an empty
   // 1×1 region) gets a unit diagonal so that it stays at 0 instead of dividing by zero.
+  // Diagonal of pixel p (padded index); ghost pixels are left alone.
+  void update_diagonal(std::size_t p) {
+    const int i = int(p % stride) - 1, j = int(p / stride) - 1;
+    if (i < 0 || j < 0 || i >= nx || j >= ny) return;
+    const float d = dir[p] + wx[p] + wx[p - 1] + wy[p] + wy[p - stride];
+    inv_diag[p] = d > 0.0f ? 1.0f / d : 1.0f;
+  }
+
   void finish_diagonal() {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
@@ -79,6 +91,34 @@ struct LevelOps {
     }
   }
 
+  // Red pixels of a zero guess: x = b / diag there (neighbours are 0); black pixels 0.
+  static void sweep_from_zero(const float* inv, const f4* b, f4* x, int nx, int stride, int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      const int i0 = j & 1;
+      std::size_t p = std::size_t(j + 1) * stride + 1;
+      for (int i = 0; i < nx; ++i, ++p) x[p] = ((i & 1) == i0) ? b[p] * inv[p] : f4{0, 0, 0, 0};
+    }
+  }
+
+  // For coarse rows [J0, J1): cb(I, J) = Σ over the 2×2 fine aggregate of (b − A x).
+  static void restricted_residual(const float* wx, const float* wy, const float* dir, const f4* b,
+                                  const f4* x, int nx, int ny, int stride, f4* cb, int cnx,
+                                  int cstride, int J0, int J1) {
+    for (int J = J0; J < J1; ++J) {
+      f4* out = cb + std::size_t(J + 1) * cstride + 1;
+      for (int I = 0; I < cnx; ++I) out[I] = f4{0, 0, 0, 0};
+      for (int j = 2 * J; j < std::min(2 * J + 2, ny); ++j) {
+        std::size_t p = std::size_t(j + 1) * stride + 1;
+        for (int i = 0; i < nx; ++i, ++p) {
+          const float wW = wx[p - 1], wE = wx[p], wN = wy[p - stride], wS = wy[p];
+          const f4 ax = (dir[p] + wW + wE + wN + wS) * x[p] - wW * x[p - 1] - wE * x[p + 1] -
+                        wN * x[p - stride] - wS * x[p + stride];
+          out[i >> 1] += b[p] - ax;
+        }
+      }
+    }
+  }
+
   // r = b − A x on rows [j0, j1).
   static void residual(const float* wx, const float* wy, const float* dir, const f4* b, const f4* x,
                        f4* r, int nx, int stride, int j0, int j1) {
@@ -101,8 +141,25 @@ MultigridSolver::~MultigridSolver() = default;
 MultigridSolver::MultigridSolver(MultigridSolver&&) noexcept = default;
 MultigridSolver& MultigridSolver::operator=(MultigridSolver&&) noexcept = default;
 
+// Coarse values of aggregate (I, J) of C from its fine pixels 2I..2I+1 × 2J..2J+1 of F.
+// Indices past the fine grid land on its ghost ring, whose links and values are all zero.
+void MultigridSolver::aggregate(const Level& F, Level& C, int I, int J) {
+  const std::size_t q = C.index(I, J);
+  const std::size_t f00 = F.index(2 * I, 2 * J);
+  const std::size_t f10 = f00 + 1, f01 = f00 + F.stride, f11 = f01 + 1;
+  const bool has_x1 = 2 * I + 1 < F.nx, has_y1 = 2 * J + 1 < F.ny;
+  float d = F.dir[f00];
+  if (has_x1) d += F.dir[f10];
+  if (has_y1) d += F.dir[f01];
+  if (has_x1 && has_y1) d += F.dir[f11];
+  C.dir[q] = d;
+  // Links leaving the aggregate to the east and to the south.
+  C.wx[q] = I + 1 < C.nx ? F.wx[f10] + (has_y1 ? F.wx[f11] : 0.0f) : 0.0f;
+  C.wy[q] = J + 1 < C.ny ? F.wy[f01] + (has_x1 ? F.wy[f11] : 0.0f) : 0.0f;
+}
+
 void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
-  // Level 0 copies the fine operator; its vectors are the PCG's work vectors.
+  // Level 0 copies the fine operator; its vectors are the V-cycle's work vectors.
   if (levels_.empty()) levels_.push_back(std::make_unique<Level>());
   Level& L0 = *levels_[0];
   if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height);
@@ -122,30 +179,62 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
     if (C.nx != cnx || C.ny != cny) C.resize(cnx, cny);
     for_rows(pool, cnx, cny, options_.parallel_min_pixels, [&](int j0, int j1) {
       for (int J = j0; J < j1; ++J)
-        for (int I = 0; I < cnx; ++I) {
-          const std::size_t q = C.index(I, J);
-          // Fine pixels 2I..2I+1 × 2J..2J+1; indices past the fine grid land on its ghost
-          // ring, whose links and values are all zero.
-          const std::size_t f00 = F.index(2 * I, 2 * J);
-          const std::size_t f10 = f00 + 1, f01 = f00 + F.stride, f11 = f01 + 1;
-          const bool has_x1 = 2 * I + 1 < F.nx, has_y1 = 2 * J + 1 < F.ny;
-          float d = F.dir[f00];
-          if (has_x1) d += F.dir[f10];
-          if (has_y1) d += F.dir[f01];
-          if (has_x1 && has_y1) d += F.dir[f11];
-          C.dir[q] = d;
-          // Links leaving the aggregate to the east and to the south.
-          C.wx[q] = I + 1 < cnx ? F.wx[f10] + (has_y1 ? F.wx[f11] : 0.0f) : 0.0f;
-          C.wy[q] = J + 1 < cny ? F.wy[f01] + (has_x1 ? F.wy[f11] : 0.0f) : 0.0f;
-        }
+        for (int I = 0; I < cnx; ++I) aggregate(F, C, I, J);
     });
     C.finish_diagonal();
     ++l;
   }
   levels_.resize(l + 1);
+  factor_coarsest();
+}
 
-  // Dense Cholesky of the coarsest operator (double precision). A tiny relative shift keeps it
-  // definite when a region has no curve at all (pure Neumann: the solution is then 0 there).
+bool MultigridSolver::update_operator(const GridSystem& sys, const std::vector<std::size_t>& changed) {
+  if (levels_.empty() || levels_[0]->nx != sys.width || levels_[0]->ny != sys.height) return false;
+  // Level 0: copy the changed pixels' Dirichlet terms and links (each link is stored at its
+  // upper-left pixel; both of a changed link's pixels are in the list), then their diagonals.
+  Level& L0 = *levels_[0];
+  const std::size_t st = std::size_t(L0.stride);
+  for (std::size_t p : changed) {
+    L0.dir[p] = sys.dir[p];
+    L0.wx[p] = sys.wx[p];
+    L0.wx[p - 1] = sys.wx[p - 1];
+    L0.wy[p] = sys.wy[p];
+    L0.wy[p - st] = sys.wy[p - st];
+  }
+  for (std::size_t p : changed) L0.update_diagonal(p);
+
+  // Coarser levels: recompute the aggregates that hold a changed pixel; a coarse diagonal also
+  // depends on its west and north neighbours' links, so the east and south neighbours of a
+  // recomputed aggregate get their diagonals refreshed too.
+  std::vector<std::size_t> fine = changed, coarse;
+  for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+    const Level& F = *levels_[l];
+    Level& C = *levels_[l + 1];
+    ++C.stamp_generation;
+    coarse.clear();
+    for (std::size_t p : fine) {
+      const int i = int(p % F.stride) - 1, j = int(p / F.stride) - 1;
+      const std::size_t q = C.index(i / 2, j / 2);
+      if (C.stamp[q] == C.stamp_generation) continue;
+      C.stamp[q] = C.stamp_generation;
+      coarse.push_back(q);
+      aggregate(F, C, i / 2, j / 2);
+    }
+    const std::size_t cst = std::size_t(C.stride);
+    for (std::size_t q : coarse) {
+      C.update_diagonal(q);
+      C.update_diagonal(q + 1);
+      C.update_diagonal(q + cst);
+    }
+    fine.swap(coarse);
+  }
+  factor_coarsest();
+  return true;
+}
+
+// Dense Cholesky of the coarsest operator (double precision). A tiny relative shift keeps it
+// definite when a region has no curve at all (pure Neumann: the solution is then 0 there).
+void MultigridSolver::factor_coarsest() {
   const Level& K = *levels_.back();
   const int n = K.nx * K.ny;
   coarse_n_ = n;
@@ -201,30 +290,33 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
     return;
   }
 
-  std::fill(L.x.begin(), L.x.end(), splat(0));
-  auto sweep = [&](int colour) {
+  auto sweep = [&](int colour, bool from_zero) {
     for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
-      LevelOps::sweep(L.wx.data(), L.wy.data(), L.inv_diag.data(), L.b.data(), L.x.data(), L.nx,
-                      L.stride, colour, j0, j1);
+      if (from_zero) {
+        LevelOps::sweep_from_zero(L.inv_diag.data(), L.b.data(), L.x.data(), L.nx, L.stride, j0, j1);
+      } else {
+        LevelOps::sweep(L.wx.data(), L.wy.data(), L.inv_diag.data(), L.b.data(), L.x.data(), L.nx,
+                        L.stride, colour, j0, j1);
+      }
     });
   };
-  for (int s = 0; s < options_.pre_smooth; ++s) {
-    sweep(0);
-    sweep(1);
+  // The guess is zero: the first red half-sweep sees only zero neighbours (x = b / diag on red
+  // pixels, and 0 on black ones, which the black half-sweep then overwrites).
+  if (options_.pre_smooth > 0) {
+    sweep(0, true);
+    sweep(1, false);
+  } else {
+    std::fill(L.x.begin(), L.x.end(), splat(0));
   }
-  for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
-    LevelOps::residual(L.wx.data(), L.wy.data(), L.dir.data(), L.b.data(), L.x.data(), L.r.data(),
-                       L.nx, L.stride, j0, j1);
-  });
-
+  for (int s = 1; s < options_.pre_smooth; ++s) {
+    sweep(0, false);
+    sweep(1, false);
+  }
+  // Residual of the smoothed guess, summed straight into the coarse right-hand side.
   Level& C = *levels_[static_cast<std::size_t>(l) + 1];
   for_rows(pool, C.nx, C.ny, minpx, [&](int j0, int j1) {
-    for (int J = j0; J < j1; ++J)
-      for (int I = 0; I < C.nx; ++I) {
-        const std::size_t f = L.index(2 * I, 2 * J);
-        // Ghost residuals are zero, so the sum needs no bounds checks.
-        C.b[C.index(I, J)] = L.r[f] + L.r[f + 1] + L.r[f + L.stride] + L.r[f + L.stride + 1];
-      }
+    LevelOps::restricted_residual(L.wx.data(), L.wy.data(), L.dir.data(), L.b.data(), L.x.data(),
+                                  L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
   });
   vcycle(l + 1, pool);
   const f4 alpha = splat(options_.coarse_scale);
@@ -236,8 +328,8 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
     }
   });
   for (int s = 0; s < options_.post_smooth; ++s) {
-    sweep(1);
-    sweep(0);
+    sweep(1, false);
+    sweep(0, false);
   }
 }
 
@@ -329,13 +421,15 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
     Partial pq = reduce([&](int j0, int j1, Partial& acc) {
       for (int j = j0; j < j1; ++j) {
         std::size_t k = L0.index(0, j);
+        f4 row = splat(0);
         for (int i = 0; i < nx; ++i, ++k) {
           const float wW = L0.wx[k - 1], wE = L0.wx[k], wN = L0.wy[k - stride], wS = L0.wy[k];
           const f4 a = (L0.dir[k] + wW + wE + wN + wS) * p[k] - wW * p[k - 1] - wE * p[k + 1] -
                        wN * p[k - stride] - wS * p[k + stride];
           q[k] = a;
-          for (int ch = 0; ch < 4; ++ch) acc.v[ch] += double(p[k][ch]) * a[ch];
+          row += p[k] * a;
         }
+        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
       }
     });
     // Per channel: a channel that has converged is frozen (α = 0), so that float round-off
@@ -374,8 +468,9 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
     Partial rz_new = reduce([&](int j0, int j1, Partial& acc) {
       for (int j = j0; j < j1; ++j) {
         std::size_t k = L0.index(0, j);
-        for (int i = 0; i < nx; ++i, ++k)
-          for (int ch = 0; ch < 4; ++ch) acc.v[ch] += double(r[k][ch]) * z[k][ch];
+        f4 row = splat(0);
+        for (int i = 0; i < nx; ++i, ++k) row += r[k] * z[k];
+        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
       }
     });
     f4 beta;

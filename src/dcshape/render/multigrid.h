@@ -10,6 +10,7 @@
 // the solution changes little and a few iterations suffice.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -22,7 +23,7 @@ namespace dcshape {
 struct MultigridOptions {
   int pre_smooth = 1;            ///< red-black sweeps before each restriction
   int post_smooth = 1;           ///< black-red sweeps after each prolongation
-  int coarsest_unknowns = 256;   ///< stop coarsening below this many pixels; dense Cholesky there
+  int coarsest_unknowns = 64;    ///< stop coarsening below this many pixels; dense Cholesky there
   float coarse_scale = 1.6f;     ///< over-correction of the piecewise-constant coarse correction
   int max_iterations = 200;
   /// Converged when no pixel changes by more than this in one iteration, per channel:
@@ -52,6 +53,12 @@ class MultigridSolver {
   /// Cost O(width · height); call again whenever the curves move.
   void set_operator(const GridSystem& system, ThreadPool* pool = nullptr);
 
+  /// Incremental set_operator: only the pixels in `changed` (padded indices: every pixel whose
+  /// Dirichlet term or links differ from the system of the last set/update) are recomputed on
+  /// each level. Cost O(|changed| + coarsest²). Returns false (and does nothing) if the size
+  /// differs from the last set_operator; call set_operator then.
+  bool update_operator(const GridSystem& system, const std::vector<std::size_t>& changed);
+
   /// Solves A u = system.rhs. `u` holds the initial guess on entry (resized and zeroed if its
   /// size does not match) and the solution on return; padded layout as in GridSystem.
   SolveStats solve(const GridSystem& system, std::vector<f4>& u, ThreadPool* pool = nullptr);
@@ -64,6 +71,8 @@ class MultigridSolver {
 
  private:
   struct Level;
+  static void aggregate(const Level& fine, Level& coarse, int I, int J);
+  void factor_coarsest();
   void vcycle(int level, ThreadPool* pool);
   void precondition_in_place(std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool);
 

@@ -58,8 +58,14 @@ Result<Image> Renderer::render(const Document& doc, const RenderOptions& options
   stats_.raster_ms = ms_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
+  // Same hierarchy depth (coarsest size) and grid: only the pixels the curves touched in this
+  // frame or the previous one are recomputed on every level.
+  const bool same_depth = solver_.options().coarsest_unknowns == options.solver.coarsest_unknowns;
   solver_.options() = options.solver;
-  solver_.set_operator(system_, pool_.get());
+  if (rasterizer_.was_reset() || !same_depth || !operator_ready_ ||
+      !solver_.update_operator(system_, rasterizer_.changed_pixels()))
+    solver_.set_operator(system_, pool_.get());
+  operator_ready_ = true;
   stats_.setup_ms = ms_since(t1);
 
   const auto t2 = std::chrono::steady_clock::now();

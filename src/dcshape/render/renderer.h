@@ -66,6 +66,7 @@ class Renderer {
   MultigridSolver solver_;
   std::vector<f4> solution_;
   RenderStats stats_;
+  bool operator_ready_ = false;  // solver_ holds the hierarchy of system_ as last rasterized
 };
 
 /// Composes the final image from a solution: anti-aliased edges, then (optionally) the blur.

@@ -1,0 +1,115 @@
+// The command-line tool end to end: exit statuses, JSON output, files written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs the dcshape binary with `args` (already shell-quoted), capturing stdout and stderr.
+CliRun run_cli(const std::string& args) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::string err_file = (dir / ("dcshape_cli_test_" + std::to_string(::getpid()) + ".err")).string();
+  const std::string cmd = std::string("'") + DCSHAPE_CLI_PATH + "' " + args + " 2>'" + err_file + "'";
+  CliRun r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream e(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  std::filesystem::remove(err_file);
+  return r;
+}
+
+const std::string kPoivron = std::string("'") + DCSHAPE_DATA_DIR + "/examples/poivron.xml'";
+
+TEST(Cli, InfoJsonOnPoivron) {
+  const CliRun r = run_cli("info " + kPoivron + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["paths"], 38);
+  EXPECT_EQ(j["segments"], 109);
+  EXPECT_EQ(j["width"], 512);
+  EXPECT_EQ(j["height"], 512);
+  for (const char* key : {"closed_paths", "junctions", "smooth_junctions", "corner_junctions"})
+    EXPECT_TRUE(j.contains(key)) << key;
+}
+
+TEST(Cli, InfoHumanReadable) {
+  const CliRun r = run_cli("info " + kPoivron);
+  ASSERT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("109"), std::string::npos);
+}
+
+TEST(Cli, MissingFileFailsWithItsName) {
+  const CliRun r = run_cli("info /nonexistent/x.xml");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/nonexistent/x.xml"), std::string::npos) << r.err;
+}
+
+TEST(Cli, UsageErrorsExitWith2) {
+  EXPECT_EQ(run_cli("info").status, 2);
+  EXPECT_EQ(run_cli("frobnicate").status, 2);
+  EXPECT_EQ(run_cli("render " + kPoivron + " -o x.png --scale 2 --width 10").status, 2);
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* c : {"", "info ", "convert ", "render "}) {
+    const CliRun r = run_cli(std::string(c) + "--help");
+    EXPECT_EQ(r.status, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+}
+
+TEST(Cli, ConvertRoundTripsAndRenderWritesAPng) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dcshape_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string xml = (dir / "p.xml").string(), png = (dir / "p.png").string();
+  CliRun r = run_cli("convert " + kPoivron + " -o '" + xml + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["segments"], 109);
+  r = run_cli("info '" + xml + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["segments"], 109);
+  r = run_cli("render '" + xml + "' -o '" + png + "' --width 128 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["width"], 128);
+  EXPECT_EQ(j["height"], 128);
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, FailedRenderLeavesTheOldFile) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dcshape_cli_old_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string png = (dir / "keep.png").string();
+  { std::ofstream(png) << "old contents"; }
+  // A broken input fails before anything is written.
+  const std::string bad = (dir / "bad.xml").string();
+  { std::ofstream(bad) << "<!DOCTYPE CurveSetXML>\n<curve_set image_width=\"10\""; }
+  const CliRun r = run_cli("render '" + bad + "' -o '" + png + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad.xml"), std::string::npos) << r.err;
+  std::ifstream in(png);
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(s, "old contents");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
