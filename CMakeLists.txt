@@ -32,6 +32,22 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
+# The solver's and the blur's inner loops are SIMD over the four channels of a pixel. AVX2+FMA
+# (x86-64-v3) roughly halves their instruction count; use it when the build machine has it (the
+# README's commands build where they run). DCSHAPE_AVX2=OFF gives a baseline x86-64 binary.
+set(_dcshape_host_avx2 OFF)
+if(EXISTS /proc/cpuinfo)
+  file(READ /proc/cpuinfo _dcshape_cpuinfo LIMIT 65536)
+  if(_dcshape_cpuinfo MATCHES " avx2 " AND _dcshape_cpuinfo MATCHES " fma ")
+    set(_dcshape_host_avx2 ON)
+  endif()
+endif()
+option(DCSHAPE_AVX2 "Compile with -mavx2 -mfma" ${_dcshape_host_avx2})
+if(DCSHAPE_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  # For every target alike: Eigen's alignment (and so its ABI) depends on these flags.
+  add_compile_options(-mavx2 -mfma)
+endif()
+
 # Paths baked into tests and benchmarks.
 set(DCSHAPE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 get_filename_component(DCSHAPE_SHARED_DATASETS "${CMAKE_CURRENT_SOURCE_DIR}/../shared/datasets" ABSOLUTE)
@@ -48,10 +64,9 @@ target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE pugixml::pugixml PNG::PNG ${CHOLMOD_LIBRARY})
 target_compile_options(dcshape_core PRIVATE -Wall -Wextra -Wpedantic)
 if(NOT DCSHAPE_SANITIZE)
-  # Vectorize the solver's inner loops for the build machine's baseline (x86-64-v2 is on every
-  # machine this runs on; -march=native would make binaries non-portable).
   target_compile_options(dcshape_core PRIVATE $<$<CONFIG:Release>:-O3>)
 endif()
+
 
 # ---------------------------------------------------------------------------------------------
 # Apps: thin layers over the core.

@@ -92,10 +92,11 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
       }
   };
   std::vector<double> warm, warm_nb, iters;
+  Image frame;  // reused, as a live view does
   for (int f = 0; f < frames; ++f) {
     step();
     t = now_ms();
-    Result<Image> img = r.render(doc, o);
+    Status st = r.render_into(doc, o, frame);
     warm.push_back(now_ms() - t);
     iters.push_back(r.stats().solve.iterations);
   }
@@ -104,7 +105,7 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
   for (int f = 0; f < frames; ++f) {
     step();
     t = now_ms();
-    Result<Image> img = r.render(doc, nb);
+    Status st = r.render_into(doc, nb, frame);
     warm_nb.push_back(now_ms() - t);
   }
   row.warm_ms = median(warm);

@@ -59,3 +59,27 @@ TEST(Blur, SigmaBetweenLevelsIsBetweenTheirResults) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Levels from σ = 4 on are computed at reduced resolution: they must still match the exact
+// Gaussian closely away from the edges.
+TEST(Blur, ReducedResolutionLevelsMatchTheExactGaussian) {
+  for (float sigma : {4.0f, 8.0f, 16.0f}) {  // the levels themselves
+    Image a(160, 120, 3);
+    for (int y = 0; y < 120; ++y)
+      for (int x = 0; x < 160; ++x) a.pixel(x, y)[1] = ((x / 9 + y / 13) % 2) ? 1.0f : 0.0f;
+    Image b = a;
+    variable_blur(a, std::vector<float>(160 * 120, sigma));
+    gaussian_blur(b, sigma);
+    double worst = 0.0;
+    const int m = int(3 * sigma);
+    for (int y = m; y < 120 - m; ++y)
+      for (int x = m; x < 160 - m; ++x) worst = std::max(worst, double(std::fabs(a.pixel(x, y)[1] - b.pixel(x, y)[1])));
+    EXPECT_LT(worst, 0.02) << "sigma " << sigma;
+  }
+}
+
+}  // namespace
+}  // namespace dcshape

@@ -11,10 +11,25 @@ namespace dcshape {
 
 /// Blurs `image` (RGB float, width × height × 3) in place with a Gaussian whose σ varies per
 /// pixel: `sigma` has width·height entries in output pixels (row-major, unpadded).
-/// Method: the image is blurred at the σ levels 0, 0.5, 1, 2, 4, … up to max(sigma) (exact
-/// separable Gaussians, edges clamped), and each pixel interpolates linearly in σ between the
-/// two levels that bracket its own σ (the pyramid scheme of Orzan et al. 2008). An image whose σ
-/// stays below 0.05 everywhere is left unchanged.
+///
+/// Method (the blur-stack scheme of Orzan et al. 2008): the image is blurred at the σ levels
+/// 0, 0.5, 1, 2, 4, … up to max(sigma), and each pixel interpolates linearly in σ between the
+/// two levels that bracket its own σ. Levels up to 2 are exact separable Gaussians at full
+/// resolution, each blurred from the one before (Gaussians compose in quadrature); from 4 on,
+/// every level is computed at half the previous level's resolution (2 × 2 averaging, then the
+/// Gaussian that brings the variance to σ²) and read back bilinearly, so all levels together
+/// cost about as much as one full-resolution pass. Edges are clamped. An image whose σ stays
+/// below 0.05 everywhere is left unchanged.
+class VariableBlur {
+ public:
+  void apply(Image& image, const std::vector<float>& sigma, ThreadPool* pool = nullptr);
+
+ private:
+  std::vector<Image> levels_;  // scratch, kept between calls
+  std::vector<float> row_;
+};
+
+/// One-shot form of VariableBlur::apply.
 void variable_blur(Image& image, const std::vector<float>& sigma, ThreadPool* pool = nullptr);
 
 /// Blurs `image` in place with one separable Gaussian of standard deviation σ (pixels),

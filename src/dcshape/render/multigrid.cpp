@@ -32,14 +32,15 @@ void for_rows(ThreadPool* pool, int nx, int ny, int min_pixels, Body&& body) {
 struct MultigridSolver::Level {
   int nx = 0, ny = 0, stride = 0;
   std::vector<float> wx, wy, dir, inv_diag;
-  std::vector<f4> x, b, r;
+  std::vector<f4> x, b;
   std::vector<std::uint32_t> stamp;  // marks aggregates already recomputed in update_operator
   std::uint32_t stamp_generation = 0;
 
   std::size_t size() const { return std::size_t(stride) * (ny + 2); }
   std::size_t index(int i, int j) const { return std::size_t(j + 1) * stride + (i + 1); }
 
-  void resize(int w, int h) {
+  // Level 0 has no vectors of its own: the conjugate-gradient vectors are swapped in.
+  void resize(int w, int h, bool with_vectors) {
     nx = w;
     ny = h;
     stride = w + 2;
@@ -47,10 +48,13 @@ struct MultigridSolver::Level {
     wy.assign(size(), 0.0f);
     dir.assign(size(), 0.0f);
     inv_diag.assign(size(), 0.0f);
-    x.assign(size(), splat(0));
-    b.assign(size(), splat(0));
-    r.assign(size(), splat(0));
-    stamp.assign(size(), 0);
+    x.clear();
+    b.clear();
+    if (with_vectors) {
+      x.assign(size(), splat(0));
+      b.assign(size(), splat(0));
+    }
+    stamp.assign(with_vectors ? size() : 0, 0);
     stamp_generation = 0;
   }
 
@@ -162,7 +166,7 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
   // Level 0 copies the fine operator; its vectors are the V-cycle's work vectors.
   if (levels_.empty()) levels_.push_back(std::make_unique<Level>());
   Level& L0 = *levels_[0];
-  if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height);
+  if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height, false);
   L0.wx = sys.wx;
   L0.wy = sys.wy;
   L0.dir = sys.dir;
@@ -176,7 +180,7 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
     if (levels_.size() <= l + 1) levels_.push_back(std::make_unique<Level>());
     Level& C = *levels_[l + 1];
     const int cnx = (F.nx + 1) / 2, cny = (F.ny + 1) / 2;
-    if (C.nx != cnx || C.ny != cny) C.resize(cnx, cny);
+    if (C.nx != cnx || C.ny != cny) C.resize(cnx, cny, true);
     for_rows(pool, cnx, cny, options_.parallel_min_pixels, [&](int j0, int j1) {
       for (int J = j0; J < j1; ++J)
         for (int I = 0; I < cnx; ++I) aggregate(F, C, I, J);
@@ -335,10 +339,9 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
 
 void MultigridSolver::apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z,
                                            ThreadPool* pool) {
-  Level& L0 = *levels_[0];
-  L0.b = r;
-  vcycle(0, pool);
-  z = L0.x;
+  std::vector<f4> rr = r;
+  z.assign(r.size(), splat(0));
+  precondition_in_place(rr, z, pool);
 }
 
 // The V-cycle's level-0 vectors are swapped with the caller's (no copies on the hot path).

@@ -37,10 +37,51 @@ Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions
   return std::pair<int, int>{int(w), int(h)};
 }
 
-Renderer::Renderer(int threads) : pool_(std::make_unique<ThreadPool>(threads)) {}
+Renderer::Renderer(int threads) : pool_(std::make_shared<ThreadPool>(threads)) {}
+Renderer::Renderer(std::shared_ptr<ThreadPool> pool) : pool_(std::move(pool)) {}
+
+void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& options) {
+  const int W = system_.width, H = system_.height;
+  RenderOptions half = options;
+  half.width = std::max(1, W / 2);
+  half.height = std::max(1, H / 2);
+  half.blur = false;
+  half.antialias = false;
+  half.warm_start = false;
+  half.solver.on_iteration = nullptr;
+  if (!coarse_) coarse_ = std::make_unique<Renderer>(pool_);
+  Image scratch;
+  if (!coarse_->render_into(doc, half, scratch)) return;  // no guess: the fine solve starts cold
+  // Bilinear upsampling of the half-size solution (padded layouts); σ is in output pixels, so
+  // it doubles with the size.
+  const GridSystem& cs = coarse_->system_;
+  const std::vector<f4>& cu = coarse_->solution_;
+  const float sx = float(cs.width) / W, sy = float(cs.height) / H;
+  const f4 scale{1.0f, 1.0f, 1.0f, 1.0f / std::sqrt(sx * sy)};
+  solution_.assign(system_.padded_size(), f4{0, 0, 0, 0});
+  for (int y = 0; y < H; ++y) {
+    const float fy = std::clamp((y + 0.5f) * sy - 0.5f, 0.0f, float(cs.height - 1));
+    const int y0 = int(fy), y1 = std::min(y0 + 1, cs.height - 1);
+    const float ty = fy - y0;
+    for (int x = 0; x < W; ++x) {
+      const float fx = std::clamp((x + 0.5f) * sx - 0.5f, 0.0f, float(cs.width - 1));
+      const int x0 = int(fx), x1 = std::min(x0 + 1, cs.width - 1);
+      const float tx = fx - x0;
+      const f4 top = cu[cs.index(x0, y0)] + tx * (cu[cs.index(x1, y0)] - cu[cs.index(x0, y0)]);
+      const f4 bottom = cu[cs.index(x0, y1)] + tx * (cu[cs.index(x1, y1)] - cu[cs.index(x0, y1)]);
+      solution_[system_.index(x, y)] = scale * (top + ty * (bottom - top));
+    }
+  }
+}
 Renderer::~Renderer() = default;
 
 Result<Image> Renderer::render(const Document& doc, const RenderOptions& options) {
+  Image out;
+  if (Status s = render_into(doc, options, out); !s) return s.error();
+  return out;
+}
+
+Status Renderer::render_into(const Document& doc, const RenderOptions& options, Image& out) {
   const auto t0 = std::chrono::steady_clock::now();
   Result<std::pair<int, int>> size = output_size(doc, options);
   if (!size) return size.error();
@@ -70,6 +111,9 @@ Result<Image> Renderer::render(const Document& doc, const RenderOptions& options
 
   const auto t2 = std::chrono::steady_clock::now();
   if (!options.warm_start || !same_size) solution_.clear();
+  if (solution_.empty() && options.cascade_above_pixels > 0 &&
+      static_cast<long long>(W) * H > options.cascade_above_pixels)
+    cascade_initial_guess(doc, options);
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
   stats_.solve_ms = ms_since(t2);
   if (!stats_.solve.converged)
@@ -78,18 +122,19 @@ Result<Image> Renderer::render(const Document& doc, const RenderOptions& options
                  std::to_string(stats_.solve.max_update[0] * 255.0f) + "/255)"};
 
   const auto t3 = std::chrono::steady_clock::now();
-  Image img = compose_image(system_, solution_, options.antialias ? &coverage_ : nullptr,
-                            options.blur, pool_.get());
+  compose_image(system_, solution_, options.antialias ? &coverage_ : nullptr,
+                options.blur ? &blur_ : nullptr, pool_.get(), out, sigma_);
   stats_.finish_ms = ms_since(t3);
   stats_.total_ms = ms_since(t0);
-  return img;
+  return Status::success();
 }
 
-Image compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCoverage* cov,
-                    bool blur, ThreadPool* pool) {
+void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCoverage* cov,
+                   VariableBlur* blurrer, ThreadPool* pool, Image& img, std::vector<float>& sigma) {
+  const bool blur = blurrer != nullptr;
   const int W = sys.width, H = sys.height;
-  Image img(W, H, 3);
-  std::vector<float> sigma(blur ? std::size_t(W) * H : 0);
+  if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3);
+  if (blur) sigma.resize(std::size_t(W) * H);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const std::size_t p = sys.index(x, y);
@@ -107,8 +152,7 @@ Image compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeC
       d[2] = v[2];
       if (blur) sigma[std::size_t(y) * W + x] = std::max(0.0f, u[p][3]);
     }
-  if (blur) variable_blur(img, sigma, pool);
-  return img;
+  if (blur) blurrer->apply(img, sigma, pool);
 }
 
 }  // namespace dcshape

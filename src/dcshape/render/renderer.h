@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "dcshape/model/document.h"
+#include "dcshape/render/blur.h"
 #include "dcshape/render/curve_raster.h"
 #include "dcshape/render/image.h"
 #include "dcshape/render/multigrid.h"
@@ -24,6 +25,10 @@ struct RenderOptions {
   bool blur = true;        ///< apply the blur stops
   bool antialias = true;   ///< coverage-weighted curve edges
   bool warm_start = true;  ///< start from the previous frame when the size is unchanged
+  /// A cold render larger than this many pixels first renders at half the size (recursively)
+  /// and starts from that solution, upsampled: nested iteration, about halving the work of a
+  /// large export. 0 disables it.
+  long long cascade_above_pixels = 1'000'000;
   long long max_pixels = 64LL * 1024 * 1024;  ///< refuse larger outputs (memory guard)
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height here are ignored (taken from above)
@@ -43,10 +48,16 @@ class Renderer {
  public:
   /// threads ≤ 0: all hardware threads.
   explicit Renderer(int threads = 0);
+  /// A renderer that shares another's threads.
+  explicit Renderer(std::shared_ptr<ThreadPool> pool);
   ~Renderer();
 
   /// Renders `doc` to an RGB float image (values in [0, 1]).
   Result<Image> render(const Document& doc, const RenderOptions& options = {});
+
+  /// The same into `out` (width × height × 3), reusing its storage when the size is unchanged:
+  /// what a live view calls every frame, so that no frame allocates or clears a new image.
+  Status render_into(const Document& doc, const RenderOptions& options, Image& out);
 
   /// Statistics of the last render().
   const RenderStats& stats() const { return stats_; }
@@ -59,19 +70,27 @@ class Renderer {
   ThreadPool& pool() { return *pool_; }
 
  private:
-  std::unique_ptr<ThreadPool> pool_;
+  // Starts a cold solve of a large image from a half-size render (see cascade_above_pixels).
+  void cascade_initial_guess(const Document& doc, const RenderOptions& options);
+
+  std::shared_ptr<ThreadPool> pool_;
+  std::unique_ptr<Renderer> coarse_;  // the half-size renderer of the cascade, made on demand
   CurveRasterizer rasterizer_;
   GridSystem system_;
   EdgeCoverage coverage_;
   MultigridSolver solver_;
   std::vector<f4> solution_;
   RenderStats stats_;
-  bool operator_ready_ = false;  // solver_ holds the hierarchy of system_ as last rasterized
+  bool operator_ready_ = false;
+  std::vector<float> sigma_;     // per-pixel blur σ of the last frame (scratch)
+  VariableBlur blur_;  // solver_ holds the hierarchy of system_ as last rasterized
 };
 
-/// Composes the final image from a solution: anti-aliased edges, then (optionally) the blur.
-/// `solution` is in the padded layout of `system`.
-Image compose_image(const GridSystem& system, const std::vector<f4>& solution,
-                    const EdgeCoverage* coverage, bool blur, ThreadPool* pool);
+/// Composes the final image from a solution into `out` (resized to width × height × 3):
+/// anti-aliased edges (if `coverage`), then the blur (if `blur`). `solution` is in the padded
+/// layout of `system`; `sigma` is scratch space (width·height floats when blurring).
+void compose_image(const GridSystem& system, const std::vector<f4>& solution,
+                   const EdgeCoverage* coverage, VariableBlur* blur, ThreadPool* pool, Image& out,
+                   std::vector<float>& sigma);
 
 }  // namespace dcshape

@@ -1,6 +1,35 @@
 #include "dcshape/util/thread_pool.h"
 
+#include <chrono>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#define DCSHAPE_CPU_RELAX() _mm_pause()
+#else
+#define DCSHAPE_CPU_RELAX() ((void)0)
+#endif
+
 namespace dcshape {
+
+namespace {
+
+// A solver issues dozens of short jobs per iteration; waking a sleeping thread costs tens of
+// microseconds. So a thread that has just finished a job spins this long for the next one
+// before it goes to sleep on the condition variable. Short enough that an idle pool costs
+// nothing, and no spinning at all between frames.
+constexpr auto kSpin = std::chrono::microseconds(30);
+
+template <class Ready>
+bool spin_until(Ready&& ready) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (int i = 0;; ++i) {
+    if (ready()) return true;
+    DCSHAPE_CPU_RELAX();
+    if ((i & 63) == 63 && std::chrono::steady_clock::now() > until) return false;
+  }
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
@@ -12,7 +41,7 @@ ThreadPool::ThreadPool(int threads) {
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
+    stop_.store(true);
   }
   wake_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -31,34 +60,38 @@ void ThreadPool::parallel_for(std::int64_t n,
     std::lock_guard<std::mutex> lock(mutex_);
     body_ = &body;
     n_ = n;
-    pending_ = k - 1;
-    ++generation_;
+    pending_.store(k - 1);
+    generation_.fetch_add(1);
   }
   wake_.notify_all();
   body(0, n / k);  // chunk 0 on the caller
-  std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return pending_ == 0; });
-  body_ = nullptr;
+  if (!spin_until([this] { return pending_.load(std::memory_order_acquire) == 0; })) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return pending_.load() == 0; });
+  }
 }
 
 void ThreadPool::worker_loop(int index) {
   std::uint64_t seen = 0;
   for (;;) {
+    if (!spin_until([&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; })) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
+    }
+    if (stop_.load()) return;
     const std::function<void(std::int64_t, std::int64_t)>* body;
     std::int64_t n;
     {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+      std::lock_guard<std::mutex> lock(mutex_);
+      seen = generation_.load();
       body = body_;
       n = n_;
     }
     const std::int64_t k = size();
     (*body)(n * index / k, n * (index + 1) / k);
-    {
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_.notify_one();
+      done_.notify_one();
     }
   }
 }

@@ -1,10 +1,12 @@
 // ThreadPool: a small fixed pool for data-parallel loops.
 //
-// Workers sleep on a condition variable between jobs (no busy waiting: on a shared 2-core
-// machine spinning threads steal the cores they wait for). The calling thread takes part in
-// every job, so a pool of N threads starts N−1 workers.
+// Workers sleep on a condition variable between jobs; after a job they spin for a few tens of
+// microseconds first, since a solver issues its jobs back to back (no long busy waiting: on a
+// shared 2-core machine spinning threads steal the cores they wait for). The calling thread
+// takes part in every job, so a pool of N threads starts N−1 workers.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -48,9 +50,9 @@ class ThreadPool {
   std::condition_variable done_;
   const std::function<void(std::int64_t, std::int64_t)>* body_ = nullptr;
   std::int64_t n_ = 0;
-  std::uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<std::uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace dcshape
