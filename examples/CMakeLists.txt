@@ -1,6 +1,11 @@
-# Numbered examples: small programs over the library; built in CI so they cannot rot, and run
-# by the tests (tests/examples) on the bundled data.
+# Numbered examples: small programs over the library. They build with everything else and
+# CTest runs each on the bundled data, so they cannot rot.
 foreach(example 01_info 02_render)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE dcshape::core)
 endforeach()
+if(DCSHAPE_BUILD_TESTS)
+  add_test(NAME example_01_info COMMAND 01_info "${DCSHAPE_DATA_DIR}/examples/poivron.xml")
+  add_test(NAME example_02_render COMMAND 02_render "${DCSHAPE_DATA_DIR}/examples/lady_bug.xml"
+           "${CMAKE_CURRENT_BINARY_DIR}/02_render.png")
+endif()

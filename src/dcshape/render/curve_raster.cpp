@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dcshape/util/big_buffer.h"
+
 namespace dcshape {
 
 namespace {
@@ -65,13 +67,13 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||
       cov.distance.size() != n) {
     sys.reset(W, H);
-    best_xa_.assign(n, -1);
-    best_xb_.assign(n, -1);
-    best_ya_.assign(n, -1);
-    best_yb_.assign(n, -1);
-    cov.distance.assign(n, kInf);
-    cov.other.assign(n, f4{0, 0, 0, 0});
-    cov.neighbour.assign(n, -1);
+    assign_big(best_xa_, n, std::int32_t(-1));
+    assign_big(best_xb_, n, std::int32_t(-1));
+    assign_big(best_ya_, n, std::int32_t(-1));
+    assign_big(best_yb_, n, std::int32_t(-1));
+    assign_big(cov.distance, n, kInf);
+    assign_big(cov.other, n, f4{0, 0, 0, 0});
+    assign_big(cov.neighbour, n, std::int32_t(-1));
     touched_x_.clear();
     touched_y_.clear();
     touched_pixels_.clear();

@@ -1,5 +1,7 @@
 #include "dcshape/render/grid_system.h"
 
+#include "dcshape/util/big_buffer.h"
+
 namespace dcshape {
 
 void GridSystem::reset(int w, int h) {
@@ -7,10 +9,10 @@ void GridSystem::reset(int w, int h) {
   height = h;
   stride = w + 2;
   const std::size_t n = padded_size();
-  wx.assign(n, 0.0f);
-  wy.assign(n, 0.0f);
-  dir.assign(n, 0.0f);
-  rhs.assign(n, f4{0, 0, 0, 0});
+  assign_big(wx, n, 0.0f);
+  assign_big(wy, n, 0.0f);
+  assign_big(dir, n, 0.0f);
+  assign_big(rhs, n, f4{0, 0, 0, 0});
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (x + 1 < w) wx[index(x, y)] = 1.0f;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dcshape/util/big_buffer.h"
 #include "dcshape/util/result.h"
 
 namespace dcshape {
@@ -18,7 +19,9 @@ struct Image {
   std::vector<float> data;  ///< width·height·channels
 
   Image() = default;
-  Image(int w, int h, int c) : width(w), height(h), channels(c), data(std::size_t(w) * h * c, 0.0f) {}
+  Image(int w, int h, int c) : width(w), height(h), channels(c) {
+    assign_big(data, std::size_t(w) * h * c, 0.0f);
+  }
   float* pixel(int x, int y) { return &data[(std::size_t(y) * width + x) * channels]; }
   const float* pixel(int x, int y) const { return &data[(std::size_t(y) * width + x) * channels]; }
 };

@@ -3,8 +3,11 @@
 #include "dcshape/render/multigrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
+
+#include "dcshape/util/big_buffer.h"
 
 namespace dcshape {
 
@@ -44,15 +47,15 @@ struct MultigridSolver::Level {
     nx = w;
     ny = h;
     stride = w + 2;
-    wx.assign(size(), 0.0f);
-    wy.assign(size(), 0.0f);
-    dir.assign(size(), 0.0f);
-    inv_diag.assign(size(), 0.0f);
+    assign_big(wx, size(), 0.0f);
+    assign_big(wy, size(), 0.0f);
+    assign_big(dir, size(), 0.0f);
+    assign_big(inv_diag, size(), 0.0f);
     x.clear();
     b.clear();
     if (with_vectors) {
-      x.assign(size(), splat(0));
-      b.assign(size(), splat(0));
+      assign_big(x, size(), splat(0));
+      assign_big(b, size(), splat(0));
     }
     stamp.assign(with_vectors ? size() : 0, 0);
     stamp_generation = 0;
@@ -92,6 +95,23 @@ struct LevelOps {
                      wy[p] * x[p + stride];
         x[p] = s * inv[p];
       }
+    }
+  }
+
+  // sweep() that also adds Σ b·x over the updated pixels to acc (per channel).
+  static void sweep_dot(const float* wx, const float* wy, const float* inv, const f4* b, f4* x,
+                        int nx, int stride, int colour, int j0, int j1, std::array<double, 4>& acc) {
+    for (int j = j0; j < j1; ++j) {
+      const int i0 = (j + colour) & 1;
+      std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
+      f4 row = {0, 0, 0, 0};
+      for (int i = i0; i < nx; i += 2, p += 2) {
+        const f4 s = b[p] + wx[p - 1] * x[p - 1] + wx[p] * x[p + 1] + wy[p - stride] * x[p - stride] +
+                     wy[p] * x[p + stride];
+        x[p] = s * inv[p];
+        row += b[p] * x[p];
+      }
+      for (int ch = 0; ch < 4; ++ch) acc[std::size_t(ch)] += row[ch];
     }
   }
 
@@ -332,8 +352,33 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
     }
   });
   for (int s = 0; s < options_.post_smooth; ++s) {
-    sweep(1, false);
-    sweep(0, false);
+    if (l == 0 && s + 1 == options_.post_smooth) {
+      // The last pair on the finest level also forms r·z (b is r there, x is z): a pixel's z
+      // is final once its colour's last half-sweep has run, so the dot product needs no pass
+      // of its own.
+      const int chunks = pool ? pool->size() : 1;
+      std::vector<std::array<double, 4>> part(static_cast<std::size_t>(chunks), {0, 0, 0, 0});
+      for (int colour : {1, 0}) {
+        auto body = [&](int j0, int j1, std::array<double, 4>& acc) {
+          LevelOps::sweep_dot(L.wx.data(), L.wy.data(), L.inv_diag.data(), L.b.data(), L.x.data(),
+                              L.nx, L.stride, colour, j0, j1, acc);
+        };
+        if (pool == nullptr || pool->size() == 1 || std::int64_t(L.nx) * L.ny < minpx) {
+          body(0, L.ny, part[0]);
+        } else {
+          pool->parallel_for(L.ny, [&](std::int64_t a, std::int64_t b) {
+            body(int(a), int(b), part[std::size_t(pool->chunk_index(L.ny, a))]);
+          });
+        }
+      }
+      level0_dot_ = {0, 0, 0, 0};
+      for (const auto& c : part)
+        for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c[std::size_t(ch)];
+      level0_dot_valid_ = true;
+    } else {
+      sweep(1, false);
+      sweep(0, false);
+    }
   }
 }
 
@@ -347,6 +392,7 @@ void MultigridSolver::apply_preconditioner(const std::vector<f4>& r, std::vector
 // The V-cycle's level-0 vectors are swapped with the caller's (no copies on the hot path).
 void MultigridSolver::precondition_in_place(std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool) {
   Level& L0 = *levels_[0];
+  level0_dot_valid_ = false;
   L0.b.swap(r);
   L0.x.swap(z);
   vcycle(0, pool);
@@ -368,7 +414,7 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
   const std::size_t n = L0.size();
   const int nx = L0.nx, ny = L0.ny, stride = L0.stride;
   const int minpx = options_.parallel_min_pixels;
-  if (u.size() != n) u.assign(n, splat(0));
+  if (u.size() != n) assign_big(u, n, splat(0));
 
   SolveStats stats;
   stats.levels = static_cast<int>(levels_.size());
@@ -376,9 +422,9 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
   std::vector<f4>& p = p_;
   std::vector<f4>& q = q_;
   if (r.size() != n) {
-    r.assign(n, splat(0));
-    p.assign(n, splat(0));
-    q.assign(n, splat(0));
+    assign_big(r, n, splat(0));
+    assign_big(p, n, splat(0));
+    assign_big(q, n, splat(0));
   }
 
   // Per-chunk partial sums for the dot products (double accumulation, per channel).
@@ -410,7 +456,14 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
                        r.data(), nx, stride, j0, j1);
   });
   precondition_in_place(r, p, pool);  // p = z0
-  Partial rz = reduce([&](int j0, int j1, Partial& acc) {
+  auto dot_from_vcycle = [&](Partial& out) {
+    if (!level0_dot_valid_) return false;
+    for (int ch = 0; ch < 4; ++ch) out.v[ch] = level0_dot_[std::size_t(ch)];
+    out.maxv = splat(0);
+    return true;
+  };
+  Partial rz{};
+  if (!dot_from_vcycle(rz)) rz = reduce([&](int j0, int j1, Partial& acc) {
     for (int j = j0; j < j1; ++j) {
       std::size_t k = L0.index(0, j);
       for (int i = 0; i < nx; ++i, ++k)
@@ -468,7 +521,8 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
     }
     std::vector<f4>& z = q;  // q is free until the next A p
     precondition_in_place(r, z, pool);
-    Partial rz_new = reduce([&](int j0, int j1, Partial& acc) {
+    Partial rz_new{};
+    if (!dot_from_vcycle(rz_new)) rz_new = reduce([&](int j0, int j1, Partial& acc) {
       for (int j = j0; j < j1; ++j) {
         std::size_t k = L0.index(0, j);
         f4 row = splat(0);

@@ -10,6 +10,7 @@
 // the solution changes little and a few iterations suffice.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -28,7 +29,7 @@ struct MultigridOptions {
   int max_iterations = 200;
   /// Converged when no pixel changes by more than this in one iteration, per channel:
   /// R, G, B in colour units [0, 1], blur in output pixels.
-  f4 tolerance = {0.25f / 255, 0.25f / 255, 0.25f / 255, 0.01f};
+  f4 tolerance = {0.5f / 255, 0.5f / 255, 0.5f / 255, 0.01f};
   int parallel_min_pixels = 16384;  ///< levels smaller than this run on the calling thread
   /// Called after every iteration with the iteration count and the largest change (R, G, B, σ);
   /// for progress lines. May be empty.
@@ -81,6 +82,8 @@ class MultigridSolver {
   std::vector<double> coarse_factor_;  // dense Cholesky of the coarsest level, n × n column-major
   int coarse_n_ = 0;
   std::vector<f4> r_, p_, q_;  // conjugate-gradient work vectors, kept between solves
+  std::array<double, 4> level0_dot_{};  // r·z formed by the last V-cycle's final sweeps
+  bool level0_dot_valid_ = false;
 };
 
 /// y = A x for the operator of `system` (padded layout), for tests and the residual.

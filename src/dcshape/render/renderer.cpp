@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dcshape/render/blur.h"
+#include "dcshape/util/big_buffer.h"
 
 namespace dcshape {
 
@@ -58,7 +59,7 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   const std::vector<f4>& cu = coarse_->solution_;
   const float sx = float(cs.width) / W, sy = float(cs.height) / H;
   const f4 scale{1.0f, 1.0f, 1.0f, 1.0f / std::sqrt(sx * sy)};
-  solution_.assign(system_.padded_size(), f4{0, 0, 0, 0});
+  assign_big(solution_, system_.padded_size(), f4{0, 0, 0, 0});
   for (int y = 0; y < H; ++y) {
     const float fy = std::clamp((y + 0.5f) * sy - 0.5f, 0.0f, float(cs.height - 1));
     const int y0 = int(fy), y1 = std::min(y0 + 1, cs.height - 1);
@@ -134,7 +135,7 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
   const bool blur = blurrer != nullptr;
   const int W = sys.width, H = sys.height;
   if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3);
-  if (blur) sigma.resize(std::size_t(W) * H);
+  if (blur && sigma.size() != std::size_t(W) * H) assign_big(sigma, std::size_t(W) * H, 0.0f);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const std::size_t p = sys.index(x, y);
