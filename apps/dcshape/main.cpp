@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   runners["info"] = add_info_command(app);
   runners["convert"] = add_convert_command(app);
   runners["render"] = add_render_command(app);
+  runners["edit"] = add_edit_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
