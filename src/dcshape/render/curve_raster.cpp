@@ -61,7 +61,7 @@ void CurveRasterizer::add_crossing(bool horizontal_link, std::size_t link, const
 }
 
 void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, GridSystem& sys,
-                                EdgeCoverage& cov) {
+                                EdgeCoverage& cov, ThreadPool* pool) {
   const int W = opt.width, H = opt.height;
   const std::size_t n = std::size_t(W + 2) * (H + 2);
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||
@@ -110,8 +110,11 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   const std::size_t stride = std::size_t(W) + 2;
   auto index = [stride](int x, int y) { return std::size_t(y + 1) * stride + std::size_t(x + 1); };
 
+  // Crossings of paths [p0, p1), in path order, into `out`. Pure: runs on any thread.
+  auto collect = [&](std::size_t p0, std::size_t p1, std::vector<Pending>& out) {
   std::vector<PolyVertex> poly;
-  for (const Path& path : doc.paths) {
+  for (std::size_t pi = p0; pi < p1; ++pi) {
+    const Path& path = doc.paths[pi];
     if (path.segment_count() == 0) continue;
     flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
     const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
@@ -143,7 +146,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
           const float tf = float(t);
           c.left = a.left + tf * (b.left - a.left);
           c.right = a.right + tf * (b.right - a.right);
-          add_crossing(false, index(i, j), c);
+          out.push_back({false, index(i, j), c});
         }
       }
       // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
@@ -167,11 +170,28 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
           const float tf = float(t);
           c.left = a.left + tf * (b.left - a.left);
           c.right = a.right + tf * (b.right - a.right);
-          add_crossing(true, index(i, j), c);
+          out.push_back({true, index(i, j), c});
         }
       }
     }
   }
+  };
+
+  // Paths are flattened and crossed in parallel; the crossings are then merged in path order,
+  // so the result does not depend on the number of threads.
+  const std::size_t np = doc.paths.size();
+  const int chunks = (pool != nullptr && np >= 64) ? pool->size() : 1;
+  if (pending_.size() < std::size_t(chunks)) pending_.resize(std::size_t(chunks));
+  for (auto& v : pending_) v.clear();
+  if (chunks == 1) {
+    collect(0, np, pending_[0]);
+  } else {
+    pool->parallel_for(std::int64_t(np), [&](std::int64_t a, std::int64_t b) {
+      collect(std::size_t(a), std::size_t(b), pending_[std::size_t(pool->chunk_index(std::int64_t(np), a))]);
+    });
+  }
+  for (int k = 0; k < chunks; ++k)
+    for (const Pending& c : pending_[std::size_t(k)]) add_crossing(c.horizontal, c.link, c.crossing);
 
   // Assemble: cut the links, add the Dirichlet terms, record edge coverage.
   const float min_theta = float(opt.min_theta);

@@ -14,6 +14,7 @@
 
 #include "dcshape/model/document.h"
 #include "dcshape/render/grid_system.h"
+#include "dcshape/util/thread_pool.h"
 
 namespace dcshape {
 
@@ -40,7 +41,7 @@ class CurveRasterizer {
   /// the previously cut links are restored first) and fills `coverage`.
   /// Channels: R, G, B in [0, 1] (file value / 255), blur σ in output pixels.
   void rasterize(const Document& doc, const RasterOptions& options, GridSystem& system,
-                 EdgeCoverage& coverage);
+                 EdgeCoverage& coverage, ThreadPool* pool = nullptr);
 
   /// Number of link crossings found by the last call.
   std::size_t crossing_count() const { return crossings_.size(); }
@@ -60,6 +61,13 @@ class CurveRasterizer {
     f4 left, right;  // R, G, B, blur on each side
   };
   void add_crossing(bool horizontal_link, std::size_t link, const Crossing& c);
+
+  struct Pending {
+    bool horizontal;
+    std::size_t link;
+    Crossing crossing;
+  };
+  std::vector<std::vector<Pending>> pending_;  // per thread chunk, kept between calls
 
   std::vector<Crossing> crossings_;
   // Best crossing per link and side (index into crossings_, −1 if none), padded indices.

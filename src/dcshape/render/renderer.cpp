@@ -95,7 +95,7 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   ro.width = W;
   ro.height = H;
   const bool same_size = system_.width == W && system_.height == H;
-  rasterizer_.rasterize(doc, ro, system_, coverage_);
+  rasterizer_.rasterize(doc, ro, system_, coverage_, pool_.get());
   stats_.crossings = rasterizer_.crossing_count();
   stats_.raster_ms = ms_since(t0);
 
