@@ -11,33 +11,14 @@
 #include <string>
 
 #include "dcshape/edit/local_edit.h"
+#include "common/run_cli.h"
 #include "edit/edit_test_util.h"
 
 namespace dcshape {
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out, err;
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path();
-  const std::string err_file = (dir / ("dcshape_edit_test_" + std::to_string(::getpid()) + ".err")).string();
-  const std::string cmd = std::string("'") + DCSHAPE_CLI_PATH + "' " + args + " 2>'" + err_file + "'";
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = ::pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  std::filesystem::remove(err_file);
-  return r;
-}
+using testing::CliRun;
+using testing::run_cli;
 
 const std::string kPoivronPath = std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml";
 const std::string kPoivron = "'" + kPoivronPath + "'";
