@@ -31,6 +31,8 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 # CHOLMOD (SuiteSparse 5): Debian ships no CMake config for it, so find the library directly.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# CGAL 5 is header-only (meshing of the binding domain); Epick kernel, so GMP/MPFR only at link.
+find_package(CGAL REQUIRED)
 
 # The solver's and the blur's inner loops are SIMD over the four channels of a pixel. AVX2+FMA
 # (x86-64-v3) roughly halves their instruction count; use it when the build machine has it (the
@@ -53,7 +55,7 @@ set(DCSHAPE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 get_filename_component(DCSHAPE_SHARED_DATASETS "${CMAKE_CURRENT_SOURCE_DIR}/../shared/datasets" ABSOLUTE)
 
 # ---------------------------------------------------------------------------------------------
-# The core library: model and formats, render (later: mesh, weights, deform, edit). No UI.
+# The core library: model and formats, render, mesh, weights, deform, edit. No UI.
 file(GLOB_RECURSE DCSHAPE_CORE_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/src/dcshape/*.cpp")
 add_library(dcshape_core STATIC ${DCSHAPE_CORE_SOURCES})
@@ -61,7 +63,7 @@ add_library(dcshape::core ALIAS dcshape_core)
 target_include_directories(dcshape_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_include_directories(dcshape_core SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
 target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE pugixml::pugixml PNG::PNG ${CHOLMOD_LIBRARY})
+  PRIVATE pugixml::pugixml PNG::PNG ${CHOLMOD_LIBRARY} CGAL::CGAL nlohmann_json::nlohmann_json)
 target_compile_options(dcshape_core PRIVATE -Wall -Wextra -Wpedantic)
 if(NOT DCSHAPE_SANITIZE)
   target_compile_options(dcshape_core PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -22,6 +22,8 @@ Runner add_info_command(CLI::App& app);
 Runner add_convert_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
 Runner add_edit_command(CLI::App& app);
+Runner add_bind_command(CLI::App& app);
+Runner add_rig_command(CLI::App& app);
 
 /// Prints "dcshape: error: MESSAGE" to stderr and returns kExitFailure.
 int fail(const Error& error);

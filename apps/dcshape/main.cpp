@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   runners["convert"] = add_convert_command(app);
   runners["render"] = add_render_command(app);
   runners["edit"] = add_edit_command(app);
+  runners["bind"] = add_bind_command(app);
+  runners["rig"] = add_rig_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,103 @@
+// dcshape bind FILE --rig RIG.json [-o BINDING] [--mesh-obj OUT.obj] [--mesh-svg OUT.svg] ...:
+// triangulate the domain and compute the bounded biharmonic weights (the precomputation step).
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "dcshape/command.h"
+#include "dcshape/formats/atomic_file.h"
+#include "dcshape/mesh/mesh_io.h"
+#include "dcshape/weights/binding.h"
+
+namespace dcshape::cli {
+
+Runner add_bind_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bind", "Mesh the domain of a rig and compute its bounded biharmonic weights");
+  struct Args {
+    std::string file, rig, output, obj, svg;
+    bool json = false;
+    BindOptions options;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("FILE", args->file, "CurveSetXML or SceneXML file")->required();
+  cmd->add_option("--rig", args->rig, "Rig file (JSON: point handles and/or a cage)")->required();
+  cmd->add_option("-o,--output", args->output, "Write the binding (.dcbind) here");
+  cmd->add_option("--mesh-obj", args->obj, "Write the mesh as Wavefront OBJ");
+  cmd->add_option("--mesh-svg", args->svg, "Write the mesh as SVG (triangles, constrained vertices, handles)");
+  cmd->add_option("--samples", args->options.mesh.samples_per_segment, "Samples per curve segment")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--merge-tolerance", args->options.mesh.merge_tolerance,
+                  "Samples closer than this (pixels) to a mesh vertex are interpolated, not meshed")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--min-angle", args->options.mesh.min_angle_deg, "Minimum triangle angle, degrees")
+      ->capture_default_str()->check(CLI::Range(0.0, 30.0));
+  cmd->add_option("--max-edge", args->options.mesh.max_edge,
+                  "Longest triangle edge, pixels (0: domain diagonal / 20)")->capture_default_str();
+  cmd->add_option("--margin", args->options.mesh.domain.margin,
+                  "Point handles: margin around the paths, pixels")->capture_default_str();
+  cmd->add_option("--threads", args->options.solver.threads, "Handles solved in parallel")->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
+  return [args]() -> int {
+    Result<LoadedDocument> loaded = load_and_warn(args->file);
+    if (!loaded) return fail(loaded.error());
+    Result<Rig> rig = read_rig(args->rig);
+    if (!rig) return fail(rig.error());
+    BindReport rep;
+    Result<Binding> b = bind(loaded->document, *rig, args->options, &rep, {}, args->rig);
+    if (!b) return fail(b.error());
+    if (!args->output.empty()) {
+      Status s = save_binding(*b, args->output);
+      if (!s) return fail(s.error());
+    }
+    if (!args->obj.empty()) {
+      Status s = write_file_atomically(args->obj, mesh_to_obj(b->mesh));
+      if (!s) return fail(s.error());
+    }
+    if (!args->svg.empty()) {
+      Status s = write_file_atomically(args->svg, mesh_to_svg(b->mesh));
+      if (!s) return fail(s.error());
+    }
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    const double peak_mb = double(u.ru_maxrss) / 1024.0;
+    const int m = b->handle_count();
+    const double per_handle = rep.weights_seconds / m;
+    if (args->json) {
+      nlohmann::json j;
+      j["file"] = args->file;
+      j["rig"] = args->rig;
+      j["output"] = args->output.empty() ? nlohmann::json(nullptr) : nlohmann::json(args->output);
+      j["mesh_vertices"] = b->mesh.V.rows();
+      j["mesh_triangles"] = b->mesh.F.rows();
+      j["samples"] = b->samples.size();
+      j["sample_vertices"] = rep.inserted_samples;
+      j["handles"] = m;
+      j["mesh_seconds"] = rep.mesh_seconds;
+      j["weights_seconds"] = rep.weights_seconds;
+      j["seconds_per_handle"] = per_handle;
+      j["peak_rss_mb"] = peak_mb;
+      j["kkt_residual"] = rep.kkt.max();
+      j["kkt_tolerance"] = kKktTolerance;
+      j["min_weight"] = rep.min_weight;
+      j["max_weight"] = rep.max_weight;
+      j["max_row_sum_error"] = rep.max_row_sum_error;
+      j["active_set_iterations"] = rep.iterations;
+      print_json(j);
+      return 0;
+    }
+    std::printf("mesh          %lld vertices, %lld triangles (%d of %d samples are vertices)\n",
+                static_cast<long long>(b->mesh.V.rows()), static_cast<long long>(b->mesh.F.rows()),
+                rep.inserted_samples, b->samples.size());
+    std::printf("handles       %d\n", m);
+    std::printf("meshing       %.3f s\n", rep.mesh_seconds);
+    std::printf("weights       %.3f s (%.4f s per handle)\n", rep.weights_seconds, per_handle);
+    std::printf("peak memory   %.0f MiB\n", peak_mb);
+    std::printf("KKT residual  %.2e (tolerance %.0e)\n", rep.kkt.max(), kKktTolerance);
+    std::printf("weights       %.3g .. %.3g; row sums within %.2e of 1 before normalizing\n", rep.min_weight,
+                rep.max_weight, rep.max_row_sum_error);
+    return 0;
+  };
+}
+
+}  // namespace dcshape::cli

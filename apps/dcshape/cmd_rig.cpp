@@ -1,0 +1,91 @@
+// dcshape rig init FILE (--points x,y ... | --cage x,y ... | --default-cage [--margin PX]) -o RIG.json
+#include <cstdio>
+#include <sstream>
+
+#include "dcshape/command.h"
+#include "dcshape/deform/rig.h"
+#include "dcshape/formats/atomic_file.h"
+#include "dcshape/mesh/domain.h"
+
+namespace dcshape::cli {
+
+namespace {
+
+bool parse_point(const std::string& s, Vec2& p) {
+  char comma = 0;
+  std::istringstream in(s);
+  if (!(in >> p.x >> comma >> p.y) || comma != ',') return false;
+  in >> std::ws;
+  return in.eof() && is_finite(p);
+}
+
+}  // namespace
+
+Runner add_rig_command(CLI::App& app) {
+  auto* rig_cmd = app.add_subcommand("rig", "Make rig files (point handles or a cage)");
+  rig_cmd->require_subcommand(1);
+  auto* cmd = rig_cmd->add_subcommand("init", "Write a rig with point handles, a cage, or a default cage");
+  struct Args {
+    std::string file, output;
+    std::vector<std::string> points, cage;
+    bool default_cage = false;
+    double margin = 10.0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("FILE", args->file, "The document the rig is for")->required();
+  auto* pts = cmd->add_option("--points", args->points, "Point handles x,y (pixels) ...");
+  auto* cage = cmd->add_option("--cage", args->cage, "Cage vertices x,y (pixels) ..., in order");
+  auto* def = cmd->add_flag("--default-cage", args->default_cage, "A rectangle around all paths");
+  cmd->add_option("--margin", args->margin, "Default cage: margin around the paths, pixels")->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Rig file to write")->required();
+  pts->excludes(cage)->excludes(def);
+  cage->excludes(def);
+  return [args]() -> int {
+    if (args->points.empty() && args->cage.empty() && !args->default_cage) {
+      std::fprintf(stderr, "dcshape: error: rig init: give --points, --cage or --default-cage\n");
+      return kExitUsage;
+    }
+    Result<LoadedDocument> loaded = load_and_warn(args->file);
+    if (!loaded) return fail(loaded.error());
+    const Document& doc = loaded->document;
+    Rig rig;
+    for (const std::string& s : args->points) {
+      PointHandle h;
+      if (!parse_point(s, h.rest)) {
+        std::fprintf(stderr, "dcshape: error: --points: '%s' is not x,y\n", s.c_str());
+        return kExitUsage;
+      }
+      rig.handles.push_back(h);
+    }
+    for (const std::string& s : args->cage) {
+      Vec2 p;
+      if (!parse_point(s, p)) {
+        std::fprintf(stderr, "dcshape: error: --cage: '%s' is not x,y\n", s.c_str());
+        return kExitUsage;
+      }
+      rig.cage.rest.push_back(p);
+    }
+    if (args->default_cage) {
+      Box2 box = doc.control_bounds();
+      if (box.empty()) {
+        box.add(Vec2{0, 0});
+        box.add(Vec2{double(doc.width), double(doc.height)});
+      }
+      const double g = args->margin;
+      rig.cage.rest = {box.min - Vec2{g, g}, {box.max.x + g, box.min.y - g}, box.max + Vec2{g, g},
+                       {box.min.x - g, box.max.y + g}};
+    }
+    rig.cage.target = rig.cage.rest;
+    DomainOptions dopt;
+    dopt.margin = args->margin;
+    Result<Domain> dom = make_domain(doc, rig, dopt, args->output);
+    if (!dom) return fail(dom.error());
+    Status s = write_file_atomically(args->output, write_rig(rig));
+    if (!s) return fail(s.error());
+    std::printf("rig           %s: %zu point handles, %zu cage vertices\n", args->output.c_str(),
+                rig.handles.size(), rig.cage.rest.size());
+    return 0;
+  };
+}
+
+}  // namespace dcshape::cli

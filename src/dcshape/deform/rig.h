@@ -1,0 +1,67 @@
+// Rig: the handles a user deforms a document with — point handles and/or a cage — and their
+// JSON file.
+//
+// Index: PointHandle (rest + similarity transform) · Cage (rest and target polygons) · Rig ·
+// parse_rig / read_rig / write_rig (the versioned JSON file).
+//
+// Everything is in display coordinates (x right, y down), canvas pixels. The weights that bind
+// a rig to a document live in dcshape/weights/binding.h.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "dcshape/model/vec2.h"
+#include "dcshape/util/result.h"
+
+namespace dcshape {
+
+/// A point handle: where it sits at rest and the similarity it applies,
+/// T p = R(rotate)·scale·(p − rest) + rest + translate.
+struct PointHandle {
+  Vec2 rest;                ///< pixels
+  Vec2 translate;           ///< pixels
+  double rotate_deg = 0.0;  ///< degrees; positive turns clockwise on screen (y down)
+  double scale = 1.0;       ///< uniform, > 0 is not required (a mirror is allowed)
+
+  /// T p, pixels.
+  Vec2 apply(Vec2 p) const;
+};
+
+/// A cage: a closed polygon, vertex i joined to i+1 and the last to the first. Either
+/// orientation is accepted; the vertex order of the file is kept (it is the handle order).
+struct Cage {
+  std::vector<Vec2> rest;    ///< #C vertices at rest, pixels
+  std::vector<Vec2> target;  ///< #C deformed vertices (empty: the same as rest), pixels
+};
+
+/// Point handles and/or a cage. Handle order for the weights: the cage vertices first (in file
+/// order), then the point handles.
+struct Rig {
+  std::vector<PointHandle> handles;
+  Cage cage;
+  /// The whole file as read, so that unknown fields survive a round trip; write_rig overwrites
+  /// only "version", "handles" and "cage" in it.
+  nlohmann::json extra = nlohmann::json::object();
+
+  bool has_cage() const { return !cage.rest.empty(); }
+  /// Number of weight functions: cage vertices + point handles.
+  int handle_count() const { return int(cage.rest.size() + handles.size()); }
+  /// Rest position of weight function i (cage vertices first, then point handles), pixels.
+  Vec2 handle_rest(int i) const;
+};
+
+inline constexpr int kRigVersion = 1;
+
+/// Parses a rig file's text. `name` is used in messages ("rig.json: handles[2].rest: expected
+/// [x, y] numbers"). Refused: invalid JSON, a version other than 1, wrong types, NaN or
+/// infinite numbers (JSON has none, but huge literals overflow to inf), a cage target list whose
+/// length differs from the rest list.
+Result<Rig> parse_rig(const std::string& text, const std::string& name);
+/// Reads and parses a rig file; messages name `path`.
+Result<Rig> read_rig(const std::string& path);
+/// The JSON text of a rig (2-space indented), unknown fields of `rig.extra` kept.
+std::string write_rig(const Rig& rig);
+
+}  // namespace dcshape

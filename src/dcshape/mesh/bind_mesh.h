@@ -1,0 +1,91 @@
+// BindMesh: the triangulation of a binding domain with the handles, the cage and the curve
+// samples as constrained vertices, and the map from every curve sample to the mesh.
+//
+// Index: MeshOptions · BindMesh (vertices, triangles, handle vertices, cage-edge vertices) ·
+// SampleMap (sample → triangle + barycentric coordinates, as a sparse matrix) · build_bind_mesh.
+//
+// Display coordinates (x right, y down), pixels. Meshing is CGAL's constrained Delaunay
+// triangulation refined by Delaunay_mesher_2 (Shewchuk-style quality refinement), as the paper's
+// Section III-A2 uses Triangle [50]; like the paper's second option the curves enter as samples,
+// not as control points.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dcshape/deform/rig.h"
+#include "dcshape/mesh/domain.h"
+#include "dcshape/model/document.h"
+#include "dcshape/util/result.h"
+
+namespace dcshape {
+
+struct MeshOptions {
+  int samples_per_segment = 100;  ///< Cubic::sample(n): n+1 samples per segment, n ≥ 1
+  /// A sample closer than this to a vertex already placed (or to the cage boundary) is not made
+  /// a vertex; it still gets weights by interpolation in its triangle. Pixels. 3 px: see the
+  /// README (binding) for the measurement behind it.
+  double merge_tolerance = 3.0;
+  double min_angle_deg = 20.0;  ///< quality bound, degrees (CGAL's B = sin²; ≤ 30 terminates)
+  /// Longest edge allowed, pixels; ≤ 0: the domain's bounding-box diagonal / 20.
+  double max_edge = 0.0;
+  DomainOptions domain;
+};
+
+/// What made a vertex.
+enum class VertexKind : unsigned char { kSteiner = 0, kHandle = 1, kCage = 2, kSample = 3, kBoundary = 4 };
+
+struct BindMesh {
+  Eigen::MatrixX2d V;  ///< #V by 2 vertex positions, pixels
+  /// #F by 3 vertex indices; counter-clockwise in numbers (positive cross(b−a, c−a)), which is
+  /// clockwise on screen since y points down.
+  Eigen::MatrixX3i F;
+  std::vector<VertexKind> kind;    ///< #V
+  std::vector<int> handle_vertex;  ///< #handles: the vertex at each handle (rig order: cage first)
+  /// #V: for a cage, the cage edge a vertex lies on (edge e joins cage vertices e and e+1 mod #C),
+  /// −1 elsewhere; a cage vertex has the edge that starts there, at t = 0.
+  std::vector<int> cage_edge;
+  std::vector<double> cage_t;  ///< #V: parameter along cage_edge, [0, 1)
+  Domain domain;
+};
+
+/// Where each curve sample sits in the mesh. Samples are numbered path by path, segment by
+/// segment, k = 0..n within a segment (so a joint appears twice: end of one segment, start of
+/// the next): index = segment_offset[path][segment] + k.
+struct SampleMap {
+  int samples_per_segment = 0;                 ///< n
+  std::vector<std::vector<int>> segment_offset;  ///< [path][segment] first sample index
+  std::vector<Vec2> position;                  ///< #S sample positions, pixels
+  std::vector<int> triangle;                   ///< #S containing triangle (row of F)
+  std::vector<std::array<double, 3>> bary;     ///< #S barycentric coordinates in that triangle
+  /// #S: true for a sample outside a cage; it takes the weights of the nearest point of the cage
+  /// boundary (the triangle and bary then describe that point, so Σ bary·vertex ≠ position).
+  std::vector<unsigned char> outside;
+  /// #S by #V, row s holds sample s's barycentric coordinates: sample weights = matrix · W.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> matrix;
+
+  int size() const { return int(position.size()); }
+  int index(int path, int segment, int k) const { return segment_offset[path][segment] + k; }
+};
+
+struct MeshResult {
+  BindMesh mesh;
+  SampleMap samples;
+  int inserted_samples = 0;  ///< samples that became vertices
+};
+
+/// Return false to cancel; called now and then during meshing.
+using CancelCheck = std::function<bool()>;
+
+/// Triangulates the domain of `rig` over `doc`. Errors: those of make_domain (named `name`),
+/// bad options, "cancelled" if `keep_going` returned false.
+Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const MeshOptions& options,
+                                   const std::string& name = "rig", const CancelCheck& keep_going = {});
+
+/// Rebuilds SampleMap::matrix from triangle and bary (after loading).
+void rebuild_sample_matrix(SampleMap& map, int vertex_count, const Eigen::MatrixX3i& F);
+
+}  // namespace dcshape

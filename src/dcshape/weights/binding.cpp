@@ -1,0 +1,259 @@
+#include "dcshape/weights/binding.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "dcshape/formats/atomic_file.h"
+
+namespace dcshape {
+
+namespace {
+
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= c[i];
+      h *= 1099511628211ull;
+    }
+  }
+  void u64(std::uint64_t v) { bytes(&v, sizeof v); }
+  void f64(double v) {
+    if (v == 0.0) v = 0.0;  // −0 and +0 are the same geometry
+    bytes(&v, sizeof v);
+  }
+  void vec(Vec2 p) {
+    f64(p.x);
+    f64(p.y);
+  }
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+nlohmann::json options_json(const BindOptions& o) {
+  return {{"samples_per_segment", o.mesh.samples_per_segment},
+          {"merge_tolerance", o.mesh.merge_tolerance},
+          {"min_angle_deg", o.mesh.min_angle_deg},
+          {"max_edge", o.mesh.max_edge},
+          {"margin", o.mesh.domain.margin},
+          {"coincident_tolerance", o.mesh.domain.coincident_tolerance},
+          {"max_iterations", o.solver.max_iterations}};
+}
+
+BindOptions options_from_json(const nlohmann::json& j) {
+  BindOptions o;
+  o.mesh.samples_per_segment = j.at("samples_per_segment").get<int>();
+  o.mesh.merge_tolerance = j.at("merge_tolerance").get<double>();
+  o.mesh.min_angle_deg = j.at("min_angle_deg").get<double>();
+  o.mesh.max_edge = j.at("max_edge").get<double>();
+  o.mesh.domain.margin = j.at("margin").get<double>();
+  o.mesh.domain.coincident_tolerance = j.at("coincident_tolerance").get<double>();
+  o.solver.max_iterations = j.at("max_iterations").get<int>();
+  return o;
+}
+
+template <class T>
+void put(std::string& out, const T* data, std::size_t count) {
+  out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+class Reader {
+ public:
+  Reader(const std::string& s, std::size_t pos) : s_(s), pos_(pos) {}
+  template <class T>
+  bool get(T* data, std::size_t count) {
+    const std::size_t n = count * sizeof(T);
+    if (count > s_.size() || n > s_.size() - pos_) return false;
+    std::memcpy(static_cast<void*>(data), s_.data() + pos_, n);
+    pos_ += n;
+    return true;
+  }
+  bool at_end() const { return pos_ == s_.size(); }
+
+ private:
+  const std::string& s_;
+  std::size_t pos_;
+};
+
+constexpr char kMagic[8] = {'D', 'C', 'B', 'I', 'N', 'D', '0', '1'};
+
+}  // namespace
+
+std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig) {
+  Fnv f;
+  f.u64(std::uint64_t(doc.width));
+  f.u64(std::uint64_t(doc.height));
+  f.u64(doc.paths.size());
+  for (const Path& p : doc.paths) {
+    f.u64(p.points.size());
+    for (Vec2 q : p.points) f.vec(q);
+  }
+  f.u64(rig.cage.rest.size());
+  for (Vec2 q : rig.cage.rest) f.vec(q);
+  f.u64(rig.handles.size());
+  for (const PointHandle& h : rig.handles) f.vec(h.rest);
+  return f.h;
+}
+
+bool Binding::matches(const Document& doc, const Rig& rig) const {
+  return fingerprint == geometry_fingerprint(doc, rig) && rig.handle_count() == handle_count();
+}
+
+Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& options, BindReport* report,
+                     const BindProgress& progress, const std::string& name) {
+  BindReport rep;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (progress && !progress({"meshing", 0, 0})) return Error{"cancelled"};
+  CancelCheck keep_going;
+  if (progress) keep_going = [&] { return progress({"meshing", 0, 0}); };
+  Result<MeshResult> mesh = build_bind_mesh(doc, rig, options.mesh, name, keep_going);
+  if (!mesh) return mesh.error();
+  rep.mesh_seconds = seconds_since(t0);
+  rep.inserted_samples = mesh->inserted_samples;
+
+  const auto t1 = std::chrono::steady_clock::now();
+  Result<BbwProblem> problem = make_bbw_problem(mesh->mesh);
+  if (!problem) return problem.error();
+  WeightsProgress wp;
+  if (progress) wp = [&](int done, int total) { return progress({"weights", done, total}); };
+  Result<BbwSolution> sol = solve_bbw(*problem, options.solver, wp);
+  if (!sol) return sol.error();
+  rep.weights_seconds = seconds_since(t1);
+  rep.factor_seconds = sol->factor_seconds;
+  rep.iterations = sol->iterations;
+  rep.kkt = kkt_residual(*problem, sol->W);
+
+  Binding b;
+  b.mesh = std::move(mesh->mesh);
+  b.samples = std::move(mesh->samples);
+  b.vertex_weights = std::move(sol->W);
+  rep.max_row_sum_error = normalize_rows(b.vertex_weights);
+  rep.min_weight = b.vertex_weights.minCoeff();
+  rep.max_weight = b.vertex_weights.maxCoeff();
+  b.sample_weights = (b.samples.matrix * b.vertex_weights).sparseView(0.0, 0.0);
+  b.options = options;
+  b.fingerprint = geometry_fingerprint(doc, rig);
+  if (report) *report = std::move(rep);
+  return b;
+}
+
+Status save_binding(const Binding& b, const std::string& path) {
+  const int nv = int(b.mesh.V.rows()), nf = int(b.mesh.F.rows()), m = b.handle_count();
+  const int ns = b.samples.size();
+  nlohmann::json h;
+  h["version"] = 1;
+  char fp[17];
+  std::snprintf(fp, sizeof fp, "%016llx", static_cast<unsigned long long>(b.fingerprint));
+  h["fingerprint"] = fp;
+  h["options"] = options_json(b.options);
+  h["vertices"] = nv;
+  h["triangles"] = nf;
+  h["handles"] = m;
+  h["samples"] = ns;
+  h["samples_per_segment"] = b.samples.samples_per_segment;
+  nlohmann::json counts = nlohmann::json::array();
+  for (const auto& segs : b.samples.segment_offset) counts.push_back(segs.size());
+  h["segment_counts"] = counts;
+  nlohmann::json boundary = nlohmann::json::array();
+  for (Vec2 p : b.mesh.domain.boundary) boundary.push_back({p.x, p.y});
+  h["domain"] = {{"boundary", boundary}, {"is_cage", b.mesh.domain.is_cage}};
+  const std::string header = h.dump();
+
+  std::string out(kMagic, 8);
+  const std::uint64_t len = header.size();
+  put(out, &len, 1);
+  out += header;
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMat V = b.mesh.V;
+  put(out, V.data(), std::size_t(V.size()));
+  const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> F = b.mesh.F;
+  put(out, F.data(), std::size_t(F.size()));
+  put(out, b.mesh.kind.data(), b.mesh.kind.size());
+  put(out, b.mesh.cage_edge.data(), b.mesh.cage_edge.size());
+  put(out, b.mesh.cage_t.data(), b.mesh.cage_t.size());
+  put(out, b.mesh.handle_vertex.data(), b.mesh.handle_vertex.size());
+  const RowMat W = b.vertex_weights;
+  put(out, W.data(), std::size_t(W.size()));
+  put(out, b.samples.position.data(), b.samples.position.size());
+  put(out, b.samples.triangle.data(), b.samples.triangle.size());
+  put(out, b.samples.bary.data(), b.samples.bary.size());
+  put(out, b.samples.outside.data(), b.samples.outside.size());
+  return write_file_atomically(path, out);
+}
+
+Result<Binding> load_binding(const std::string& path) {
+  Result<std::string> data = read_file(path);
+  if (!data) return data.error();
+  const std::string& s = *data;
+  auto broken = [&](const std::string& what) { return Error{path + ": not a valid binding file: " + what}; };
+  if (s.size() < 16 || std::memcmp(s.data(), kMagic, 8) != 0) return broken("missing the DCBIND01 signature");
+  std::uint64_t len = 0;
+  std::memcpy(&len, s.data() + 8, 8);
+  if (len > s.size() - 16) return broken("header length beyond the end of the file");
+  Binding b;
+  int nv = 0, nf = 0, m = 0, ns = 0;
+  try {
+    const nlohmann::json h = nlohmann::json::parse(s.substr(16, std::size_t(len)));
+    if (h.at("version").get<int>() != 1) return broken("version " + h.at("version").dump() + " (expected 1)");
+    b.fingerprint = std::stoull(h.at("fingerprint").get<std::string>(), nullptr, 16);
+    b.options = options_from_json(h.at("options"));
+    nv = h.at("vertices").get<int>();
+    nf = h.at("triangles").get<int>();
+    m = h.at("handles").get<int>();
+    ns = h.at("samples").get<int>();
+    b.samples.samples_per_segment = h.at("samples_per_segment").get<int>();
+    if (nv < 0 || nf < 0 || m < 0 || ns < 0 || b.samples.samples_per_segment < 1) return broken("negative sizes");
+    int offset = 0;
+    for (const auto& c : h.at("segment_counts")) {
+      std::vector<int> segs;
+      for (int k = 0, n = c.get<int>(); k < n; ++k, offset += b.samples.samples_per_segment + 1) segs.push_back(offset);
+      b.samples.segment_offset.push_back(std::move(segs));
+    }
+    if (offset != ns) return broken("segment counts do not match the sample count");
+    for (const auto& p : h.at("domain").at("boundary")) b.mesh.domain.boundary.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+    b.mesh.domain.is_cage = h.at("domain").at("is_cage").get<bool>();
+  } catch (const std::exception& e) {
+    return broken(std::string("header: ") + e.what());
+  }
+  Reader r(s, 16 + std::size_t(len));
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMat V(nv, 2), W(nv, m);
+  Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> F(nf, 3);
+  b.mesh.kind.resize(std::size_t(nv));
+  b.mesh.cage_edge.resize(std::size_t(nv));
+  b.mesh.cage_t.resize(std::size_t(nv));
+  b.mesh.handle_vertex.resize(std::size_t(m));
+  b.samples.position.resize(std::size_t(ns));
+  b.samples.triangle.resize(std::size_t(ns));
+  b.samples.bary.resize(std::size_t(ns));
+  b.samples.outside.resize(std::size_t(ns));
+  const bool ok = r.get(V.data(), std::size_t(V.size())) && r.get(F.data(), std::size_t(F.size())) &&
+                  r.get(b.mesh.kind.data(), b.mesh.kind.size()) && r.get(b.mesh.cage_edge.data(), b.mesh.cage_edge.size()) &&
+                  r.get(b.mesh.cage_t.data(), b.mesh.cage_t.size()) &&
+                  r.get(b.mesh.handle_vertex.data(), b.mesh.handle_vertex.size()) && r.get(W.data(), std::size_t(W.size())) &&
+                  r.get(b.samples.position.data(), b.samples.position.size()) &&
+                  r.get(b.samples.triangle.data(), b.samples.triangle.size()) &&
+                  r.get(b.samples.bary.data(), b.samples.bary.size()) &&
+                  r.get(b.samples.outside.data(), b.samples.outside.size()) && r.at_end();
+  if (!ok) return broken("truncated or too long");
+  for (int f = 0; f < nf; ++f)
+    for (int c = 0; c < 3; ++c)
+      if (F(f, c) < 0 || F(f, c) >= nv) return broken("triangle " + std::to_string(f) + " has a bad vertex index");
+  for (int hv : b.mesh.handle_vertex)
+    if (hv < 0 || hv >= nv) return broken("bad handle vertex index");
+  for (int t : b.samples.triangle)
+    if (t < 0 || t >= nf) return broken("bad sample triangle index");
+  b.mesh.V = V;
+  b.mesh.F = F;
+  b.vertex_weights = W;
+  rebuild_sample_matrix(b.samples, nv, b.mesh.F);
+  b.sample_weights = (b.samples.matrix * b.vertex_weights).sparseView(0.0, 0.0);
+  return b;
+}
+
+}  // namespace dcshape

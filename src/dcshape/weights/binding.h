@@ -1,0 +1,85 @@
+// Binding: a rig bound to a document — the mesh, every vertex's and every sample's weights, the
+// options used and a fingerprint of what was bound, so that a binding cached beside the rig can
+// be reused until the document's geometry or the handles' rest positions change.
+//
+// Index: BindOptions · BindProgress · Binding · bind (the paper's precomputation step) ·
+// geometry_fingerprint · save_binding / load_binding (the .dcbind file, see below).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "dcshape/deform/rig.h"
+#include "dcshape/mesh/bind_mesh.h"
+#include "dcshape/weights/bbw.h"
+#include "dcshape/weights/bbw_solver.h"
+
+namespace dcshape {
+
+struct BindOptions {
+  MeshOptions mesh;
+  BbwSolverOptions solver;
+};
+
+/// What bind is doing: stage "meshing" (index = total = 0) or "weights" (handle `index` of
+/// `total` done). Return false to cancel.
+struct BindStage {
+  const char* stage = "";
+  int index = 0;
+  int total = 0;
+};
+using BindProgress = std::function<bool(const BindStage&)>;
+
+/// Quality and cost figures of a bind (not saved).
+struct BindReport {
+  double mesh_seconds = 0;
+  double weights_seconds = 0;
+  double factor_seconds = 0;
+  KktReport kkt;                   ///< of the un-normalized QP solutions
+  double max_row_sum_error = 0;    ///< max |Σ_i w_i − 1| over vertices before normalizing
+  double min_weight = 0, max_weight = 0;  ///< after normalizing
+  int inserted_samples = 0;
+  std::vector<int> iterations;     ///< #handles active-set iterations
+};
+
+struct Binding {
+  BindMesh mesh;
+  SampleMap samples;
+  /// #V by #handles, rows normalized to sum to one (partition of unity), in [0, 1].
+  Eigen::MatrixXd vertex_weights;
+  /// #samples by #handles = samples.matrix · vertex_weights, exact zeros dropped.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights;
+  BindOptions options;
+  std::uint64_t fingerprint = 0;  ///< geometry_fingerprint of the document and rig bound
+
+  int handle_count() const { return int(vertex_weights.cols()); }
+  /// True when `doc` and `rig` have the geometry and rest positions this binding was made for.
+  bool matches(const Document& doc, const Rig& rig) const;
+};
+
+/// 64-bit FNV-1a over the canvas size, every control point of every path (path and segment
+/// structure included) and every handle's and cage vertex's rest position. Colours, blur, the
+/// handles' transforms and the cage target do not enter: changing them keeps a binding valid.
+std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig);
+
+/// Meshes the domain and computes the weights. `name` (the rig file) prefixes input errors.
+/// Cancellation returns Error{"cancelled"}; nothing is kept.
+Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& options = {},
+                     BindReport* report = nullptr, const BindProgress& progress = {},
+                     const std::string& name = "rig");
+
+/// The .dcbind file: the 8 bytes "DCBIND01", a little-endian uint64 length and that many bytes
+/// of JSON header ({"version": 1, "fingerprint": "<16 hex digits>", "options": {...},
+/// "vertices", "triangles", "handles", "samples", "samples_per_segment", "segment_counts"}),
+/// then raw little-endian arrays: V (#V×2 float64, row-major), F (#F×3 int32), vertex kinds
+/// (#V uint8), cage_edge (#V int32), cage_t (#V float64), handle vertices (#handles int32),
+/// weights (#V×#handles float64, row-major), sample positions (#S×2 float64), sample triangles
+/// (#S int32), barycentric coordinates (#S×3 float64), outside flags (#S uint8). Written
+/// atomically. The sample weights are recomputed on load.
+Status save_binding(const Binding& binding, const std::string& path);
+Result<Binding> load_binding(const std::string& path);
+
+}  // namespace dcshape

@@ -1,0 +1,74 @@
+// Rig JSON: round trip with unknown fields kept, messages that name the JSON path.
+#include <gtest/gtest.h>
+
+#include "dcshape/deform/rig.h"
+
+namespace dcshape {
+namespace {
+
+TEST(Rig, RoundTripKeepsUnknownFields) {
+  const std::string text = R"({"version": 1, "author": "me",
+    "handles": [{"rest": [10, 20], "translate": [1, 2], "rotate": 30, "scale": 2, "colour": "red"}],
+    "cage": {"rest": [[0, 0], [100, 0], [50, 80]], "target": [[0, 0], [110, 0], [50, 90]], "locked": true}})";
+  Result<Rig> r = parse_rig(text, "rig.json");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->handles.size(), 1u);
+  EXPECT_EQ(r->handles[0].rest, Vec2(10, 20));
+  EXPECT_EQ(r->handles[0].rotate_deg, 30);
+  EXPECT_EQ(r->cage.rest.size(), 3u);
+  EXPECT_EQ(r->handle_count(), 4);
+  EXPECT_EQ(r->handle_rest(3), Vec2(10, 20));
+  Result<Rig> again = parse_rig(write_rig(*r), "again.json");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->extra["author"], "me");
+  EXPECT_EQ(again->extra["handles"][0]["colour"], "red");
+  EXPECT_EQ(again->extra["cage"]["locked"], true);
+  EXPECT_EQ(again->cage.target[1], Vec2(110, 0));
+  EXPECT_EQ(again->handles[0].translate, Vec2(1, 2));
+  EXPECT_EQ(again->handles[0].scale, 2);
+}
+
+TEST(Rig, TransformIsASimilarityAboutTheRest) {
+  PointHandle h;
+  h.rest = {10, 10};
+  h.translate = {5, 0};
+  h.rotate_deg = 90;
+  h.scale = 2;
+  const Vec2 q = h.apply({11, 10});
+  EXPECT_NEAR(q.x, 15, 1e-12);
+  EXPECT_NEAR(q.y, 12, 1e-12);
+  EXPECT_EQ(h.apply(h.rest), h.rest + h.translate);
+}
+
+TEST(Rig, EmptyListsAndAbsentListsAreFine) {
+  Result<Rig> r = parse_rig(R"({"version": 1})", "r.json");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->handle_count(), 0);
+  r = parse_rig(R"({"version": 1, "handles": [], "cage": {"rest": []}})", "r.json");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->handle_count(), 0);
+}
+
+TEST(Rig, ErrorsNameTheFileAndTheJsonPath) {
+  auto err = [](const std::string& text) {
+    Result<Rig> r = parse_rig(text, "rig.json");
+    return r.ok() ? std::string("ok") : r.error().message;
+  };
+  EXPECT_EQ(err(R"({"version": 1, "handles": [{"rest": [0, 0]}, {"rest": [1, 1]}, {"rest": [1]}]})"),
+            "rig.json: handles[2].rest: expected [x, y] numbers");
+  EXPECT_NE(err(R"({"version": 2})").find("version"), std::string::npos);
+  EXPECT_NE(err(R"({"handles": []})").find("version"), std::string::npos);
+  EXPECT_NE(err("{").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(err(R"({"version": 1, "handles": [{"rest": [1e999, 0]}]})"), "ok");
+  EXPECT_NE(err(R"({"version": 1, "handles": [{"rest": [0, 0], "scale": "x"}]})").find("handles[0].scale"),
+            std::string::npos);
+  EXPECT_NE(err(R"({"version": 1, "cage": {"rest": [[0, 0], [1, 0], [0, 1]], "target": [[0, 0]]}})").find("cage.target"),
+            std::string::npos);
+  EXPECT_NE(err(R"({"version": 1, "cage": {"rest": [[0, 0], [1, "a"]]}})").find("cage.rest[1]"), std::string::npos);
+  Result<Rig> missing = read_rig("/nonexistent/rig.json");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("/nonexistent/rig.json"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dcshape

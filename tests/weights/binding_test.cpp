@@ -1,0 +1,122 @@
+// Binding files: save/load round trip, fingerprint mismatch, broken files; the bind command.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "common/run_cli.h"
+#include "dcshape/weights/binding.h"
+
+namespace dcshape {
+namespace {
+
+Document doc() {
+  Document d;
+  d.width = 100;
+  d.height = 100;
+  Path a;
+  a.points = {{20, 50}, {40, 10}, {60, 90}, {80, 50}};
+  d.paths = {a};
+  return d;
+}
+
+Rig rig() {
+  Rig r;
+  r.handles = {PointHandle{{30, 30}, {}, 0, 1}, PointHandle{{70, 70}, {}, 0, 1}};
+  return r;
+}
+
+std::string temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)).string();
+}
+
+TEST(Binding, SaveLoadRoundTripAndFingerprint) {
+  BindOptions o;
+  o.mesh.samples_per_segment = 20;
+  Result<Binding> b = bind(doc(), rig(), o);
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  EXPECT_TRUE(b->matches(doc(), rig()));
+  const std::string path = temp("b.dcbind");
+  const Status saved = save_binding(*b, path);
+  ASSERT_TRUE(saved.ok()) << saved.error().message;
+  Result<Binding> l = load_binding(path);
+  ASSERT_TRUE(l.ok()) << l.error().message;
+  EXPECT_EQ(l->mesh.V, b->mesh.V);
+  EXPECT_EQ(l->mesh.F, b->mesh.F);
+  EXPECT_EQ(l->vertex_weights, b->vertex_weights);
+  EXPECT_EQ(l->mesh.handle_vertex, b->mesh.handle_vertex);
+  EXPECT_EQ(l->samples.size(), b->samples.size());
+  EXPECT_EQ(l->fingerprint, b->fingerprint);
+  EXPECT_EQ(l->options.mesh.samples_per_segment, 20);
+  EXPECT_EQ(Eigen::MatrixXd(l->sample_weights), Eigen::MatrixXd(b->sample_weights));
+  EXPECT_TRUE(l->matches(doc(), rig()));
+  // Moving a control point or a handle's rest invalidates it; a handle's transform does not.
+  Document moved = doc();
+  moved.paths[0].points[1].x += 0.01;
+  EXPECT_FALSE(l->matches(moved, rig()));
+  Rig r2 = rig();
+  r2.handles[1].rest.y += 1;
+  EXPECT_FALSE(l->matches(doc(), r2));
+  Rig r3 = rig();
+  r3.handles[1].translate = {5, 5};
+  r3.handles[0].rotate_deg = 10;
+  EXPECT_TRUE(l->matches(doc(), r3));
+  // Broken files are refused with the path in the message.
+  { std::ofstream(path, std::ios::binary | std::ios::trunc) << "DCBIND01garbage"; }
+  Result<Binding> bad = load_binding(path);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find(path), std::string::npos);
+  std::filesystem::remove(path);
+}
+
+using testing::CliRun;
+using testing::run_cli;
+
+TEST(BindCli, RigInitThenBind) {
+  const std::string xml = std::string("'") + DCSHAPE_DATA_DIR + "/examples/lady_bug.xml'";
+  const std::string rig_path = temp("cage.json"), out = temp("lb.dcbind"), svg = temp("lb.svg"), obj = temp("lb.obj");
+  CliRun r = run_cli("rig init " + xml + " --default-cage --margin 5 -o '" + rig_path + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_cli("bind " + xml + " --rig '" + rig_path + "' --samples 10 --merge-tolerance 6 -o '" + out +
+              "' --mesh-svg '" + svg + "' --mesh-obj '" + obj + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* k : {"mesh_vertices", "handles", "mesh_seconds", "weights_seconds", "seconds_per_handle",
+                        "peak_rss_mb", "kkt_residual", "min_weight", "max_weight", "max_row_sum_error"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["handles"], 4);
+  EXPECT_LT(j["kkt_residual"].get<double>(), 1e-9);
+  EXPECT_TRUE(load_binding(out).ok());
+  EXPECT_GT(std::filesystem::file_size(svg), 1000u);
+  EXPECT_GT(std::filesystem::file_size(obj), 1000u);
+  for (const auto& f : {rig_path, out, svg, obj}) std::filesystem::remove(f);
+}
+
+TEST(BindCli, BadInputExits1AndUsageErrors2) {
+  const std::string xml = std::string("'") + DCSHAPE_DATA_DIR + "/examples/poivron.xml'";
+  const std::string rig_path = temp("bad.json");
+  CliRun r = run_cli("bind " + xml + " --rig /nonexistent/rig.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/nonexistent/rig.json"), std::string::npos);
+  auto with_rig = [&](const std::string& text) {
+    { std::ofstream(rig_path) << text; }
+    return run_cli("bind " + xml + " --rig '" + rig_path + "' --samples 5");
+  };
+  for (const char* text : {R"({"version": 1})", R"({"version": 1, "handles": [{"rest": [-900, 0]}]})",
+                           R"({"version": 1, "handles": [{"rest": [100, 100]}, {"rest": [100, 100]}]})",
+                           R"({"version": 1, "cage": {"rest": [[0, 0], [500, 500], [500, 0], [0, 600]]}})",
+                           R"({"version": 1, "cage": {"rest": [[0, 0], [500, 0], [600, 0]]}})", "{broken"}) {
+    r = with_rig(text);
+    EXPECT_EQ(r.status, 1) << text;
+    EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(run_cli("bind " + xml).status, 2);
+  EXPECT_EQ(run_cli("rig init " + xml + " -o '" + rig_path + "'").status, 2);
+  EXPECT_EQ(run_cli("rig init " + xml + " --points 1,x -o '" + rig_path + "'").status, 2);
+  std::filesystem::remove(rig_path);
+}
+}  // namespace
+}  // namespace dcshape
