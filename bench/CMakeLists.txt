@@ -5,3 +5,7 @@ target_compile_definitions(render_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA
 add_executable(bind_bench bind_bench.cpp)
 target_link_libraries(bind_bench PRIVATE dcshape::core)
 target_compile_definitions(bind_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")
+find_package(benchmark REQUIRED)
+add_executable(micro_bench micro_bench.cpp)
+target_link_libraries(micro_bench PRIVATE dcshape::core benchmark::benchmark)
+target_compile_definitions(micro_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")
