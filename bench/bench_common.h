@@ -2,10 +2,14 @@
 #pragma once
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <optional>
+#include <type_traits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,6 +44,30 @@ inline double median(std::vector<double> v) {
 
 inline double now_ms() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Runs `work()` in a forked child and returns its result (a trivially copyable row), so that
+/// each dataset's peak memory is its own; nullopt if the child died.
+template <class Row, class Work>
+std::optional<Row> run_in_child(Work&& work) {
+  static_assert(std::is_trivially_copyable_v<Row>);
+  int fd[2];
+  if (pipe(fd) != 0) return std::nullopt;
+  const pid_t pid = fork();
+  if (pid < 0) return std::nullopt;
+  if (pid == 0) {
+    close(fd[0]);
+    const Row row = work();
+    _exit(write(fd[1], &row, sizeof row) == ssize_t(sizeof row) ? 0 : 2);
+  }
+  close(fd[1]);
+  Row row{};
+  const bool got = read(fd[0], &row, sizeof row) == ssize_t(sizeof row);
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!got) return std::nullopt;
+  return row;
 }
 
 #ifdef NDEBUG

@@ -8,8 +8,6 @@
 // cells in row order, each handle at its cell centre plus a uniform jitter of ±25 % of the cell,
 // std::mt19937 seeded with 42. The cage of lady_bug: 12 vertices on an ellipse around the same
 // box (radii = half-diagonal scaled so the polygon contains the box, plus 10 px).
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -120,21 +118,10 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   int failures = 0;
   for (const Case& c : cases) {
-    int fd[2];
-    if (pipe(fd) != 0) return 1;
-    const pid_t pid = fork();
-    if (pid == 0) {
-      close(fd[0]);
-      const Row row = run(data + "/" + c.file, c.cage, c.handles, c.reference);
-      if (write(fd[1], &row, sizeof row) != ssize_t(sizeof row)) _exit(2);
-      _exit(0);
-    }
-    close(fd[1]);
-    Row row{};
-    const bool got = read(fd[0], &row, sizeof row) == ssize_t(sizeof row);
-    close(fd[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const std::optional<Row> result =
+        run_in_child<Row>([&] { return run(data + "/" + c.file, c.cage, c.handles, c.reference); });
+    const bool got = result.has_value();
+    const Row row = got ? *result : Row{};
     if (!got || !row.ok) {
       std::printf("| %s | failed: %s |\n", c.file, got ? row.error : "benchmark process died");
       ++failures;

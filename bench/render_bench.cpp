@@ -4,8 +4,6 @@
 // Usage: render_bench [--frames N] [--threads N] [--data DIR] [FILE ...]
 // Without FILEs it runs poivron, lady_bug, roses and dolphin from the bundled data folder.
 // Each dataset runs in a child process so that its peak memory is its own.
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -156,22 +154,10 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   int failures = 0;
   for (const std::string& f : files) {
-    int fd[2];
-    if (pipe(fd) != 0) return 1;
-    const pid_t pid = fork();
-    if (pid == 0) {
-      close(fd[0]);
-      const bool is_poivron = f.find("poivron") != std::string::npos;
-      Row row = run(f, frames, threads, is_poivron);
-      if (write(fd[1], &row, sizeof row) != ssize_t(sizeof row)) _exit(2);
-      _exit(0);
-    }
-    close(fd[1]);
-    Row row{};
-    const bool got = read(fd[0], &row, sizeof row) == ssize_t(sizeof row);
-    close(fd[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const bool is_poivron = f.find("poivron") != std::string::npos;
+    const std::optional<Row> result = run_in_child<Row>([&] { return run(f, frames, threads, is_poivron); });
+    const bool got = result.has_value();
+    const Row row = got ? *result : Row{};
     if (!got || !row.ok) {
       std::printf("| %s | failed: %s |\n", f.c_str(), got ? row.error : "benchmark process died");
       ++failures;
