@@ -104,7 +104,10 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   // frame or the previous one are recomputed on every level.
   const bool same_depth = solver_.options().coarsest_unknowns == options.solver.coarsest_unknowns;
   solver_.options() = options.solver;
-  if (rasterizer_.was_reset() || !same_depth || !operator_ready_ ||
+  // When the curves touched a large part of the image (dense files), a full rebuild in parallel
+  // is cheaper than the serial incremental update (roses: 1.8 ms against 11 ms).
+  const bool many_changed = rasterizer_.changed_pixels().size() * 8 > std::size_t(W) * std::size_t(H);
+  if (rasterizer_.was_reset() || many_changed || !same_depth || !operator_ready_ ||
       !solver_.update_operator(system_, rasterizer_.changed_pixels()))
     solver_.set_operator(system_, pool_.get());
   operator_ready_ = true;
