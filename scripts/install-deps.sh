@@ -3,12 +3,13 @@
 # Runs apt-get as root (directly, or through sudo when not root). Never downloads anything else.
 set -euo pipefail
 
+# What the library, the command-line tool, the tests and the benchmarks build with. (The editor
+# will add GLFW, Dear ImGui and Xvfb; the fuzzers clang.)
 packages=(
-  build-essential cmake ninja-build pkg-config clang
+  build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libglfw3-dev libimgui-dev libgl-dev xvfb xauth
+  libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev
+  libgtest-dev libbenchmark-dev
 )
 
 missing=()
