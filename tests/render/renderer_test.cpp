@@ -152,6 +152,23 @@ TEST(Renderer, WarmRenderEqualsColdRender) {
   EXPECT_LE(warm_iterations, r.stats().solve.iterations);
 }
 
+TEST(Renderer, RefusesNonFiniteOrHugeCoordinatesAndNamesThePoint) {
+  Document doc;
+  doc.width = doc.height = 32;
+  doc.paths.push_back(line_path({1, 1}, {30, 30}, {255, 0, 0}, {0, 0, 255}));
+  doc.paths.push_back(line_path({1, 30}, {30, 1}, {255, 0, 0}, {0, 0, 255}));
+  Renderer r(1);
+  for (double bad : {std::nan(""), HUGE_VAL, 1e300}) {
+    Document d = doc;
+    d.paths[1].points[2].y = bad;
+    Image out;
+    Status s = r.render_into(d, {}, out);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error().message.find("path 2, control point 3"), std::string::npos) << s.error().message;
+  }
+  EXPECT_TRUE(r.render(doc, {}).ok());
+}
+
 TEST(Renderer, EmptyDocumentRendersBlack) {
   Document doc;
   doc.width = 32;

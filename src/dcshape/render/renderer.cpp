@@ -38,6 +38,20 @@ Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions
   return std::pair<int, int>{int(w), int(h)};
 }
 
+Status check_renderable(const Document& doc) {
+  for (std::size_t i = 0; i < doc.paths.size(); ++i) {
+    const Path& p = doc.paths[i];
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+      const Vec2 q = p.points[k];
+      if (!is_finite(q) || std::fabs(q.x) > kMaxRenderCoordinate || std::fabs(q.y) > kMaxRenderCoordinate)
+        return Error{"path " + std::to_string(i + 1) + ", control point " + std::to_string(k + 1) +
+                     ": coordinates (" + std::to_string(q.x) + ", " + std::to_string(q.y) +
+                     ") are not finite or beyond ±1e9 px; nothing was rendered"};
+    }
+  }
+  return Status::success();
+}
+
 Renderer::Renderer(int threads) : pool_(std::make_shared<ThreadPool>(threads)) {}
 Renderer::Renderer(std::shared_ptr<ThreadPool> pool) : pool_(std::move(pool)) {}
 
@@ -86,6 +100,7 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   const auto t0 = std::chrono::steady_clock::now();
   Result<std::pair<int, int>> size = output_size(doc, options);
   if (!size) return size.error();
+  if (Status ok = check_renderable(doc); !ok) return ok;
   const auto [W, H] = *size;
   stats_ = RenderStats{};
   stats_.width = W;

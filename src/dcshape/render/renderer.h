@@ -41,6 +41,15 @@ struct RenderStats {
   SolveStats solve;
 };
 
+/// Control points farther out than this (pixels) are refused by the renderer: beyond it float
+/// rasterization loses the sub-pixel precision the cuts need.
+inline constexpr double kMaxRenderCoordinate = 1e9;
+
+/// Every control point finite and within ±kMaxRenderCoordinate; else an Error naming the path
+/// and point (1-based). Documents from the readers always pass (they refuse more); this guards
+/// documents built or deformed in code, so that NaN never reaches the rasterizer.
+Status check_renderable(const Document& doc);
+
 /// Output size for `doc` under `options` (width, height ≥ 1), or an Error if too large.
 Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions& options);
 
