@@ -104,14 +104,18 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
   const double tol = opt.merge_tolerance;
 
   // Samples, numbered path by path, segment by segment.
-  const int n = opt.samples_per_segment;
+  const int n = opt.at_control_points ? 3 : opt.samples_per_segment;
   map.samples_per_segment = n;
   map.segment_offset.resize(doc.paths.size());
   for (std::size_t p = 0; p < doc.paths.size(); ++p) {
     const Path& path = doc.paths[p];
     for (int s = 0; s < path.segment_count(); ++s) {
       map.segment_offset[p].push_back(int(map.position.size()));
-      for (Vec2 q : path.segment(s).sample(n)) map.position.push_back(q);
+      if (opt.at_control_points) {
+        for (int k = 0; k < 4; ++k) map.position.push_back(path.points[std::size_t(3 * s + k)]);
+      } else {
+        for (Vec2 q : path.segment(s).sample(n)) map.position.push_back(q);
+      }
     }
   }
   const std::size_t S = map.position.size();

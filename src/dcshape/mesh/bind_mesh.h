@@ -25,6 +25,10 @@ namespace dcshape {
 
 struct MeshOptions {
   int samples_per_segment = 100;  ///< Cubic::sample(n): n+1 samples per segment, n ≥ 1
+  /// The paper's other option (its Fig. 8): bind the control points instead of curve samples.
+  /// The "samples" are then each segment's four control points (samples_per_segment is 3 in
+  /// the SampleMap) and the deformation skins them directly, without a refit.
+  bool at_control_points = false;
   /// A sample closer than this to a vertex already placed (or to the cage boundary) is not made
   /// a vertex; it still gets weights by interpolation in its triangle. Pixels. 3 px: see the
   /// README (binding) for the measurement behind it.
@@ -52,7 +56,8 @@ struct BindMesh {
   Domain domain;
 };
 
-/// Where each curve sample sits in the mesh. Samples are numbered path by path, segment by
+/// Where each curve sample sits in the mesh (with MeshOptions::at_control_points, "sample" k of
+/// a segment is its control point k). Samples are numbered path by path, segment by
 /// segment, k = 0..n within a segment (so a joint appears twice: end of one segment, start of
 /// the next): index = segment_offset[path][segment] + k.
 struct SampleMap {

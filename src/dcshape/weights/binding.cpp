@@ -42,7 +42,8 @@ nlohmann::json options_json(const BindOptions& o) {
           {"max_edge", o.mesh.max_edge},
           {"margin", o.mesh.domain.margin},
           {"coincident_tolerance", o.mesh.domain.coincident_tolerance},
-          {"max_iterations", o.solver.max_iterations}};
+          {"max_iterations", o.solver.max_iterations},
+          {"at_control_points", o.mesh.at_control_points}};
 }
 
 BindOptions options_from_json(const nlohmann::json& j) {
@@ -54,6 +55,7 @@ BindOptions options_from_json(const nlohmann::json& j) {
   o.mesh.domain.margin = j.at("margin").get<double>();
   o.mesh.domain.coincident_tolerance = j.at("coincident_tolerance").get<double>();
   o.solver.max_iterations = j.at("max_iterations").get<int>();
+  o.mesh.at_control_points = j.value("at_control_points", false);
   return o;
 }
 
@@ -103,6 +105,8 @@ std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig) {
 bool Binding::matches(const Document& doc, const Rig& rig) const {
   return fingerprint == geometry_fingerprint(doc, rig) && rig.handle_count() == handle_count();
 }
+
+bool Binding::made_with(const BindOptions& o) const { return options_json(options) == options_json(o); }
 
 Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& options, BindReport* report,
                      const BindProgress& progress, const std::string& name) {

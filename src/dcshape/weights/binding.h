@@ -56,6 +56,9 @@ struct Binding {
   std::uint64_t fingerprint = 0;  ///< geometry_fingerprint of the document and rig bound
 
   int handle_count() const { return int(vertex_weights.cols()); }
+  /// True when this binding was made with the same meshing and solver settings as `o` (the
+  /// number of threads aside): a cached binding is reused only then.
+  bool made_with(const BindOptions& o) const;
   /// True when `doc` and `rig` have the geometry and rest positions this binding was made for.
   bool matches(const Document& doc, const Rig& rig) const;
 };
