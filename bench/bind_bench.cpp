@@ -3,11 +3,8 @@
 // timed on the same problem in the same run. One forked process per dataset, so peak memory is
 // per dataset.
 //
-// Handle protocol (deterministic): point handles on a jittered grid over the bounding box of all
-// control points shrunk by 10 % on each side — ⌈√m⌉ columns, ⌈m / columns⌉ rows, the first m
-// cells in row order, each handle at its cell centre plus a uniform jitter of ±25 % of the cell,
-// std::mt19937 seeded with 42. The cage of lady_bug: 12 vertices on an ellipse around the same
-// box (radii = half-diagonal scaled so the polygon contains the box, plus 10 px).
+// Handle protocol (deterministic, dcshape/deform/rig_presets.h): point handles from
+// grid_handles(doc, m, seed 42), the cage of lady_bug from ellipse_cage(doc, 12).
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +14,7 @@
 
 #include "bench_common.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/deform/rig_presets.h"
 #include "dcshape/weights/binding.h"
 
 using namespace dcshape;
@@ -33,37 +31,6 @@ struct Row {
   int iterations = 0;
 };
 
-Rig jittered_grid(const Document& doc, int m) {
-  Box2 b = doc.control_bounds();
-  const Vec2 shrink{0.1 * b.width(), 0.1 * b.height()};
-  b.min += shrink;
-  b.max -= shrink;
-  const int cols = int(std::ceil(std::sqrt(double(m)))), rows = (m + cols - 1) / cols;
-  const double cw = b.width() / cols, ch = b.height() / rows;
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
-  Rig rig;
-  for (int k = 0; k < m; ++k) {
-    const int r = k / cols, c = k % cols;
-    const double jx = jitter(rng), jy = jitter(rng);
-    rig.handles.push_back(PointHandle{{b.min.x + (c + 0.5 + jx) * cw, b.min.y + (r + 0.5 + jy) * ch}, {}, 0, 1});
-  }
-  return rig;
-}
-
-Rig ellipse_cage(const Document& doc, int n) {
-  const Box2 b = doc.control_bounds();
-  const Vec2 c = (b.min + b.max) * 0.5;
-  const double k = std::sqrt(2.0) / std::cos(M_PI / n);
-  Rig rig;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * M_PI * i / n;
-    rig.cage.rest.push_back({c.x + (0.5 * b.width() * k + 10) * std::cos(a), c.y + (0.5 * b.height() * k + 10) * std::sin(a)});
-  }
-  rig.cage.target = rig.cage.rest;
-  return rig;
-}
-
 Row run(const std::string& file, bool cage, int handles, bool reference) {
   Row row;
   Result<LoadedDocument> doc = load_document(file);
@@ -71,7 +38,7 @@ Row run(const std::string& file, bool cage, int handles, bool reference) {
     std::snprintf(row.error, sizeof row.error, "%s", doc.error().message.c_str());
     return row;
   }
-  const Rig rig = cage ? ellipse_cage(doc->document, handles) : jittered_grid(doc->document, handles);
+  const Rig rig = cage ? ellipse_cage(doc->document, handles) : grid_handles(doc->document, handles);
   BindReport rep;
   Result<Binding> b = bind(doc->document, rig, {}, &rep);
   if (!b) {

@@ -1,6 +1,6 @@
 # Numbered examples: small programs over the library. They build with everything else and
 # CTest runs each on the bundled data, so they cannot rot.
-foreach(example 01_info 02_render 03_local_edit)
+foreach(example 01_info 02_render 03_local_edit 04_deform)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE dcshape::core)
 endforeach()
@@ -9,4 +9,6 @@ if(DCSHAPE_BUILD_TESTS)
   add_test(NAME example_02_render COMMAND 02_render "${DCSHAPE_DATA_DIR}/examples/lady_bug.xml"
            "${CMAKE_CURRENT_BINARY_DIR}/02_render.png")
   add_test(NAME example_03_local_edit COMMAND 03_local_edit "${DCSHAPE_DATA_DIR}/examples/poivron.xml")
+  add_test(NAME example_04_deform COMMAND 04_deform "${DCSHAPE_DATA_DIR}/examples/poivron.xml"
+           "${CMAKE_CURRENT_BINARY_DIR}/04_deform.xml")
 endif()

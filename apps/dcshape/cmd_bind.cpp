@@ -12,6 +12,23 @@
 
 namespace dcshape::cli {
 
+void add_bind_options(CLI::App* cmd, BindOptions& options) {
+  cmd->add_option("--samples", options.mesh.samples_per_segment, "Samples per curve segment")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--merge-tolerance", options.mesh.merge_tolerance,
+                  "Samples closer than this (pixels) to a mesh vertex are interpolated, not meshed")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--min-angle", options.mesh.min_angle_deg, "Minimum triangle angle, degrees")
+      ->capture_default_str()->check(CLI::Range(0.0, 30.0));
+  cmd->add_option("--max-edge", options.mesh.max_edge,
+                  "Longest triangle edge, pixels (0: domain diagonal / 20)")->capture_default_str();
+  cmd->add_option("--margin", options.mesh.domain.margin,
+                  "Point handles: margin around the paths, pixels")->capture_default_str();
+  cmd->add_option("--threads", options.solver.threads, "Handles solved in parallel")->capture_default_str();
+  cmd->add_flag("--at-control-points", options.mesh.at_control_points,
+               "Bind the control points instead of curve samples (the paper's Fig. 8 comparison; no refit)");
+}
+
 Runner add_bind_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bind", "Mesh the domain of a rig and compute its bounded biharmonic weights");
   struct Args {
@@ -25,18 +42,7 @@ Runner add_bind_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Write the binding (.dcbind) here");
   cmd->add_option("--mesh-obj", args->obj, "Write the mesh as Wavefront OBJ");
   cmd->add_option("--mesh-svg", args->svg, "Write the mesh as SVG (triangles, constrained vertices, handles)");
-  cmd->add_option("--samples", args->options.mesh.samples_per_segment, "Samples per curve segment")
-      ->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--merge-tolerance", args->options.mesh.merge_tolerance,
-                  "Samples closer than this (pixels) to a mesh vertex are interpolated, not meshed")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("--min-angle", args->options.mesh.min_angle_deg, "Minimum triangle angle, degrees")
-      ->capture_default_str()->check(CLI::Range(0.0, 30.0));
-  cmd->add_option("--max-edge", args->options.mesh.max_edge,
-                  "Longest triangle edge, pixels (0: domain diagonal / 20)")->capture_default_str();
-  cmd->add_option("--margin", args->options.mesh.domain.margin,
-                  "Point handles: margin around the paths, pixels")->capture_default_str();
-  cmd->add_option("--threads", args->options.solver.threads, "Handles solved in parallel")->capture_default_str();
+  add_bind_options(cmd, args->options);
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   return [args]() -> int {
     Result<LoadedDocument> loaded = load_and_warn(args->file);

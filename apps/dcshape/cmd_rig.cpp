@@ -1,9 +1,11 @@
-// dcshape rig init FILE (--points x,y ... | --cage x,y ... | --default-cage [--margin PX]) -o RIG.json
+// dcshape rig init FILE (--points x,y ... | --cage x,y ... | --default-cage | --grid N | --ellipse-cage N)
+//   [--margin PX] -o RIG.json
 #include <cstdio>
 #include <sstream>
 
 #include "dcshape/command.h"
 #include "dcshape/deform/rig.h"
+#include "dcshape/deform/rig_presets.h"
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/mesh/domain.h"
 
@@ -30,19 +32,27 @@ Runner add_rig_command(CLI::App& app) {
     std::vector<std::string> points, cage;
     bool default_cage = false;
     double margin = 10.0;
+    int grid = 0, ellipse = 0;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("FILE", args->file, "The document the rig is for")->required();
   auto* pts = cmd->add_option("--points", args->points, "Point handles x,y (pixels) ...");
   auto* cage = cmd->add_option("--cage", args->cage, "Cage vertices x,y (pixels) ..., in order");
   auto* def = cmd->add_flag("--default-cage", args->default_cage, "A rectangle around all paths");
+  auto* grid = cmd->add_option("--grid", args->grid,
+                               "N point handles on a jittered grid over the paths (deterministic, seed 42)")
+                   ->check(CLI::Range(1, 10000));
+  auto* ell = cmd->add_option("--ellipse-cage", args->ellipse, "A cage of N vertices on an ellipse around the paths")
+                  ->check(CLI::Range(3, 10000));
   cmd->add_option("--margin", args->margin, "Default cage: margin around the paths, pixels")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Rig file to write")->required();
-  pts->excludes(cage)->excludes(def);
-  cage->excludes(def);
+  pts->excludes(cage)->excludes(def)->excludes(grid)->excludes(ell);
+  cage->excludes(def)->excludes(grid)->excludes(ell);
+  def->excludes(grid)->excludes(ell);
+  grid->excludes(ell);
   return [args]() -> int {
-    if (args->points.empty() && args->cage.empty() && !args->default_cage) {
-      std::fprintf(stderr, "dcshape: error: rig init: give --points, --cage or --default-cage\n");
+    if (args->points.empty() && args->cage.empty() && !args->default_cage && args->grid == 0 && args->ellipse == 0) {
+      std::fprintf(stderr, "dcshape: error: rig init: give --points, --cage, --default-cage, --grid or --ellipse-cage\n");
       return kExitUsage;
     }
     Result<LoadedDocument> loaded = load_and_warn(args->file);
@@ -75,6 +85,8 @@ Runner add_rig_command(CLI::App& app) {
       rig.cage.rest = {box.min - Vec2{g, g}, {box.max.x + g, box.min.y - g}, box.max + Vec2{g, g},
                        {box.min.x - g, box.max.y + g}};
     }
+    if (args->grid > 0) rig.handles = grid_handles(doc, args->grid).handles;
+    if (args->ellipse > 0) rig.cage = ellipse_cage(doc, args->ellipse, args->margin).cage;
     rig.cage.target = rig.cage.rest;
     DomainOptions dopt;
     dopt.margin = args->margin;

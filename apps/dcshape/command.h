@@ -8,6 +8,7 @@
 
 #include "dcshape/formats/document_io.h"
 #include "dcshape/util/result.h"
+#include "dcshape/weights/binding.h"
 
 namespace dcshape::cli {
 
@@ -24,6 +25,11 @@ Runner add_render_command(CLI::App& app);
 Runner add_edit_command(CLI::App& app);
 Runner add_bind_command(CLI::App& app);
 Runner add_rig_command(CLI::App& app);
+Runner add_deform_command(CLI::App& app);
+
+/// The meshing and weight options shared by `bind` and `deform` (--samples, --merge-tolerance,
+/// --min-angle, --max-edge, --margin, --threads, --at-control-points).
+void add_bind_options(CLI::App* cmd, BindOptions& options);
 
 /// Prints "dcshape: error: MESSAGE" to stderr and returns kExitFailure.
 int fail(const Error& error);

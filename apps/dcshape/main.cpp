@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   runners["edit"] = add_edit_command(app);
   runners["bind"] = add_bind_command(app);
   runners["rig"] = add_rig_command(app);
+  runners["deform"] = add_deform_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,23 @@
+// Deterministic rigs for a document: point handles on a jittered grid and an elliptic cage. Used
+// by the benchmarks (a fixed, documented protocol) and by `dcshape rig init --grid / --ellipse`.
+//
+// Index: grid_handles · ellipse_cage.
+#pragma once
+
+#include "dcshape/deform/rig.h"
+#include "dcshape/model/document.h"
+
+namespace dcshape {
+
+/// `m` point handles on a jittered grid over the bounding box of all control points shrunk by
+/// 10 % on each side: ⌈√m⌉ columns, ⌈m / columns⌉ rows, the first m cells in row order, each
+/// handle at its cell centre plus a uniform jitter of ±25 % of the cell (std::mt19937 seeded with
+/// `seed`, x then y per handle). Transforms are the identity.
+Rig grid_handles(const Document& doc, int m, unsigned seed = 42);
+
+/// A cage of `n` ≥ 3 vertices on an ellipse around the same (unshrunk) box, counter-clockwise in
+/// numbers starting at angle 0: radii = half the box's width and height × √2 / cos(π/n) (so the
+/// polygon contains the box) plus `margin` pixels. The target equals the rest.
+Rig ellipse_cage(const Document& doc, int n, double margin = 10.0);
+
+}  // namespace dcshape

@@ -1,0 +1,136 @@
+// dcshape deform end to end: the file written, the JSON keys scripts rely on, the binding cache,
+// bad input; and the library's binding cache.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "common/run_cli.h"
+#include "dcshape/formats/document_io.h"
+#include "dcshape/weights/binding_cache.h"
+
+namespace dcshape {
+namespace {
+
+using testing::CliRun;
+using testing::run_cli;
+
+const std::string kPoivron = std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml";
+
+class CliDeform : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("dcshape_deform_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string file(const char* name) const { return (dir_ / name).string(); }
+  void write(const char* name, const std::string& text) const { std::ofstream(file(name)) << text; }
+  std::filesystem::path dir_;
+};
+
+const char* kRig = R"({"version": 1, "note": "kept",
+  "handles": [{"rest": [150, 150], "translate": [0, 0]}, {"rest": [360, 150], "translate": [20, -10]},
+              {"rest": [360, 370], "translate": [0, 0], "rotate": 5}, {"rest": [150, 370], "scale": 1.05}]})";
+
+TEST_F(CliDeform, WritesTheDeformedFileAndReusesTheCachedBinding) {
+  write("rig.json", kRig);
+  const std::string base = "deform '" + kPoivron + "' --rig '" + file("rig.json") + "' -o '" + file("out.xml") +
+                           "' --repeat 5 --json";
+  const std::string args = base + " --samples 20";
+  CliRun r = run_cli(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"bind_seconds", "update_ms", "max_refit_error_px", "binding_cached", "handles", "segments"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j["binding_cached"].get<bool>());
+  EXPECT_EQ(j["handles"], 4);
+  EXPECT_GT(j["max_refit_error_px"].get<double>(), 0.0);
+  EXPECT_LT(j["max_refit_error_px"].get<double>(), 1.0);
+  EXPECT_TRUE(std::filesystem::exists(file("rig.dcbind")));
+  Result<LoadedDocument> in = load_document(kPoivron), out = load_document(file("out.xml"));
+  ASSERT_TRUE(in.ok() && out.ok());
+  ASSERT_EQ(in->document.paths.size(), out->document.paths.size());
+  double moved = 0;
+  for (std::size_t p = 0; p < in->document.paths.size(); ++p) {
+    EXPECT_EQ(in->document.paths[p].left, out->document.paths[p].left);
+    for (std::size_t i = 0; i < in->document.paths[p].points.size(); ++i)
+      moved = std::max(moved, distance(in->document.paths[p].points[i], out->document.paths[p].points[i]));
+  }
+  EXPECT_GT(moved, 5.0);
+
+  // Second run: the cache is used; a different bind option rebuilds it.
+  r = run_cli(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["binding_cached"].get<bool>());
+  r = run_cli(base + " --samples 21");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(r.out)["binding_cached"].get<bool>());
+  EXPECT_NE(r.err.find("other bind options"), std::string::npos) << r.err;
+}
+
+TEST_F(CliDeform, IdentityRigWritesTheInputGeometry) {
+  write("rig.json", R"({"version": 1, "handles": [{"rest": [150, 150]}, {"rest": [360, 370]}]})");
+  CliRun r = run_cli("deform '" + kPoivron + "' --rig '" + file("rig.json") + "' -o '" + file("out.xml") +
+                     "' --samples 10 --no-cache --png '" + file("out.png") + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(file("rig.dcbind")));
+  EXPECT_TRUE(std::filesystem::exists(file("out.png")));
+  Result<LoadedDocument> in = load_document(kPoivron), out = load_document(file("out.xml"));
+  ASSERT_TRUE(in.ok() && out.ok());
+  for (std::size_t p = 0; p < in->document.paths.size(); ++p)
+    for (std::size_t i = 0; i < in->document.paths[p].points.size(); ++i)
+      EXPECT_LT(distance(in->document.paths[p].points[i], out->document.paths[p].points[i]), 1e-9);
+}
+
+TEST_F(CliDeform, BadInputFailsAndWritesNothing) {
+  write("bad.json", R"({"version": 1, "handles": [{"rest": [150, "x"]}]})");
+  CliRun r = run_cli("deform '" + kPoivron + "' --rig '" + file("bad.json") + "' -o '" + file("out.xml") + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad.json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("handles[0].rest"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(file("out.xml")));
+  // A handle outside the domain.
+  write("far.json", R"({"version": 1, "handles": [{"rest": [5000, 150]}]})");
+  r = run_cli("deform '" + kPoivron + "' --rig '" + file("far.json") + "' -o '" + file("out.xml") + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("far.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(file("out.xml")));
+  // Overwriting the input is refused; a missing -o is a usage error.
+  write("rig.json", kRig);
+  r = run_cli("deform '" + kPoivron + "' --rig '" + file("rig.json") + "' -o '" + kPoivron + "'");
+  EXPECT_EQ(r.status, 1);
+  r = run_cli("deform '" + kPoivron + "' --rig '" + file("rig.json") + "'");
+  EXPECT_EQ(r.status, 2);
+}
+
+TEST_F(CliDeform, StaleOrBrokenCacheIsRebuiltNotAnError) {
+  Result<LoadedDocument> doc = load_document(kPoivron);
+  ASSERT_TRUE(doc.ok());
+  Rig rig;
+  rig.handles = {PointHandle{{150, 150}, {}, 0, 1}, PointHandle{{360, 370}, {}, 0, 1}};
+  BindOptions o;
+  o.mesh.samples_per_segment = 10;
+  const std::string cache = file("c.dcbind");
+  write("c.dcbind", "not a binding");
+  Result<CachedBinding> a = load_or_bind(doc->document, rig, o, cache);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  EXPECT_FALSE(a->from_cache);
+  EXPECT_NE(a->note.find("not a valid binding"), std::string::npos) << a->note;
+  Result<CachedBinding> b = load_or_bind(doc->document, rig, o, cache);
+  ASSERT_TRUE(b.ok());
+  EXPECT_TRUE(b->from_cache);
+  rig.handles[1].rest.x += 1;  // handles moved at rest: stale
+  Result<CachedBinding> c = load_or_bind(doc->document, rig, o, cache);
+  ASSERT_TRUE(c.ok());
+  EXPECT_FALSE(c->from_cache);
+  EXPECT_NE(c->note.find("another document or other handles"), std::string::npos) << c->note;
+  EXPECT_EQ(default_binding_path("a/b/rig.json"), "a/b/rig.dcbind");
+  EXPECT_EQ(default_binding_path("rig"), "rig.dcbind");
+}
+
+}  // namespace
+}  // namespace dcshape
