@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     bool reference;
   };
   const Case cases[] = {{"poivron.xml", false, 8, true}, {"lady_bug.xml", true, 12, true}, {"roses.xml", false, 40, false}};
-  std::printf("# Binding benchmark\n\nmachine: %s; build: %s; solver threads: 2; default options (100 samples per segment, merge 3 px, 20°, max edge diagonal/20)\n\n",
+  std::printf("# Binding benchmark\n\nmachine: %s; build: %s; solver threads: 2; default options (100 samples per segment, merge 5 px, 20°, max edge diagonal/20)\n\n",
               machine_name().c_str(), kBuildType);
   std::printf("| dataset | segments | handles | mesh vertices | meshing s | weights s | s per handle | max iterations | KKT residual | row-sum dev. before norm. | reference s | reference s per handle | max |fast − reference| | peak MiB |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");

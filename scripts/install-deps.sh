@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev
+  libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
   libgtest-dev libbenchmark-dev
 )
 

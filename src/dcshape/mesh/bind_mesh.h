@@ -30,9 +30,10 @@ struct MeshOptions {
   /// the SampleMap) and the deformation skins them directly, without a refit.
   bool at_control_points = false;
   /// A sample closer than this to a vertex already placed (or to the cage boundary) is not made
-  /// a vertex; it still gets weights by interpolation in its triangle. Pixels. 3 px: see the
-  /// README (binding) for the measurement behind it.
-  double merge_tolerance = 3.0;
+  /// a vertex; it still gets weights by interpolation in its triangle. Pixels. 5 px: see the
+  /// README (binding) for the measurement behind it (the deformed curves move by about as much
+  /// between 3 and 5 px as between 1.5 and 3 px; binding is 3–5× faster).
+  double merge_tolerance = 5.0;
   double min_angle_deg = 20.0;  ///< quality bound, degrees (CGAL's B = sin²; ≤ 30 terminates)
   /// Longest edge allowed, pixels; ≤ 0: the domain's bounding-box diagonal / 20.
   double max_edge = 0.0;

@@ -1,6 +1,8 @@
 #include "dcshape/weights/bbw_solver.h"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/OrderingMethods>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -22,14 +24,27 @@ void configure(Cholmod& c) {
   c.cholmod().postorder = 1;
 }
 
+// The active-set systems are principal submatrices of Q_ff: ordered by one AMD ordering of the
+// whole Q_ff (rows sorted by their rank in it), they factor with CHOLMOD's natural ordering, so
+// no iteration pays for a fill-reducing ordering of its own (AMD was the largest part of an
+// iteration on poivron), and with the simplicial method: on these systems (a few thousand rows)
+// the supernodal one spent most of its time waking BLAS and OpenMP threads, and poivron's
+// weights took 2.0–2.8 s against 1.3 s simplicial (same run, 2 handles in parallel).
+void configure_natural(Cholmod& c) {
+  c.cholmod().supernodal = CHOLMOD_SIMPLICIAL;
+  c.cholmod().nmethods = 1;
+  c.cholmod().method[0].ordering = CHOLMOD_NATURAL;
+  c.cholmod().postorder = 1;
+}
+
 struct HandleResult {
   Eigen::VectorXd x;
   int iterations = 0;
   std::string error;
 };
 
-HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, int max_iterations,
-                       const std::atomic<bool>& cancel) {
+HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, const std::vector<int>& order,
+                       int max_iterations, const std::atomic<bool>& cancel) {
   HandleResult out;
   const int n = int(P.free.size());
   const Eigen::VectorXd c = P.linear.col(h);
@@ -40,7 +55,7 @@ HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, 
   std::vector<signed char> state(std::size_t(n), 0), prev;
   std::vector<int> where(std::size_t(n), -1);
   Cholmod chol;
-  configure(chol);
+  configure_natural(chol);
   for (int it = 0; it < max_iterations; ++it) {
     if (cancel.load(std::memory_order_relaxed)) return out;
     // −1 lower bound active, +1 upper bound active, 0 inactive.
@@ -54,8 +69,9 @@ HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, 
       return out;
     }
     prev = state;
-    std::vector<int> I;
-    for (int j = 0; j < n; ++j) {
+    std::vector<int> I;  // inactive, in the fill-reducing order
+    for (int q = 0; q < n; ++q) {
+      const int j = order[std::size_t(q)];
       if (state[j] == 0) I.push_back(j);
       else x[j] = state[j] < 0 ? 0.0 : 1.0;
     }
@@ -68,7 +84,7 @@ HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, 
       t.reserve(I.size() * 20);
       for (std::size_t q = 0; q < I.size(); ++q)
         for (Eigen::SparseMatrix<double>::InnerIterator e(P.Q_ff, I[q]); e; ++e)
-          if (e.row() >= I[q] && where[e.row()] >= 0) t.emplace_back(where[e.row()], int(q), e.value());
+          if (where[e.row()] >= int(q)) t.emplace_back(where[e.row()], int(q), e.value());
       Eigen::SparseMatrix<double> QII(Eigen::Index(I.size()), Eigen::Index(I.size()));
       QII.setFromTriplets(t.begin(), t.end());
       Eigen::VectorXd rhs(Eigen::Index(I.size()));
@@ -117,6 +133,12 @@ Result<BbwSolution> solve_bbw(const BbwProblem& P, const BbwSolverOptions& optio
     if (chol.info() != Eigen::Success) return Error{"weights: the biharmonic Hessian could not be factored"};
     const Eigen::MatrixXd rhs = -P.linear;
     const Eigen::MatrixXd unconstrained = chol.solve(rhs);
+    // One fill-reducing ordering of Q_ff for every active-set system.
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
+    Eigen::AMDOrdering<int> amd;
+    amd(P.Q_ff, perm);
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) order[std::size_t(j)] = perm.indices()[j];
     sol.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::mutex progress_mutex;
     std::atomic<bool> cancel{false};
@@ -127,7 +149,7 @@ Result<BbwSolution> solve_bbw(const BbwProblem& P, const BbwSolverOptions& optio
     pool.parallel_for(m, [&](std::int64_t b, std::int64_t e) {
       for (std::int64_t h = b; h < e; ++h) {
         if (cancel.load()) return;
-        results[std::size_t(h)] = solve_one(P, int(h), unconstrained.col(h), options.max_iterations, cancel);
+        results[std::size_t(h)] = solve_one(P, int(h), unconstrained.col(h), order, options.max_iterations, cancel);
         const int d = ++done;
         if (progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);

@@ -1,0 +1,89 @@
+// dcshape bench table1 [--data DIR ...] [--only NAME ...] [--frames N] [--markdown F] [--csv F]
+// [--plot F.png] [--json]: the paper's Table 1 on this machine, by a fixed protocol (table1.h).
+#include <cstdio>
+#include <iostream>
+
+#include "dcshape/command.h"
+#include "dcshape/formats/atomic_file.h"
+#include "dcshape/util/measure.h"
+#include "plot_png.h"
+#include "table1.h"
+
+namespace dcshape::cli {
+
+Runner add_bench_command(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Benchmarks that reproduce the paper's figures");
+  bench->require_subcommand(1);
+  auto* cmd = bench->add_subcommand("table1", "The paper's Table 1 (binding, update, rendering) measured here");
+  struct Args {
+    std::vector<std::string> data, only;
+    std::string markdown, csv, plot;
+    bool json = false;
+    Table1Protocol protocol;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--data", args->data, "Also measure every .xml in this folder (20 handles each)");
+  cmd->add_option("--only", args->only, "Measure only these datasets (names as in the table)");
+  cmd->add_option("--frames", args->protocol.frames, "Frames of the scripted drag")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  cmd->add_option("--threads", args->protocol.threads, "Threads for binding, update and rendering")
+      ->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--markdown", args->markdown, "Write the Markdown tables here");
+  cmd->add_option("--csv", args->csv, "Write the rows as CSV here");
+  cmd->add_option("--plot", args->plot, "Write a PNG plot of update and render time against segments");
+  cmd->add_flag("--json", args->json, "Print one JSON object (machine, protocol, rows, paper) instead of Markdown");
+  return [args]() -> int {
+    std::vector<Table1Case> cases = table1_cases(std::string(DCSHAPE_DATA_DIR) + "/examples", args->data);
+    if (!args->only.empty()) {
+      std::vector<Table1Case> kept;
+      for (const Table1Case& c : cases)
+        if (std::find(args->only.begin(), args->only.end(), c.dataset) != args->only.end()) kept.push_back(c);
+      if (kept.empty()) return fail("bench table1: --only matches no dataset");
+      cases = kept;
+    }
+    const std::string machine = machine_name();
+    std::vector<Table1Row> rows;
+    for (const Table1Case& c : cases) {
+      std::fprintf(stderr, "table1: %s (%d handles)...\n", c.dataset.c_str(), c.handles);
+      std::optional<Table1Row> r = run_in_child<Table1Row>([&] { return measure_table1_row(c, args->protocol); });
+      Table1Row row;
+      if (r) {
+        row = *r;
+      } else {
+        std::snprintf(row.dataset, sizeof row.dataset, "%s", c.dataset.c_str());
+        std::snprintf(row.error, sizeof row.error, "the measuring process died");
+      }
+      if (!row.ok) std::fprintf(stderr, "dcshape: warning: %s: %s\n", row.dataset, row.error);
+      rows.push_back(row);
+    }
+    const std::string md = table1_markdown(rows, args->protocol, machine, kBuildType);
+    if (!args->markdown.empty())
+      if (Status s = write_file_atomically(args->markdown, md); !s) return fail(s.error());
+    if (!args->csv.empty())
+      if (Status s = write_file_atomically(args->csv, table1_csv(rows)); !s) return fail(s.error());
+    if (!args->plot.empty()) {
+      PlotSeries upd{"update (all handles -> control points)", {40, 90, 200}, {}};
+      PlotSeries ren{"render, full size (warm)", {200, 50, 40}, {}};
+      PlotSeries pre{"render, preview (half size)", {240, 150, 40}, {}};
+      for (const Table1Row& r : rows)
+        if (r.ok) {
+          upd.points.emplace_back(r.segments, r.update_ms);
+          ren.points.emplace_back(r.segments, r.render_ms);
+          pre.points.emplace_back(r.segments, r.preview_render_ms);
+        }
+      if (Status s = write_loglog_plot(args->plot, "dcshape table 1: time per frame against size (" + machine + ")",
+                                       "segments", "ms per frame", {ren, pre, upd});
+          !s)
+        return fail(s.error());
+    }
+    if (args->json)
+      print_json(table1_json(rows, args->protocol, machine, kBuildType));
+    else
+      std::cout << md;
+    for (const Table1Row& r : rows)
+      if (!r.ok) return kExitFailure;
+    return 0;
+  };
+}
+
+}  // namespace dcshape::cli
