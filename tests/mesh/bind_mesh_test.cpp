@@ -157,5 +157,31 @@ TEST(BindMesh, CancelLeavesNothing) {
   EXPECT_EQ(r.error().message, "cancelled");
 }
 
+TEST(BindMesh, CancelDuringRefinement) {
+  // Refinement asks whether to go on every 256 insertions: a fine mesh (max edge 1 px, tens of
+  // thousands of insertions) makes many more checks than a coarse one, and a cancel among them
+  // stops it.
+  auto count_checks = [](const MeshOptions& o) {
+    int calls = 0;
+    Result<MeshResult> r = build_bind_mesh(two_curves(), points({{100, 50}}), o, "rig", [&] {
+      ++calls;
+      return true;
+    });
+    EXPECT_TRUE(r.ok());
+    return calls;
+  };
+  MeshOptions fine;
+  fine.max_edge = 1.0;
+  const int coarse_checks = count_checks({}), fine_checks = count_checks(fine);
+  EXPECT_GT(fine_checks, coarse_checks + 20);
+  int calls = 0;
+  Result<MeshResult> r = build_bind_mesh(two_curves(), points({{100, 50}}), fine, "rig", [&] {
+    return ++calls < coarse_checks;
+  });
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message, "cancelled");
+  EXPECT_EQ(calls, coarse_checks);
+}
+
 }  // namespace
 }  // namespace dcshape

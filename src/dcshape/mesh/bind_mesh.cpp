@@ -166,7 +166,10 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
   // Quality refinement (B = sin² of the minimum angle, edge length bound).
   const double sa = std::sin(opt.min_angle_deg * M_PI / 180.0);
   Mesher mesher(cdt, Criteria(sa * sa, max_edge));
-  mesher.refine_mesh();
+  // Step by step, so that a cancel takes effect within a few hundred insertions.
+  mesher.init();
+  for (long k = 1; mesher.step_by_step_refine_mesh(); ++k)
+    if ((k & 255) == 0 && stop()) return cancelled();
   if (stop()) return cancelled();
 
   // Vertices and triangles of the domain.
