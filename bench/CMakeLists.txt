@@ -12,3 +12,6 @@ target_compile_definitions(micro_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_
 add_executable(deform_bench deform_bench.cpp)
 target_link_libraries(deform_bench PRIVATE dcshape::core)
 target_compile_definitions(deform_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")
+add_executable(scale_bench scale_bench.cpp)
+target_link_libraries(scale_bench PRIVATE dcshape::core)
+target_compile_definitions(scale_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")

@@ -1,0 +1,316 @@
+#include "dcshape/edit/session.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace dcshape {
+
+namespace {
+
+bool same(const PointHandle& a, const PointHandle& b) {
+  return a.rest == b.rest && a.translate == b.translate && a.rotate_deg == b.rotate_deg && a.scale == b.scale;
+}
+
+bool same(const std::vector<PointHandle>& a, const std::vector<PointHandle>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!same(a[i], b[i])) return false;
+  return true;
+}
+
+Rig rig_of(const std::vector<PointHandle>& handles) {
+  Rig r;
+  r.handles = handles;
+  return r;
+}
+
+}  // namespace
+
+// What the worker thread and the session share. The worker writes `result`/`error`/`seconds`
+// and then sets `done`; the session reads them only after seeing `done`.
+struct EditorSession::Job {
+  std::mutex mutex;
+  BindStage stage{"meshing", 0, 0};
+  std::atomic<bool> cancel{false};
+  std::atomic<bool> done{false};
+  Document doc;
+  std::vector<PointHandle> rests;  // the handles bound, at rest with identity transforms
+  std::uint64_t version = 0;
+  std::shared_ptr<const Deformer> result;
+  std::string error;
+  double seconds = 0;
+};
+
+EditorSession::EditorSession(Document doc, const SessionOptions& options)
+    : options_(options), doc_(std::move(doc)), base_(doc_) {
+  local_ = std::make_unique<LocalEditor>(doc_, local_history_, options_.local);
+}
+
+EditorSession::~EditorSession() { cancel_bind(); }
+
+Vec2 EditorSession::handle_position(int i) const {
+  const PointHandle& h = handles_[std::size_t(i)];
+  return h.rest + h.translate;
+}
+
+int EditorSession::handle_at(Vec2 p, double radius) const {
+  int best = -1;
+  double best_d = radius;
+  for (int i = 0; i < int(handles_.size()); ++i) {
+    const double d = distance(handle_position(i), p);
+    if (d <= best_d) {
+      best = i;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+void EditorSession::push(SessionStep step) {
+  if (step.paths.empty() && same(step.handles_before, step.handles_after)) return;
+  undo_.push_back(std::move(step));
+  redo_.clear();
+  ++generation_;
+}
+
+int EditorSession::add_handle(Vec2 p) {
+  SessionStep s;
+  s.label = "add handle";
+  s.handles_before = handles_;
+  handles_.push_back(PointHandle{p, {}, 0.0, 1.0});
+  s.handles_after = handles_;
+  push(std::move(s));
+  stale_ = true;
+  bind_error_.clear();
+  return int(handles_.size()) - 1;
+}
+
+void EditorSession::remove_handle(int i) {
+  if (i < 0 || i >= int(handles_.size())) return;
+  SessionStep s;
+  s.label = "remove handle";
+  s.handles_before = handles_;
+  handles_.erase(handles_.begin() + i);
+  s.handles_after = handles_;
+  push(std::move(s));
+  stale_ = true;
+  bind_error_.clear();
+}
+
+BindState EditorSession::bind_state() const {
+  if (handles_.empty()) return BindState::kNoHandles;
+  if (job_ && !job_->done.load()) return BindState::kRunning;
+  if (!stale_ && deformer_) return BindState::kReady;
+  return bind_error_.empty() ? BindState::kStale : BindState::kFailed;
+}
+
+BindStage EditorSession::bind_progress() const {
+  if (!job_) return {};
+  std::lock_guard<std::mutex> lock(job_->mutex);
+  return job_->stage;
+}
+
+void EditorSession::rebase() {
+  base_ = doc_;
+  for (PointHandle& h : handles_) h = PointHandle{h.rest + h.translate, {}, 0.0, 1.0};
+}
+
+void EditorSession::start_bind() {
+  cancel_bind();
+  if (handles_.empty()) return;
+  cancel_handle_drag();
+  // The binding is made on the shape as it is now; the handles rest where they are. This
+  // changes how the handles are written (not where they are), so it is not a step.
+  rebase();
+  bind_error_.clear();
+  auto job = std::make_shared<Job>();
+  job->doc = doc_;
+  job->rests = handles_;
+  job->version = generation_;
+  job_ = job;
+  const SessionOptions options = options_;
+  worker_ = std::thread([job, options] {
+    const auto t0 = std::chrono::steady_clock::now();
+    BindProgress progress = [&job](const BindStage& s) {
+      {
+        std::lock_guard<std::mutex> lock(job->mutex);
+        job->stage = s;
+      }
+      return !job->cancel.load();
+    };
+    Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests), options.bind, nullptr, progress, "handles");
+    if (!b) {
+      job->error = b.error().message;
+    } else {
+      Result<Deformer> d = Deformer::build(job->doc, std::make_shared<const Binding>(std::move(*b)), options.deform);
+      if (!d)
+        job->error = d.error().message;
+      else
+        job->result = std::make_shared<const Deformer>(std::move(*d));
+    }
+    job->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    job->done.store(true);
+  });
+}
+
+void EditorSession::cancel_bind() {
+  if (job_) job_->cancel.store(true);
+  if (worker_.joinable()) worker_.join();
+  if (job_ && !job_->done.load()) job_->done.store(true);
+  job_.reset();
+}
+
+bool EditorSession::poll() {
+  if (!job_ || !job_->done.load()) return false;
+  if (worker_.joinable()) worker_.join();
+  std::shared_ptr<Job> job = std::move(job_);
+  job_.reset();
+  bind_seconds_ = job->seconds;
+  // Edits made while the bind ran make its result stale: keep it only if nothing changed.
+  const bool current = job->version == generation_ && same(job->rests, handles_) && job->doc == doc_;
+  if (!job->error.empty()) {
+    if (job->error != "cancelled") bind_error_ = job->error;
+    stale_ = true;
+  } else if (current) {
+    deformer_ = job->result;
+    base_ = job->doc;
+    stale_ = false;
+    bind_error_.clear();
+  } else {
+    stale_ = true;
+  }
+  return true;
+}
+
+void EditorSession::wait_for_bind() {
+  if (worker_.joinable()) worker_.join();
+  poll();
+}
+
+bool EditorSession::begin_handle_drag(int i) {
+  if (bind_state() != BindState::kReady || i < 0 || i >= int(handles_.size()) || dragging_local()) return false;
+  drag_handle_ = i;
+  drag_start_doc_ = doc_;
+  drag_start_handles_ = handles_;
+  return true;
+}
+
+void EditorSession::move_handle_drag(Vec2 position) {
+  if (drag_handle_ < 0) return;
+  const PointHandle& h = handles_[std::size_t(drag_handle_)];
+  move_handle_drag(position, h.rotate_deg, h.scale);
+}
+
+void EditorSession::move_handle_drag(Vec2 position, double rotate_deg, double scale) {
+  if (drag_handle_ < 0 || !std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(rotate_deg) ||
+      !std::isfinite(scale))
+    return;
+  PointHandle& h = handles_[std::size_t(drag_handle_)];
+  h.translate = position - h.rest;
+  h.rotate_deg = rotate_deg;
+  h.scale = scale;
+  const auto t0 = std::chrono::steady_clock::now();
+  thread_local std::vector<Vec2> points;
+  if (!deformer_->update(handle_transforms(rig_of(handles_)), points)) return;
+  for (Vec2 p : points)
+    if (!is_finite(p)) return;
+  deformer_->apply(points, doc_);
+  update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool EditorSession::end_handle_drag() {
+  if (drag_handle_ < 0) return false;
+  SessionStep s;
+  s.label = "move handle";
+  s.paths = make_step(drag_start_doc_, doc_, s.label);
+  s.handles_before = std::move(drag_start_handles_);
+  s.handles_after = handles_;
+  drag_handle_ = -1;
+  const bool changed = !s.paths.empty() || !same(s.handles_before, s.handles_after);
+  push(std::move(s));
+  local_->document_changed();
+  return changed;
+}
+
+void EditorSession::cancel_handle_drag() {
+  if (drag_handle_ < 0) return;
+  doc_ = drag_start_doc_;
+  handles_ = drag_start_handles_;
+  drag_handle_ = -1;
+}
+
+Pick EditorSession::begin_local_drag(Vec2 q) {
+  if (drag_handle_ >= 0 || local_->dragging()) return {};
+  drag_start_doc_ = doc_;
+  return local_->begin_drag(q);
+}
+
+void EditorSession::move_local_drag(Vec2 cursor) { local_->move_drag(cursor); }
+
+bool EditorSession::end_local_drag() {
+  if (!local_->dragging()) return false;
+  local_->end_drag();
+  local_history_.clear();
+  SessionStep s;
+  s.label = "drag curve";
+  s.paths = make_step(drag_start_doc_, doc_, s.label);
+  s.handles_before = s.handles_after = handles_;
+  if (s.paths.empty()) return false;
+  push(std::move(s));
+  stale_ = true;  // the shape changed in a way the binding did not make
+  return true;
+}
+
+void EditorSession::cancel_local_drag() { local_->cancel_drag(); }
+
+bool EditorSession::deformation_reproduces_document() const {
+  if (!deformer_ || handles_.size() != std::size_t(deformer_->handle_count())) return false;
+  // The handles must rest where the binding put them (its handle vertices), and their
+  // transforms must deform the binding's document into this one.
+  const BindMesh& mesh = deformer_->binding().mesh;
+  for (std::size_t i = 0; i < handles_.size(); ++i) {
+    const int v = mesh.handle_vertex[i];
+    if (!(handles_[i].rest == Vec2{mesh.V(v, 0), mesh.V(v, 1)})) return false;
+  }
+  std::vector<Vec2> points;
+  if (!deformer_->update(handle_transforms(rig_of(handles_)), points)) return false;
+  Document d = deformer_->rest();
+  deformer_->apply(points, d);
+  return d == doc_;
+}
+
+void EditorSession::apply_step(const SessionStep& s, bool forward) {
+  for (const PathChange& c : s.paths.changes) doc_.paths[std::size_t(c.path)] = forward ? c.after : c.before;
+  if (!same(s.handles_before, s.handles_after)) handles_ = forward ? s.handles_after : s.handles_before;
+  stale_ = !deformation_reproduces_document();
+  local_->document_changed();
+}
+
+bool EditorSession::undo() {
+  cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  if (undo_.empty()) return false;
+  SessionStep s = std::move(undo_.back());
+  undo_.pop_back();
+  apply_step(s, false);
+  redo_.push_back(std::move(s));
+  ++generation_;
+  return true;
+}
+
+bool EditorSession::redo() {
+  cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  if (redo_.empty()) return false;
+  SessionStep s = std::move(redo_.back());
+  redo_.pop_back();
+  apply_step(s, true);
+  undo_.push_back(std::move(s));
+  ++generation_;
+  return true;
+}
+
+Rig EditorSession::rig() const { return rig_of(handles_); }
+
+}  // namespace dcshape

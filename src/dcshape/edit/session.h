@@ -1,0 +1,155 @@
+// EditorSession: everything the editor edits, with no window — the document, the point handles
+// and their binding, global and local edits in any order, and one undo history over both.
+//
+// Index: SessionOptions · BindState · SessionStep · EditorSession (handles · binding on a
+// worker thread · handle drags · local drags · undo/redo · saved state).
+//
+// Global and local editing combine like this. A binding is made for the document as it is
+// (the "base") and the handles' rest positions; a handle drag sets that handle's transform and
+// the document becomes the deformation of the base. A local drag (or an undo that changes
+// geometry the deformation did not make) rebases: the current document becomes the new base,
+// every handle rests where it now is with an identity transform, and the binding is stale until
+// bind() runs again on the current shape. Adding or removing a handle also makes it stale.
+// Every completed drag, added or removed handle is one step; undo restores document and
+// handles together, bit for bit.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dcshape/deform/deformer.h"
+#include "dcshape/edit/local_edit.h"
+
+namespace dcshape {
+
+struct SessionOptions {
+  BindOptions bind;
+  DeformOptions deform;
+  LocalEditor::Options local;
+};
+
+enum class BindState {
+  kNoHandles,  ///< nothing to bind
+  kStale,      ///< handles exist, the binding is missing or out of date
+  kRunning,    ///< a bind is running on the worker thread
+  kReady,      ///< handle drags deform the document
+  kFailed,     ///< the last bind failed (bind_error() says why); editing the rig retries
+};
+
+/// One undoable step: the paths it changed and the handles before and after.
+struct SessionStep {
+  EditStep paths;
+  std::vector<PointHandle> handles_before, handles_after;
+  std::string label;
+};
+
+class EditorSession {
+ public:
+  explicit EditorSession(Document doc, const SessionOptions& options = {});
+  ~EditorSession();
+  EditorSession(const EditorSession&) = delete;
+  EditorSession& operator=(const EditorSession&) = delete;
+
+  const Document& document() const { return doc_; }
+  const std::vector<PointHandle>& handles() const { return handles_; }
+  /// Where handle i is now (rest + translate), canvas pixels.
+  Vec2 handle_position(int i) const;
+  /// The handle whose current position is nearest `p` within `radius` (canvas pixels), or −1.
+  int handle_at(Vec2 p, double radius) const;
+
+  // --- Handles (each call is one step; the binding becomes stale).
+  /// Adds a point handle at `p` (canvas pixels). Returns its index.
+  int add_handle(Vec2 p);
+  /// Removes handle i (its deformation stays in the document: the document is rebased first).
+  void remove_handle(int i);
+
+  // --- Binding.
+  BindState bind_state() const;
+  const std::string& bind_error() const { return bind_error_; }
+  /// Stage and progress of the running bind ("meshing", "weights" k of n).
+  BindStage bind_progress() const;
+  /// Starts binding the current document and handles on a worker thread (cancelling one that
+  /// runs). No-op without handles.
+  void start_bind();
+  void cancel_bind();
+  /// Call once per frame: takes a finished bind's result (the deformer is built on the worker
+  /// too). Returns true when the state changed.
+  bool poll();
+  /// Blocks until the running bind finishes, then polls (scripts and tests).
+  void wait_for_bind();
+  double last_bind_seconds() const { return bind_seconds_; }
+
+  // --- Global: dragging a handle (needs BindState::kReady).
+  /// Starts a drag of handle i. False if the binding is not ready or i is out of range.
+  bool begin_handle_drag(int i);
+  /// Sets the dragged handle's transform: its position moves to `position`, and it turns by
+  /// `rotate_deg` and scales by `scale` about itself; the document follows (one update).
+  void move_handle_drag(Vec2 position, double rotate_deg, double scale);
+  void move_handle_drag(Vec2 position);  ///< keeps the handle's rotation and scale
+  /// Ends the drag: one step. Returns whether anything changed.
+  bool end_handle_drag();
+  void cancel_handle_drag();
+  bool dragging_handle() const { return drag_handle_ >= 0; }
+  int dragged_handle() const { return drag_handle_; }
+  double last_update_ms() const { return update_ms_; }
+
+  // --- Local: dragging a curve point or junction (local_edit.h).
+  Pick begin_local_drag(Vec2 q);
+  void move_local_drag(Vec2 cursor);
+  bool end_local_drag();
+  void cancel_local_drag();
+  bool dragging_local() const { return local_ && local_->dragging(); }
+  Pick pick(Vec2 q) const { return local_->pick(q); }
+
+  // --- History.
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
+  std::string undo_label() const { return undo_.empty() ? "" : undo_.back().label; }
+  std::string redo_label() const { return redo_.empty() ? "" : redo_.back().label; }
+  bool undo();
+  bool redo();
+
+  // --- Saved state: modified() is true when document or handles differ from the last mark.
+  bool modified() const { return generation_ != saved_generation_; }
+  void mark_saved() { saved_generation_ = generation_; }
+
+  /// The rig of the current handles (rest positions and transforms), for saving.
+  Rig rig() const;
+
+ private:
+  void rebase();  // base = current document, handles rest where they are, binding stale
+  void push(SessionStep step);
+  void apply_step(const SessionStep& s, bool forward);
+  bool deformation_reproduces_document() const;
+
+  SessionOptions options_;
+  Document doc_;
+  Document base_;  // what the binding deforms
+  std::vector<PointHandle> handles_;
+  History local_history_;  // LocalEditor pushes here; the session moves it into its own steps
+  std::unique_ptr<LocalEditor> local_;
+
+  std::shared_ptr<const Deformer> deformer_;
+  bool stale_ = true;
+  std::string bind_error_;
+  double bind_seconds_ = 0;
+
+  struct Job;
+  std::shared_ptr<Job> job_;
+  std::thread worker_;
+
+  int drag_handle_ = -1;
+  Document drag_start_doc_;
+  std::vector<PointHandle> drag_start_handles_;
+  double update_ms_ = 0;
+
+  std::vector<SessionStep> undo_, redo_;
+  std::uint64_t generation_ = 0, saved_generation_ = 0;
+};
+
+}  // namespace dcshape

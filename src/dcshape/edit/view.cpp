@@ -1,0 +1,26 @@
+#include "dcshape/edit/view.h"
+
+#include <algorithm>
+
+namespace dcshape {
+
+void View::zoom_about(Vec2 window_point, double factor) {
+  if (!(factor > 0)) return;
+  const Vec2 c = to_canvas(window_point);
+  zoom = std::clamp(zoom * factor, kMinZoom, kMaxZoom);
+  offset = window_point - c * zoom;
+}
+
+void View::fit(double w, double h, double ww, double wh, double margin) {
+  if (w <= 0 || h <= 0) return;
+  const double aw = std::max(1.0, ww - 2 * margin), ah = std::max(1.0, wh - 2 * margin);
+  zoom = std::clamp(std::min(aw / w, ah / h), kMinZoom, kMaxZoom);
+  offset = Vec2{(ww - w * zoom) / 2, (wh - h * zoom) / 2};
+}
+
+void View::actual_size(double w, double h, double ww, double wh) {
+  zoom = 1.0;
+  offset = Vec2{(ww - w) / 2, (wh - h) / 2};
+}
+
+}  // namespace dcshape

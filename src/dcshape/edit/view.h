@@ -1,0 +1,32 @@
+// View: how the canvas sits in a window — zoom about a point, pan, fit, 100 % — and the
+// mapping between window pixels and canvas pixels. What the editor's input and overlays use.
+#pragma once
+
+#include "dcshape/model/vec2.h"
+
+namespace dcshape {
+
+/// window = canvas · zoom + offset (both in pixels, y down).
+struct View {
+  double zoom = 1.0;  ///< window pixels per canvas pixel
+  Vec2 offset;        ///< window position of the canvas origin
+
+  Vec2 to_window(Vec2 canvas) const { return canvas * zoom + offset; }
+  Vec2 to_canvas(Vec2 window) const { return (window - offset) / zoom; }
+
+  /// Zooms by `factor` keeping the canvas point under `window_point` where it is. The zoom is
+  /// kept within [kMinZoom, kMaxZoom].
+  void zoom_about(Vec2 window_point, double factor);
+  /// Moves the canvas by `delta` window pixels.
+  void pan(Vec2 delta) { offset += delta; }
+  /// The whole canvas (w × h canvas pixels) centred in a window of ww × wh pixels with
+  /// `margin` window pixels around it.
+  void fit(double w, double h, double ww, double wh, double margin = 20.0);
+  /// 100 %: one canvas pixel per window pixel, the canvas centre at the window centre.
+  void actual_size(double w, double h, double ww, double wh);
+
+  static constexpr double kMinZoom = 1.0 / 64.0;
+  static constexpr double kMaxZoom = 256.0;
+};
+
+}  // namespace dcshape

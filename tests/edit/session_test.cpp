@@ -1,0 +1,177 @@
+// EditorSession (global and local edits in any order, one history, binding on a worker thread)
+// and View (zoom about the cursor, fit), with no window.
+#include "dcshape/edit/session.h"
+
+#include <gtest/gtest.h>
+
+#include "dcshape/edit/view.h"
+#include "edit/edit_test_util.h"
+
+namespace dcshape {
+namespace {
+
+SessionOptions quick() {
+  SessionOptions o;
+  o.bind.mesh.samples_per_segment = 20;  // a quicker bind; the logic is the same
+  return o;
+}
+
+double max_move(const Document& a, const Document& b) {
+  double worst = 0;
+  for (std::size_t p = 0; p < a.paths.size(); ++p)
+    for (std::size_t i = 0; i < a.paths[p].points.size(); ++i)
+      worst = std::max(worst, distance(a.paths[p].points[i], b.paths[p].points[i]));
+  return worst;
+}
+
+TEST(View, ZoomAboutTheCursorKeepsThePointUnderIt) {
+  View v;
+  v.fit(512, 512, 1000, 700);
+  EXPECT_NEAR(v.to_window({256, 256}).x, 500, 1e-9);
+  EXPECT_NEAR(v.to_window({256, 256}).y, 350, 1e-9);
+  const Vec2 cursor{123, 456};
+  const Vec2 under = v.to_canvas(cursor);
+  v.zoom_about(cursor, 1.7);
+  EXPECT_NEAR(distance(v.to_canvas(cursor), under), 0.0, 1e-9);
+  v.zoom_about(cursor, 1e9);  // clamped
+  EXPECT_EQ(v.zoom, View::kMaxZoom);
+  EXPECT_NEAR(distance(v.to_canvas(cursor), under), 0.0, 1e-6);
+  v.pan({10, -5});
+  EXPECT_NEAR(distance(v.to_canvas(cursor + Vec2{10, -5}), under), 0.0, 1e-6);
+  v.actual_size(512, 512, 1000, 700);
+  EXPECT_EQ(v.zoom, 1.0);
+  EXPECT_NEAR(v.to_window({256, 256}).x, 500, 1e-12);
+}
+
+TEST(EditorSession, HandleDragDeformsAndUndoRestoresBoth) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  EXPECT_EQ(s.bind_state(), BindState::kNoHandles);
+  s.add_handle({150, 150});
+  s.add_handle({360, 370});
+  const int h = s.add_handle({360, 150});
+  EXPECT_EQ(s.bind_state(), BindState::kStale);
+  EXPECT_FALSE(s.begin_handle_drag(h));  // not bound yet
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  EXPECT_GT(s.last_bind_seconds(), 0.0);
+
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  for (int k = 1; k <= 5; ++k) s.move_handle_drag(Vec2{360, 150} + Vec2{4.0 * k, -2.0 * k});
+  EXPECT_TRUE(s.end_handle_drag());
+  EXPECT_GT(max_move(s.document(), original), 5.0);
+  EXPECT_EQ(s.handle_position(h), (Vec2{380, 140}));
+  EXPECT_TRUE(s.modified());
+  EXPECT_EQ(s.undo_label(), "move handle");
+  EXPECT_EQ(s.bind_state(), BindState::kReady);
+
+  // The document is exactly what a deformer bound independently makes of the handles.
+  Rig at_rest = s.rig();
+  for (PointHandle& p : at_rest.handles) p = PointHandle{p.rest, {}, 0, 1};
+  Result<Binding> b = bind(original, at_rest, quick().bind);
+  ASSERT_TRUE(b.ok());
+  Result<Deformer> ref = Deformer::build(original, std::make_shared<const Binding>(std::move(*b)));
+  ASSERT_TRUE(ref.ok());
+  Result<Document> expected = ref->deform(handle_transforms(s.rig()));
+  ASSERT_TRUE(expected.ok());
+  EXPECT_LT(max_move(*expected, s.document()), 1e-12);
+
+  const Document deformed = s.document();
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), original);
+  EXPECT_EQ(s.handle_position(h), (Vec2{360, 150}));
+  EXPECT_EQ(s.bind_state(), BindState::kReady);  // the binding still fits: no rebind
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.document(), deformed);
+  // Undo everything: the handles go too.
+  while (s.undo()) {
+  }
+  EXPECT_TRUE(s.handles().empty());
+  EXPECT_EQ(s.document(), original);
+  EXPECT_EQ(s.bind_state(), BindState::kNoHandles);
+}
+
+TEST(EditorSession, LocalAfterGlobalRebindsOnTheCurrentShape) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  s.add_handle({150, 150});
+  const int h = s.add_handle({360, 370});
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  s.move_handle_drag({380, 380});
+  s.end_handle_drag();
+
+  // A local drag on a curve: the binding no longer fits.
+  const Vec2 q = s.document().paths[11].segment(0).eval(0.5);
+  const Pick pick = s.begin_local_drag(q);
+  ASSERT_TRUE(pick.found());
+  s.move_local_drag(q + Vec2{6, 4});
+  EXPECT_TRUE(s.end_local_drag());
+  EXPECT_EQ(s.bind_state(), BindState::kStale);
+  const Document after_local = s.document();
+  EXPECT_FALSE(s.begin_handle_drag(h));
+
+  // Rebinding keeps every handle where it is and the document as it is.
+  s.start_bind();
+  EXPECT_EQ(s.handle_position(h), (Vec2{380, 380}));
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  EXPECT_EQ(s.document(), after_local);
+  // A drag that puts the handle back where it was leaves the local edit in place.
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  s.move_handle_drag({380, 380});
+  EXPECT_LT(max_move(s.document(), after_local), 1e-9);
+  s.move_handle_drag({370, 360});
+  EXPECT_TRUE(s.end_handle_drag());
+  EXPECT_GT(max_move(s.document(), after_local), 1.0);
+
+  // Three steps back: the handle drag, the local drag, the first handle drag.
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), after_local);
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), original);
+}
+
+TEST(EditorSession, BindErrorsAndCancellation) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  s.add_handle({5000, 5000});  // outside the domain
+  s.start_bind();
+  s.wait_for_bind();
+  EXPECT_EQ(s.bind_state(), BindState::kFailed);
+  EXPECT_NE(s.bind_error().find("outside"), std::string::npos) << s.bind_error();
+  s.remove_handle(0);
+  EXPECT_EQ(s.bind_state(), BindState::kNoHandles);
+  s.add_handle({200, 200});
+  s.add_handle({300, 300});
+  s.start_bind();
+  s.cancel_bind();
+  EXPECT_EQ(s.bind_state(), BindState::kStale);
+  EXPECT_EQ(s.document(), original);
+  // An edit made while a bind runs makes its result stale.
+  s.start_bind();
+  s.add_handle({250, 350});
+  s.wait_for_bind();
+  EXPECT_EQ(s.bind_state(), BindState::kStale);
+  s.start_bind();
+  s.wait_for_bind();
+  EXPECT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+}
+
+TEST(EditorSession, SavedStateFollowsUndo) {
+  EditorSession s(testing::load_example("poivron.xml"), quick());
+  EXPECT_FALSE(s.modified());
+  s.add_handle({200, 200});
+  EXPECT_TRUE(s.modified());
+  s.mark_saved();
+  EXPECT_FALSE(s.modified());
+  s.undo();
+  EXPECT_TRUE(s.modified());
+}
+
+}  // namespace
+}  // namespace dcshape
