@@ -1,14 +1,15 @@
 // CurveSetXML reading and writing, and the <curve> reader shared with SceneXML.
 //
 // Index: strict number parsing · Source (line numbers and messages) · CurveReader (one <curve>,
-// parameterized by CurveConventions) · detail::parse_curve_file (root, canvas, curves) ·
-// parse_curveset_xml · writer.
+// parameterized by CurveConventions) · repeated attributes · detail::parse_curve_file (root,
+// canvas, curves) · parse_curveset_xml · writer.
 //
 // The reader never trusts the file: counts are recomputed from the children, every number is
 // parsed strictly and range-checked, totals are bounded by ReadLimits before anything is
 // allocated for them, and every message carries the file name and the line of the offending
-// element or attribute. pugixml parses without recursion and our traversal is a fixed number of
-// levels deep, so a deeply nested file cannot exhaust the stack.
+// element or attribute. pugixml parses without recursion and our traversals are iterative or a
+// fixed number of levels deep, so a deeply nested file cannot exhaust the stack.
+// fuzz/curveset_xml_fuzz.cpp and fuzz/scene_xml_fuzz.cpp fuzz all of it (scripts/fuzz.sh).
 #include "dcshape/formats/curveset_xml.h"
 
 #include <algorithm>
@@ -16,10 +17,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <pugixml.hpp>
 #include <string>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 namespace dcshape {
 
@@ -100,10 +103,20 @@ class Source {
   Source(std::string_view text, const std::string& name, const std::string& buffer)
       : text_(text), name_(name), buffer_(buffer) {}
 
-  // 1-based line of byte `offset` (CRLF and LF files alike: lines end at '\n').
+  // 1-based line of byte `offset` (CRLF and LF files alike: lines end at '\n'). Lines are
+  // counted from the previous answer, not from the start: the reader asks in file order (one
+  // line per skipped element, which a hostile file can have 10^6 of), so all the questions
+  // together cost one pass over the text instead of one pass each.
   int line_at(std::size_t offset) const {
     offset = std::min(offset, text_.size());
-    return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + offset, '\n'));
+    const auto at = [&](std::size_t i) { return text_.begin() + static_cast<std::ptrdiff_t>(i); };
+    if (offset >= cursor_) {
+      cursor_line_ += static_cast<int>(std::count(at(cursor_), at(offset), '\n'));
+    } else {
+      cursor_line_ -= static_cast<int>(std::count(at(offset), at(cursor_), '\n'));
+    }
+    cursor_ = offset;
+    return cursor_line_;
   }
   int line(pugi::xml_node node) const {
     const std::ptrdiff_t offset = node.offset_debug();
@@ -127,6 +140,9 @@ class Source {
   std::string_view text_;
   const std::string& name_;
   const std::string& buffer_;
+  // line_at's memory: the line of byte cursor_ (a cache, so mutable).
+  mutable std::size_t cursor_ = 0;
+  mutable int cursor_line_ = 1;
 };
 
 // Where in the document an element is, for messages: "curve 3, control point 5".
@@ -330,9 +346,7 @@ Status CurveReader::read_blur(pugi::xml_node set, int curve, Totals& totals, Pat
   return Status::success();
 }
 
-// Serializes an element for Path::kept_elements: raw (no added whitespace), so that printing
-// what was read back from the written file gives the same text again.
-std::string serialize(pugi::xml_node node) {
+std::string print_raw(pugi::xml_node node) {
   struct StringWriter : pugi::xml_writer {
     std::string text;
     void write(const void* data, std::size_t size) override {
@@ -341,6 +355,21 @@ std::string serialize(pugi::xml_node node) {
   } writer;
   node.print(writer, "", pugi::format_raw, pugi::encoding_utf8);
   return std::move(writer.text);
+}
+
+// Serializes an element for Path::kept_elements: raw (no added whitespace), in the form that
+// reads back to itself, so that every later save writes the same text. Printing once is not
+// enough: text the parser would change on the next read is printed as it is held, e.g. a
+// whitespace-only text node written with character references ("&#10;  ") is printed as raw
+// whitespace, which the next read drops, and "&#13;" as a raw CR, which it turns into LF. Reading
+// the printed text once more and printing that settles it (found by fuzz/curveset_xml_fuzz.cpp).
+std::string serialize(pugi::xml_node node) {
+  std::string once = print_raw(node);
+  pugi::xml_document again;
+  if (!again.load_buffer(once.data(), once.size(), pugi::parse_default, pugi::encoding_utf8)) {
+    return once;  // pugixml reads what it printed; keep the first form should it ever not
+  }
+  return print_raw(again.document_element());
 }
 
 Result<Path> CurveReader::read(pugi::xml_node curve, int number, Totals& totals) const {
@@ -431,6 +460,44 @@ Result<int> read_canvas_side(const Source& src, pugi::xml_node root, const char*
   return static_cast<int>(*v);
 }
 
+// XML forbids an attribute twice on one element, but pugixml does not check it. A repeated
+// attribute would be read once (the first) and kept or written twice, giving a file that other
+// XML readers refuse; so it is refused here, wherever it is in the file. One pass over the tree
+// (iterative: no recursion on deep files), O(k log k) for an element of k attributes.
+Status check_unique_attributes(const Source& src, const pugi::xml_document& xml) {
+  std::vector<pugi::xml_attribute> attrs;
+  pugi::xml_node node = xml.first_child();
+  while (node) {
+    if (node.type() == pugi::node_element && node.first_attribute() &&
+        node.first_attribute().next_attribute()) {
+      attrs.clear();
+      for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
+        attrs.push_back(a);
+      }
+      // Stable: of two equal names, the later one in the file is the one reported.
+      std::stable_sort(attrs.begin(), attrs.end(),
+                       [](pugi::xml_attribute a, pugi::xml_attribute b) {
+                         return std::strcmp(a.name(), b.name()) < 0;
+                       });
+      for (std::size_t i = 1; i < attrs.size(); ++i) {
+        if (std::strcmp(attrs[i - 1].name(), attrs[i].name()) == 0) {
+          return src.error(src.line(attrs[i], node),
+                           std::string("not well-formed XML: attribute '") + attrs[i].name() +
+                               "' appears twice in <" + node.name() + ">");
+        }
+      }
+    }
+    // Depth-first, document order.
+    if (node.first_child()) {
+      node = node.first_child();
+      continue;
+    }
+    while (node && !node.next_sibling()) node = node.parent();
+    if (node) node = node.next_sibling();
+  }
+  return Status::success();
+}
+
 bool is_blank(std::string_view text) {
   // A UTF-8 byte order mark alone is still an empty file.
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
@@ -459,6 +526,7 @@ Result<CurveFile> parse_curve_file(std::string_view text, const std::string& nam
         src.line_at(static_cast<std::size_t>(std::max<std::ptrdiff_t>(parsed.offset, 0))),
         std::string("not well-formed XML: ") + parsed.description());
   }
+  if (Status s = check_unique_attributes(src, xml); !s) return s.error();
 
   pugi::xml_node root;
   for (pugi::xml_node c = xml.first_child(); c; c = c.next_sibling()) {
@@ -513,7 +581,10 @@ Result<CurveFile> parse_curve_file(std::string_view text, const std::string& nam
 
   for (pugi::xml_attribute a = curves.first_attribute(); a; a = a.next_attribute()) {
     const std::string_view n = a.name();
-    if (n == "nb_curves" || (curves == root && (n == "image_width" || n == "image_height"))) {
+    // The canvas and the count are written from the document, so they are never kept: not even
+    // on a SceneXML <curve_set> (where the canvas is on <scene>), whose attributes become the
+    // root's when the document is saved as CurveSetXML.
+    if (n == "nb_curves" || n == "image_width" || n == "image_height") {
       continue;
     }
     doc.kept_attributes.emplace_back(a.name(), a.value());
@@ -589,8 +660,12 @@ void append_attr(std::string& out, std::string_view name, double v) {
   out += '"';
 }
 
-void append_kept(std::string& out, const std::vector<KeptAttribute>& kept) {
+// `reserved`: the attributes the writer writes itself on this element; a kept attribute of the
+// same name (which the reader never keeps) would repeat it, which XML forbids.
+void append_kept(std::string& out, const std::vector<KeptAttribute>& kept,
+                 std::initializer_list<std::string_view> reserved) {
   for (const auto& [name, value] : kept) {
+    if (std::find(reserved.begin(), reserved.end(), name) != reserved.end()) continue;
     out += ' ';
     out += name;
     out += "=\"";
@@ -642,7 +717,7 @@ std::string write_curveset_xml(const Document& doc) {
   append_attr(out, "image_width", doc.width);
   append_attr(out, "image_height", doc.height);
   append_attr(out, "nb_curves", static_cast<double>(doc.paths.size()));
-  append_kept(out, doc.kept_attributes);
+  append_kept(out, doc.kept_attributes, {"image_width", "image_height", "nb_curves"});
   out += ">\n";
   for (const Path& p : doc.paths) {
     out += " <curve";
@@ -650,7 +725,8 @@ std::string write_curveset_xml(const Document& doc) {
     append_attr(out, "nb_left_colors", static_cast<double>(p.left_neumann ? 0 : p.left.size()));
     append_attr(out, "nb_right_colors", static_cast<double>(p.right_neumann ? 0 : p.right.size()));
     append_attr(out, "nb_blur_points", static_cast<double>(p.blur.size()));
-    append_kept(out, p.kept_attributes);
+    append_kept(out, p.kept_attributes,
+                {"nb_control_points", "nb_left_colors", "nb_right_colors", "nb_blur_points"});
     out += ">\n  <control_points_set>\n";
     for (const Vec2& q : p.points) {
       // x is the row (display y), y the column (display x).

@@ -35,7 +35,8 @@ struct ReadLimits {
 
 /// Parses CurveSetXML text (UTF-8, LF or CRLF). `name` is the file name used in messages
 /// ("poivron.xml:12: ..."). Stops come back clamped to [0, m] and sorted stably by u. Elements
-/// under <curve_set> other than <curve> are skipped silently (load_document reports them).
+/// under <curve_set> other than <curve> are skipped silently (load_document reports them). An
+/// attribute repeated on any element is refused, as XML requires.
 Result<Document> parse_curveset_xml(std::string_view text, const std::string& name,
                                     const ReadLimits& limits = {});
 
@@ -43,8 +44,10 @@ Result<Document> parse_curveset_xml(std::string_view text, const std::string& na
 /// and elements re-emitted). Numbers are printed in the shortest form that reads back to the
 /// same double, so coordinates and colours round-trip exactly; globalID = 10·u is printed as an
 /// integer when within 1e-9 of one. A Neumann side is written as an empty set with
-/// boundary="Neumann". `doc` should be readable back: canvas > 0, every path 3m+1 ≥ 4 points
-/// (save_document checks this).
+/// boundary="Neumann". A kept attribute named like one the writer writes on that element
+/// (image_width, image_height, nb_curves; nb_* on a curve) is left out. `doc` should be readable
+/// back: canvas > 0, every path 3m+1 ≥ 4 points (save_document checks this), kept attribute
+/// names unique on each element (as the reader leaves them).
 std::string write_curveset_xml(const Document& doc);
 
 namespace detail {

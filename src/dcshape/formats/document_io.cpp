@@ -1,6 +1,6 @@
 // Loading and saving documents by file name: format detection, warnings, atomic saving.
 //
-// Index: format sniffing · load_document · check_writable · save_document.
+// Index: format sniffing · load_document / parse_document · check_writable · save_document.
 #include "dcshape/formats/document_io.h"
 
 #include <cmath>
@@ -73,8 +73,12 @@ std::string describe(const Declared& d) {
 Result<LoadedDocument> load_document(const std::string& path, const ReadLimits& limits) {
   Result<std::string> bytes = read_file(path, limits.max_file_bytes);
   if (!bytes) return bytes.error();
+  return parse_document(*bytes, path, limits);
+}
 
-  const Declared declared = sniff(*bytes);
+Result<LoadedDocument> parse_document(std::string_view bytes, const std::string& path,
+                                      const ReadLimits& limits) {
+  const Declared declared = sniff(bytes);
   if (declared.blank) {
     return Error{path + ": the file is empty (expected a CurveSetXML or SceneXML document)"};
   }
@@ -86,7 +90,7 @@ Result<LoadedDocument> load_document(const std::string& path, const ReadLimits& 
   LoadedDocument out;
   if (curve_set) {
     Result<detail::CurveFile> file =
-        detail::parse_curve_file(*bytes, path, limits, detail::CurveFileLayout{});
+        detail::parse_curve_file(bytes, path, limits, detail::CurveFileLayout{});
     if (!file) return file.error();
     out.document = std::move(file->document);
     out.format = FileFormat::kCurveSetXml;
@@ -97,7 +101,7 @@ Result<LoadedDocument> load_document(const std::string& path, const ReadLimits& 
     return out;
   }
   if (scene) {
-    Result<SceneDocument> file = parse_scene_xml(*bytes, path, limits);
+    Result<SceneDocument> file = parse_scene_xml(bytes, path, limits);
     if (!file) return file.error();
     out.document = std::move(file->document);
     out.format = FileFormat::kSceneXml;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dcshape/formats/curveset_xml.h"
@@ -23,6 +24,11 @@ struct LoadedDocument {
 /// `path` as given. Parts of the file that were not read become warnings ("pepper.xml: skipped
 /// 3 Poisson curves (not supported)"); the document is still returned.
 Result<LoadedDocument> load_document(const std::string& path, const ReadLimits& limits = {});
+
+/// load_document on bytes already in memory (format detection, warnings and messages alike);
+/// `name` stands for the file in messages.
+Result<LoadedDocument> parse_document(std::string_view bytes, const std::string& name,
+                                      const ReadLimits& limits = {});
 
 /// Writes CurveSetXML atomically (the only format written so far): on failure the file at
 /// `path` is left as it was. Fails without writing if the document could not be read back
