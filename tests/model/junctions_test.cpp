@@ -344,5 +344,43 @@ TEST(Junctions, GridMatchesBruteForceOn4000Paths) {
   for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(t.junctions[i].ends, want[i]) << i;
 }
 
+// The same smooth closed path repeated: every start pairs with every end, so pairing all of them
+// took memory quadratic in the copies (540 MB and 5.5 s for 5000, from an 885 KB file; found
+// while writing the fuzz targets, whose inputs are too small to show it), and clustering the
+// coincident ends took quadratic time. Up to kMaxPairedEnds ends pair as before; beyond, the
+// junction is a corner.
+TEST(Junctions, ManyCoincidentEndsAreACornerWithoutPairs) {
+  Path loop;
+  loop.points = {{10, 10}, {50, 10}, {-30, 10}, {10, 10}};  // leaves along +x, returns along +x
+  const auto repeated = [&](int copies) { return doc_of(std::vector<Path>(copies, loop)); };
+
+  const Topology at_limit = find_topology(repeated(kMaxPairedEnds / 2));
+  ASSERT_EQ(at_limit.junctions.size(), 1u);
+  EXPECT_EQ(at_limit.junctions[0].ends.size(), std::size_t(kMaxPairedEnds));
+  EXPECT_EQ(at_limit.junctions[0].smooth_pairs.size(), std::size_t(kMaxPairedEnds / 2));
+  EXPECT_TRUE(at_limit.junctions[0].smooth);
+
+  const Topology beyond = find_topology(repeated(5000));
+  ASSERT_EQ(beyond.junctions.size(), 1u);
+  EXPECT_EQ(beyond.junctions[0].ends.size(), 10000u);
+  EXPECT_TRUE(beyond.junctions[0].smooth_pairs.empty());
+  EXPECT_FALSE(beyond.junctions[0].smooth);
+  EXPECT_EQ(beyond.corner_junction_count(), 1);
+
+  // Exact duplicates join at once; an end merely near one of them (0.3 px) joins them too, and
+  // one 0.3 px farther joins through it (single linkage).
+  std::vector<Path> paths(3, loop);
+  paths.push_back(line({10.3, 10}, {100, 100}));
+  paths.push_back(line({10.6, 10}, {100, 200}));
+  const Topology mixed = find_topology(doc_of(paths));
+  ASSERT_EQ(mixed.junctions.size(), 1u);
+  const std::vector<PathEnd> ends = {{0, false}, {0, true}, {1, false}, {1, true},
+                                     {2, false}, {2, true}, {3, false}, {4, false}};
+  EXPECT_EQ(mixed.junctions[0].ends, ends);
+  const auto want = brute_force_clusters(doc_of(paths), 0.5);
+  ASSERT_EQ(want.size(), 1u);
+  EXPECT_EQ(mixed.junctions[0].ends, want[0]);
+}
+
 }  // namespace
 }  // namespace dcshape

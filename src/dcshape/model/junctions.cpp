@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <numbers>
 #include <numeric>
+#include <tuple>
 
 namespace dcshape {
 
@@ -115,8 +116,31 @@ DisjointSets cluster_endpoints(const Document& doc, double tol, std::size_t end_
   std::vector<std::size_t> head(buckets, kNone), next(end_count, kNone);
   std::vector<std::int64_t> cx(end_count), cy(end_count);
 
+  // Ends at exactly the same position (a path repeated, typically) join at once, and only the
+  // first of them goes into the grid: otherwise n copies in one cell cost n² distance checks
+  // (10^4 copies of a path took a second). Ends that are merely close are still compared.
+  std::vector<char> in_grid(usable);
+  {
+    std::vector<std::size_t> order;
+    for (std::size_t e = 0; e < end_count; ++e) {
+      if (usable[e]) order.push_back(e);
+    }
+    auto key = [&](std::size_t e) {
+      const Vec2 p = end_position(doc, end_of(e));
+      return std::tuple(p.x, p.y, e);
+    };
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      if (end_position(doc, end_of(order[k])) == end_position(doc, end_of(order[k - 1]))) {
+        sets.unite(order[k], order[k - 1]);
+        in_grid[order[k]] = 0;
+      }
+    }
+  }
+
   for (std::size_t e = 0; e < end_count; ++e) {
-    if (!usable[e]) continue;
+    if (!in_grid[e]) continue;
     const Vec2 p = end_position(doc, end_of(e));
     cx[e] = cell_of(p.x);
     cy[e] = cell_of(p.y);
@@ -125,7 +149,7 @@ DisjointSets cluster_endpoints(const Document& doc, double tol, std::size_t end_
     head[h] = e;
   }
   for (std::size_t e = 0; e < end_count; ++e) {
-    if (!usable[e]) continue;
+    if (!in_grid[e]) continue;
     const Vec2 p = end_position(doc, end_of(e));
     for (std::int64_t dy = -1; dy <= 1; ++dy) {
       for (std::int64_t dx = -1; dx <= 1; ++dx) {
@@ -142,7 +166,9 @@ DisjointSets cluster_endpoints(const Document& doc, double tol, std::size_t end_
 }
 
 // Greedy C1 pairing: among all pairs of ends whose tangents are opposite within `tol_rad`, take
-// the best angle first; ties break by index so the result is deterministic.
+// the best angle first; ties break by index so the result is deterministic. A junction of more
+// than kMaxPairedEnds ends gets no pairs (a corner): the candidates are n² pairs, and a file of
+// the same closed path repeated 5000 times (885 KB) made dcshape info take 540 MB and 6 s.
 void classify(Junction& junction, const std::vector<Vec2>& tangents, double tol_rad) {
   struct Candidate {
     double angle;
@@ -150,6 +176,10 @@ void classify(Junction& junction, const std::vector<Vec2>& tangents, double tol_
   };
   std::vector<Candidate> candidates;
   const int n = static_cast<int>(junction.ends.size());
+  if (n > kMaxPairedEnds) {
+    junction.smooth = false;
+    return;
+  }
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       const double angle = opposition_angle(tangents[static_cast<std::size_t>(i)],

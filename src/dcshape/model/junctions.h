@@ -25,11 +25,16 @@ struct PathEnd {
   bool operator==(const PathEnd&) const = default;
 };
 
+/// Junctions with more ends than this (duplicated paths, in practice) are corners without
+/// smooth pairs: pairing them costs time and memory quadratic in the number of ends.
+inline constexpr int kMaxPairedEnds = 64;
+
 struct Junction {
   std::vector<PathEnd> ends;  ///< ≥ 2 ends; sorted by (path, at_end)
   Vec2 position;              ///< mean of the ends' positions, pixels
   /// Pairs of indices into `ends` whose tangents are collinear and opposite (C1 pairs). Each end
-  /// is in at most one pair (greedy by best angle).
+  /// is in at most one pair (greedy by best angle). Empty when there are more than
+  /// kMaxPairedEnds ends.
   std::vector<std::pair<int, int>> smooth_pairs;
   /// True when every end belongs to a smooth pair (two ends meeting smoothly, typically).
   bool smooth = false;
