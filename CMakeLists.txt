@@ -10,6 +10,7 @@ option(DCSHAPE_BUILD_TESTS "Build the tests" ON)
 option(DCSHAPE_BUILD_BENCH "Build the benchmarks" ON)
 option(DCSHAPE_BUILD_EXAMPLES "Build the numbered examples" ON)
 option(DCSHAPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DCSHAPE_FUZZ "Build only the libFuzzer targets (clang; see fuzz/ and the preset fuzz)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -18,6 +19,13 @@ endif()
 if(DCSHAPE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The fuzzers are a build of their own: clang, the readers' sources only (no CGAL, no CHOLMOD),
+# each compiled with libFuzzer's coverage and ASan + UBSan.
+if(DCSHAPE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
 endif()
 
 # Dependencies: Debian 12 packages only (scripts/install-deps.sh installs them).

@@ -3,13 +3,15 @@
 # Runs apt-get as root (directly, or through sudo when not root). Never downloads anything else.
 set -euo pipefail
 
-# What the library, the command-line tool, the tests and the benchmarks build with. (The editor
-# will add GLFW, Dear ImGui and Xvfb; the fuzzers clang.)
+# What the library, the command-line tool, the tests and the benchmarks build with, and the
+# fuzzers (scripts/fuzz.sh): clang, its libFuzzer and sanitizer runtimes (libclang-rt-dev), and
+# llvm-symbolizer (llvm) for readable crash stacks. (The editor will add GLFW, Dear ImGui and Xvfb.)
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
   libgtest-dev libbenchmark-dev
+  clang libclang-rt-dev llvm
 )
 
 missing=()

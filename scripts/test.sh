@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's second command (and all that CI runs): installs what is missing, builds and runs
-# every test in the release build, then again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# every test in the release build, then again under AddressSanitizer + UndefinedBehaviorSanitizer,
+# then fuzzes each file reader briefly (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -15,3 +16,8 @@ echo "== ASan + UBSan build and tests"
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan
+
+# A short libFuzzer run of each reader (CurveSetXML, SceneXML, rig JSON) from its committed seeds;
+# about 3 minutes with the build. Longer runs: bash scripts/fuzz.sh 600.
+echo "== fuzzing (45 s per target)"
+bash scripts/fuzz.sh 45

@@ -1,0 +1,45 @@
+# libFuzzer targets for the readers of untrusted files: CurveSetXML, SceneXML, rig JSON.
+#
+# Configured on its own (the top-level CMakeLists returns after this file when DCSHAPE_FUZZ is
+# ON): `cmake --preset fuzz`, or scripts/fuzz.sh, which also runs them. Only the sources the
+# readers need are compiled, so no CGAL, CHOLMOD or libpng is needed and the build is short.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "DCSHAPE_FUZZ needs clang (libFuzzer): configure with the preset 'fuzz' "
+                      "or -DCMAKE_CXX_COMPILER=clang++ (Debian packages clang, libclang-rt-dev)")
+endif()
+
+find_package(Threads REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Every object is instrumented for coverage and checked by ASan + UBSan; UB aborts (no recovery)
+# so that libFuzzer records it as a crash.
+set(DCSHAPE_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                       -fno-omit-frame-pointer -g)
+
+# What the readers and what the targets call after a successful read use: the document model
+# and its geometry, the formats, and the rig file (not the rest of deform/, which needs Eigen and
+# the binding).
+set(_src "${PROJECT_SOURCE_DIR}/src/dcshape")
+add_library(dcshape_fuzz_core STATIC
+  "${_src}/model/cubic.cpp"
+  "${_src}/model/document.cpp"
+  "${_src}/model/junctions.cpp"
+  "${_src}/model/path.cpp"
+  "${_src}/formats/atomic_file.cpp"
+  "${_src}/formats/curveset_xml.cpp"
+  "${_src}/formats/document_io.cpp"
+  "${_src}/formats/scene_xml.cpp"
+  "${_src}/deform/rig.cpp")
+target_include_directories(dcshape_fuzz_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(dcshape_fuzz_core PUBLIC pugixml::pugixml nlohmann_json::nlohmann_json
+                                               Threads::Threads)
+target_compile_options(dcshape_fuzz_core PRIVATE ${DCSHAPE_FUZZ_FLAGS} -Wall -Wextra)
+
+foreach(target curveset_xml scene_xml rig)
+  add_executable(fuzz_${target} "${target}_fuzz.cpp")
+  target_link_libraries(fuzz_${target} PRIVATE dcshape_fuzz_core)
+  target_include_directories(fuzz_${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_options(fuzz_${target} PRIVATE ${DCSHAPE_FUZZ_FLAGS} -Wall -Wextra)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
