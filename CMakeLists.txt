@@ -88,6 +88,25 @@ target_compile_options(dcshape PRIVATE -Wall -Wextra)
 # `dcshape bench table1` measures the bundled examples of this source tree by default.
 target_compile_definitions(dcshape PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")
 
+# The interactive editor: Dear ImGui (its GLFW and OpenGL 3 backends come with libimgui-dev),
+# GLFW, OpenGL. Built when they are installed (scripts/install-deps.sh installs them).
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IMGUI IMPORTED_TARGET imgui stb)
+  pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+endif()
+find_package(OpenGL)
+if(IMGUI_FOUND AND GLFW_FOUND AND OpenGL_FOUND)
+  file(GLOB DCSHAPE_EDITOR_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/apps/editor/*.cpp")
+  add_executable(dcshape-editor ${DCSHAPE_EDITOR_SOURCES})
+  target_include_directories(dcshape-editor PRIVATE "${CLI11_INCLUDE_DIR}")
+  target_link_libraries(dcshape-editor PRIVATE dcshape::core PkgConfig::IMGUI PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS})
+  target_compile_options(dcshape-editor PRIVATE -Wall -Wextra)
+  set(DCSHAPE_HAVE_EDITOR ON)
+else()
+  message(STATUS "dcshape-editor not built: libimgui-dev, libglfw3-dev or OpenGL missing")
+endif()
+
 if(DCSHAPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -57,7 +57,7 @@ inline constexpr int kRigVersion = 1;
 /// Parses a rig file's text. `name` is used in messages ("rig.json: handles[2].rest: expected
 /// [x, y] numbers"). Refused: invalid JSON, a version other than 1, wrong types, NaN or
 /// infinite numbers (JSON has none, but huge literals overflow to inf), a cage target list whose
-/// length differs from the rest list.
+/// length differs from the rest list, nesting deeper than 64 arrays/objects (a rig needs 4).
 Result<Rig> parse_rig(const std::string& text, const std::string& name);
 /// Reads and parses a rig file; messages name `path`.
 Result<Rig> read_rig(const std::string& path);

@@ -1,0 +1,76 @@
+// EditorApp: the editor's window contents — menus, tools, overlays, status bar — over an
+// EditorSession (dcshape/edit/session.h), which holds everything that is edited. Input is read
+// from Dear ImGui's IO each frame, so that a replay (which writes the same IO) and a user go
+// through the same path.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dcshape/edit/session.h"
+#include "dcshape/edit/view.h"
+#include "dcshape/render/renderer.h"
+
+namespace dcshape::editor {
+
+enum class Tool { kLocal, kHandles };
+
+class EditorApp {
+ public:
+  /// `path` may be empty (an empty canvas until a file is opened).
+  EditorApp();
+  ~EditorApp();
+  Status open(const std::string& path);
+  Status load_rig(const std::string& path);
+
+  /// One frame: handle input, draw the UI (between ImGui::NewFrame and ImGui::Render), render
+  /// the image if the document changed. `window_w/h` in pixels.
+  void frame(int window_w, int window_h);
+
+  /// The view, for mapping replay positions given in canvas pixels.
+  const View& view() const { return view_; }
+  bool wants_quit() const { return quit_; }
+  /// True while binding runs or an image is pending (replays wait for them before a screenshot).
+  bool busy() const;
+  EditorSession* session() { return session_.get(); }
+  void set_tool(Tool t) { tool_ = t; }
+
+ private:
+  void handle_canvas_input();
+  void handle_shortcuts();
+  void draw_menu();
+  void draw_overlays();
+  void draw_status(int window_w, int window_h);
+  void draw_help();
+  void draw_path_prompt();
+  void update_image();
+  void upload_texture();
+  bool save(const std::string& path);
+  void fit();
+
+  std::string path_;
+  std::unique_ptr<EditorSession> session_;
+  Renderer renderer_{2};
+  Image image_;
+  unsigned texture_ = 0;
+  int tex_w_ = 0, tex_h_ = 0;
+  bool image_dirty_ = true;
+  bool image_preview_ = false;  // the image on screen is the preview resolution
+  double render_ms_ = 0;
+  View view_;
+  bool need_fit_ = true;
+  int win_w_ = 0, win_h_ = 0;
+  Tool tool_ = Tool::kLocal;
+  int selected_handle_ = -1;
+  bool panning_ = false;
+  bool show_paths_ = true, show_points_ = false, show_junctions_ = true, show_handles_ = true, show_help_ = false;
+  bool quit_ = false;
+  std::string message_;
+  // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
+  enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig };
+  Prompt prompt_ = Prompt::kNone;
+  char prompt_text_[1024] = {};
+  double fps_ = 0, last_frame_time_ = 0;
+};
+
+}  // namespace dcshape::editor

@@ -1,0 +1,103 @@
+#include "dcshape/edit/replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "dcshape/formats/atomic_file.h"
+
+namespace dcshape {
+
+Result<Replay> parse_replay(const std::string& text, const std::string& name) {
+  using nlohmann::json;
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const std::exception& e) {
+    return Error{name + ": not valid JSON: " + e.what()};
+  }
+  auto bad = [&](const std::string& where, const std::string& what) { return Error{name + ": " + where + ": " + what}; };
+  if (!j.is_object()) return bad("top level", "expected an object");
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
+    return bad("version", "expected 1");
+  Replay r;
+  if (j.contains("window")) {
+    const json& w = j["window"];
+    if (!w.is_array() || w.size() != 2 || !w[0].is_number_integer() || !w[1].is_number_integer())
+      return bad("window", "expected [width, height] integers");
+    r.width = w[0].get<int>();
+    r.height = w[1].get<int>();
+    if (r.width < 64 || r.height < 64 || r.width > 8192 || r.height > 8192)
+      return bad("window", "each side must be in 64..8192 pixels");
+  }
+  if (!j.contains("events") || !j["events"].is_array()) return bad("events", "expected an array");
+  if (j["events"].size() > 1000000) return bad("events", "more than 10^6 events");
+  int index = 0;
+  for (const json& e : j["events"]) {
+    const std::string where = "events[" + std::to_string(index++) + "]";
+    if (!e.is_object()) return bad(where, "expected an object");
+    ReplayEvent ev;
+    if (!e.contains("frame") || !e["frame"].is_number_integer() || e["frame"].get<long long>() < 0 ||
+        e["frame"].get<long long>() > 10000000)
+      return bad(where + ".frame", "expected an integer in 0..10^7");
+    ev.frame = e["frame"].get<int>();
+    const std::string type = e.value("type", std::string());
+    if (type == "mouse_move") ev.type = ReplayEvent::Type::kMouseMove;
+    else if (type == "mouse_down") ev.type = ReplayEvent::Type::kMouseDown;
+    else if (type == "mouse_up") ev.type = ReplayEvent::Type::kMouseUp;
+    else if (type == "scroll") ev.type = ReplayEvent::Type::kScroll;
+    else if (type == "key") ev.type = ReplayEvent::Type::kKey;
+    else return bad(where + ".type", "expected mouse_move, mouse_down, mouse_up, scroll or key");
+    for (const char* k : {"pos", "canvas"}) {
+      if (!e.contains(k)) continue;
+      const json& p = e[k];
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+          !std::isfinite(p[0].get<double>()) || !std::isfinite(p[1].get<double>()))
+        return bad(where + "." + k, "expected [x, y] numbers");
+      if (ev.has_pos) return bad(where, "give either pos or canvas, not both");
+      ev.has_pos = true;
+      ev.canvas = std::string(k) == "canvas";
+      ev.pos = {p[0].get<double>(), p[1].get<double>()};
+    }
+    if (e.contains("button")) {
+      const std::string b = e["button"].is_string() ? e["button"].get<std::string>() : "";
+      if (b == "left") ev.button = 0;
+      else if (b == "right") ev.button = 1;
+      else if (b == "middle") ev.button = 2;
+      else return bad(where + ".button", "expected left, right or middle");
+    }
+    if (e.contains("delta")) {
+      if (!e["delta"].is_number() || !std::isfinite(e["delta"].get<double>())) return bad(where + ".delta", "expected a number");
+      ev.delta = e["delta"].get<double>();
+    }
+    if (ev.type == ReplayEvent::Type::kKey) {
+      if (!e.contains("key") || !e["key"].is_string() || e["key"].get<std::string>().empty())
+        return bad(where + ".key", "expected a key name");
+      ev.key = e["key"].get<std::string>();
+    }
+    if (e.contains("mods")) {
+      if (!e["mods"].is_array()) return bad(where + ".mods", "expected an array of ctrl, shift, alt");
+      for (const json& m : e["mods"]) {
+        const std::string s = m.is_string() ? m.get<std::string>() : "";
+        if (s == "ctrl") ev.ctrl = true;
+        else if (s == "shift") ev.shift = true;
+        else if (s == "alt") ev.alt = true;
+        else return bad(where + ".mods", "expected ctrl, shift or alt");
+      }
+    }
+    if ((ev.type == ReplayEvent::Type::kMouseMove || ev.type == ReplayEvent::Type::kMouseDown ||
+         ev.type == ReplayEvent::Type::kMouseUp) && !ev.has_pos && ev.type == ReplayEvent::Type::kMouseMove)
+      return bad(where, "mouse_move needs pos or canvas");
+    r.events.push_back(ev);
+  }
+  std::stable_sort(r.events.begin(), r.events.end(), [](const ReplayEvent& a, const ReplayEvent& b) { return a.frame < b.frame; });
+  return r;
+}
+
+Result<Replay> read_replay(const std::string& path) {
+  Result<std::string> text = read_file(path);
+  if (!text) return text.error();
+  return parse_replay(*text, path);
+}
+
+}  // namespace dcshape
