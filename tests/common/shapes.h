@@ -1,6 +1,7 @@
 // Documents built in code for tests: circles, lines, random curves.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -55,6 +56,16 @@ inline Document random_document(int w, int h, int n, unsigned seed) {
     d.paths.push_back(p);
   }
   return d;
+}
+
+/// The largest distance between corresponding control points of two documents with the same
+/// structure, pixels.
+inline double max_point_distance(const Document& a, const Document& b) {
+  double worst = 0;
+  for (std::size_t p = 0; p < a.paths.size(); ++p)
+    for (std::size_t i = 0; i < a.paths[p].points.size(); ++i)
+      worst = std::max(worst, distance(a.paths[p].points[i], b.paths[p].points[i]));
+  return worst;
 }
 
 }  // namespace dcshape::testing

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/shapes.h"
+
 #include "dcshape/edit/view.h"
 #include "edit/edit_test_util.h"
 
@@ -16,13 +18,7 @@ SessionOptions quick() {
   return o;
 }
 
-double max_move(const Document& a, const Document& b) {
-  double worst = 0;
-  for (std::size_t p = 0; p < a.paths.size(); ++p)
-    for (std::size_t i = 0; i < a.paths[p].points.size(); ++i)
-      worst = std::max(worst, distance(a.paths[p].points[i], b.paths[p].points[i]));
-  return worst;
-}
+double max_move(const Document& a, const Document& b) { return testing::max_point_distance(a, b); }
 
 TEST(View, ZoomAboutTheCursorKeepsThePointUnderIt) {
   View v;
