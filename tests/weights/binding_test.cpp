@@ -8,6 +8,8 @@
 #include <fstream>
 
 #include "common/run_cli.h"
+#include "common/shapes.h"
+#include "dcshape/deform/rig_presets.h"
 #include "dcshape/weights/binding.h"
 
 namespace dcshape {
@@ -31,6 +33,26 @@ Rig rig() {
 
 std::string temp(const std::string& name) {
   return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)).string();
+}
+
+TEST(Binding, MultilevelWarmStartReachesTheSameOptimum) {
+  const Document d = testing::random_document(300, 300, 40, 11);
+  const Rig r = grid_handles(d, 5);
+  BindOptions plain, multi;
+  plain.mesh.samples_per_segment = multi.mesh.samples_per_segment = 30;
+  plain.multilevel_above_vertices = 0;
+  multi.multilevel_above_vertices = 1;  // always, whatever the mesh size
+  BindReport rp, rm;
+  Result<Binding> a = bind(d, r, plain, &rp), b = bind(d, r, multi, &rm);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->mesh.V.rows(), b->mesh.V.rows());
+  EXPECT_LT(rm.kkt.max(), kKktTolerance);
+  EXPECT_LT((a->vertex_weights - b->vertex_weights).cwiseAbs().maxCoeff(), 1e-9);
+  int ia = 0, ib = 0;
+  for (int x : rp.iterations) ia += x;
+  for (int x : rm.iterations) ib += x;
+  std::printf("active-set iterations: %d from the unconstrained minimizer, %d from the coarse mesh\n", ia, ib);
+  EXPECT_LE(ib, ia);
 }
 
 TEST(Binding, SaveLoadRoundTripAndFingerprint) {

@@ -43,13 +43,14 @@ struct HandleResult {
   std::string error;
 };
 
-HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, const std::vector<int>& order,
-                       int max_iterations, const std::atomic<bool>& cancel) {
+HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, bool warm_is_unconstrained,
+                       const std::vector<int>& order, int max_iterations, const std::atomic<bool>& cancel) {
   HandleResult out;
   const int n = int(P.free.size());
   const Eigen::VectorXd c = P.linear.col(h);
   Eigen::VectorXd x = warm;
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);  // gradient Q x + c; 0 for the warm start
+  // Gradient Q x + c: zero at the unconstrained minimizer; computed for any other guess.
+  Eigen::VectorXd g = warm_is_unconstrained ? Eigen::VectorXd::Zero(n) : Eigen::VectorXd(P.Q_ff * x + c);
   // HIK's constant: c·(x − l) compared with the multiplier; gradients are scaled to weights.
   const double k = 1.0 / P.scale;
   std::vector<signed char> state(std::size_t(n), 0), prev;
@@ -119,20 +120,27 @@ HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, 
 }  // namespace
 
 Result<BbwSolution> solve_bbw(const BbwProblem& P, const BbwSolverOptions& options,
-                              const WeightsProgress& progress) {
+                              const WeightsProgress& progress, const Eigen::MatrixXd* initial) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = int(P.free.size()), m = P.handle_count;
   BbwSolution sol;
   sol.iterations.assign(std::size_t(m), 0);
   Eigen::MatrixXd X(n, m);
   if (n > 0) {
-    // All handles' unconstrained minimizers from one factorization, m right-hand sides.
-    Cholmod chol;
-    configure(chol);
-    chol.compute(P.Q_ff);
-    if (chol.info() != Eigen::Success) return Error{"weights: the biharmonic Hessian could not be factored"};
-    const Eigen::MatrixXd rhs = -P.linear;
-    const Eigen::MatrixXd unconstrained = chol.solve(rhs);
+    // All handles' unconstrained minimizers from one factorization, m right-hand sides, unless
+    // a guess is given.
+    const bool guessed = initial && initial->rows() == n && initial->cols() == m;
+    Eigen::MatrixXd unconstrained;
+    if (guessed) {
+      unconstrained = initial->cwiseMax(0.0).cwiseMin(1.0);
+    } else {
+      Cholmod chol;
+      configure(chol);
+      chol.compute(P.Q_ff);
+      if (chol.info() != Eigen::Success) return Error{"weights: the biharmonic Hessian could not be factored"};
+      const Eigen::MatrixXd rhs = -P.linear;
+      unconstrained = chol.solve(rhs);
+    }
     // One fill-reducing ordering of Q_ff for every active-set system.
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
     Eigen::AMDOrdering<int> amd;
@@ -149,7 +157,7 @@ Result<BbwSolution> solve_bbw(const BbwProblem& P, const BbwSolverOptions& optio
     pool.parallel_for(m, [&](std::int64_t b, std::int64_t e) {
       for (std::int64_t h = b; h < e; ++h) {
         if (cancel.load()) return;
-        results[std::size_t(h)] = solve_one(P, int(h), unconstrained.col(h), order, options.max_iterations, cancel);
+        results[std::size_t(h)] = solve_one(P, int(h), unconstrained.col(h), !guessed, order, options.max_iterations, cancel);
         const int d = ++done;
         if (progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);

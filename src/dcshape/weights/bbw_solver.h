@@ -36,8 +36,10 @@ struct BbwSolution {
 };
 
 /// Solves every handle's QP to optimality (see kkt_residual). Errors: "cancelled", a
-/// factorization failure, no convergence (names the handle).
+/// factorization failure, no convergence (names the handle). `initial` (optional, #free by
+/// #handles): a guess to start the active-set iterations from instead of the unconstrained
+/// minimizer, e.g. a coarser mesh's weights interpolated (the optimum reached is the same).
 Result<BbwSolution> solve_bbw(const BbwProblem& problem, const BbwSolverOptions& options = {},
-                              const WeightsProgress& progress = {});
+                              const WeightsProgress& progress = {}, const Eigen::MatrixXd* initial = nullptr);
 
 }  // namespace dcshape

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dcshape/formats/atomic_file.h"
+#include "dcshape/mesh/point_locator.h"
 
 namespace dcshape {
 
@@ -125,7 +126,33 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
   if (!problem) return problem.error();
   WeightsProgress wp;
   if (progress) wp = [&](int done, int total) { return progress({"weights", done, total}); };
-  Result<BbwSolution> sol = solve_bbw(*problem, options.solver, wp);
+  // Multilevel warm start: on a large mesh, first solve on a coarser one (three times the merge
+  // tolerance) and start every handle's active-set iterations from its weights interpolated;
+  // the optimum is the same, reached in fewer iterations.
+  Eigen::MatrixXd guess;
+  if (options.multilevel_above_vertices > 0 && mesh->mesh.V.rows() > options.multilevel_above_vertices) {
+    MeshOptions coarse = options.mesh;
+    coarse.merge_tolerance = std::max(3.0 * options.mesh.merge_tolerance, 12.0);
+    Result<MeshResult> cm = build_bind_mesh(doc, rig, coarse, name, keep_going);
+    if (!cm) return cm.error();
+    if (cm->mesh.V.rows() < mesh->mesh.V.rows() * 3 / 5) {
+      Result<BbwProblem> cp = make_bbw_problem(cm->mesh);
+      if (!cp) return cp.error();
+      WeightsProgress cancel_only;
+      if (progress) cancel_only = [&](int, int total) { return progress({"weights", 0, total}); };
+      Result<BbwSolution> cs = solve_bbw(*cp, options.solver, cancel_only);
+      if (!cs) return cs.error();
+      const PointLocator locate(cm->mesh.V, cm->mesh.F);
+      guess.resize(Eigen::Index(problem->free.size()), problem->handle_count);
+      for (std::size_t k = 0; k < problem->free.size(); ++k) {
+        const int v = problem->free[k];
+        const PointLocator::Location at = locate.locate(Vec2{mesh->mesh.V(v, 0), mesh->mesh.V(v, 1)});
+        guess.row(Eigen::Index(k)).setZero();
+        for (int c = 0; c < 3; ++c) guess.row(Eigen::Index(k)) += at.bary[std::size_t(c)] * cs->W.row(cm->mesh.F(at.triangle, c));
+      }
+    }
+  }
+  Result<BbwSolution> sol = solve_bbw(*problem, options.solver, wp, guess.size() ? &guess : nullptr);
   if (!sol) return sol.error();
   rep.weights_seconds = seconds_since(t1);
   rep.factor_seconds = sol->factor_seconds;

@@ -22,6 +22,10 @@ namespace dcshape {
 struct BindOptions {
   MeshOptions mesh;
   BbwSolverOptions solver;
+  /// Start the weights from a coarser mesh's solution (three times the merge tolerance) when
+  /// the mesh has more than this many vertices: the same optimum in fewer active-set
+  /// iterations (roses, 40 handles: 942 → 490 iterations, weights 1.8× faster). ≤ 0: never.
+  int multilevel_above_vertices = 2500;
 };
 
 /// What bind is doing: stage "meshing" (index = total = 0) or "weights" (handle `index` of
