@@ -109,6 +109,46 @@ bool Binding::matches(const Document& doc, const Rig& rig) const {
 
 bool Binding::made_with(const BindOptions& o) const { return options_json(options) == options_json(o); }
 
+namespace {
+
+// The weights of `problem` (on `mesh`, meshed with merge tolerance `tol`). Multilevel warm start:
+// on a large mesh, first solve on a coarser one (three times the merge tolerance, recursively)
+// and start every handle's active-set iterations from its weights interpolated; the optimum is
+// the same, reached in fewer iterations.
+Result<BbwSolution> solve_weights(const Document& doc, const Rig& rig, const BindMesh& mesh, const BbwProblem& problem,
+                                  const BindOptions& options, double tol, const std::string& name,
+                                  const CancelCheck& keep_going, const BindProgress& progress,
+                                  const WeightsProgress& wp) {
+  Eigen::MatrixXd guess;
+  if (options.multilevel_above_vertices > 0 && mesh.V.rows() > options.multilevel_above_vertices) {
+    MeshOptions coarse = options.mesh;
+    coarse.merge_tolerance = std::max(3.0 * tol, 12.0);
+    Result<MeshResult> cm = build_bind_mesh(doc, rig, coarse, name, keep_going);
+    if (!cm) return cm.error();
+    if (cm->mesh.V.rows() < mesh.V.rows() * 3 / 5) {
+      Result<BbwProblem> cp = make_bbw_problem(cm->mesh);
+      if (!cp) return cp.error();
+      WeightsProgress cancel_only;
+      if (progress) cancel_only = [&](int, int total) { return progress({"weights", 0, total}); };
+      Result<BbwSolution> cs = solve_weights(doc, rig, cm->mesh, *cp, options, coarse.merge_tolerance, name,
+                                             keep_going, progress, cancel_only);
+      if (!cs) return cs.error();
+      const PointLocator locate(cm->mesh.V, cm->mesh.F);
+      guess.resize(Eigen::Index(problem.free.size()), problem.handle_count);
+      for (std::size_t k = 0; k < problem.free.size(); ++k) {
+        const int v = problem.free[k];
+        const PointLocator::Location at = locate.locate(Vec2{mesh.V(v, 0), mesh.V(v, 1)});
+        guess.row(Eigen::Index(k)).setZero();
+        for (int c = 0; c < 3; ++c)
+          guess.row(Eigen::Index(k)) += at.bary[std::size_t(c)] * cs->W.row(cm->mesh.F(at.triangle, c));
+      }
+    }
+  }
+  return solve_bbw(problem, options.solver, wp, guess.size() ? &guess : nullptr);
+}
+
+}  // namespace
+
 Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& options, BindReport* report,
                      const BindProgress& progress, const std::string& name) {
   BindReport rep;
@@ -126,33 +166,8 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
   if (!problem) return problem.error();
   WeightsProgress wp;
   if (progress) wp = [&](int done, int total) { return progress({"weights", done, total}); };
-  // Multilevel warm start: on a large mesh, first solve on a coarser one (three times the merge
-  // tolerance) and start every handle's active-set iterations from its weights interpolated;
-  // the optimum is the same, reached in fewer iterations.
-  Eigen::MatrixXd guess;
-  if (options.multilevel_above_vertices > 0 && mesh->mesh.V.rows() > options.multilevel_above_vertices) {
-    MeshOptions coarse = options.mesh;
-    coarse.merge_tolerance = std::max(3.0 * options.mesh.merge_tolerance, 12.0);
-    Result<MeshResult> cm = build_bind_mesh(doc, rig, coarse, name, keep_going);
-    if (!cm) return cm.error();
-    if (cm->mesh.V.rows() < mesh->mesh.V.rows() * 3 / 5) {
-      Result<BbwProblem> cp = make_bbw_problem(cm->mesh);
-      if (!cp) return cp.error();
-      WeightsProgress cancel_only;
-      if (progress) cancel_only = [&](int, int total) { return progress({"weights", 0, total}); };
-      Result<BbwSolution> cs = solve_bbw(*cp, options.solver, cancel_only);
-      if (!cs) return cs.error();
-      const PointLocator locate(cm->mesh.V, cm->mesh.F);
-      guess.resize(Eigen::Index(problem->free.size()), problem->handle_count);
-      for (std::size_t k = 0; k < problem->free.size(); ++k) {
-        const int v = problem->free[k];
-        const PointLocator::Location at = locate.locate(Vec2{mesh->mesh.V(v, 0), mesh->mesh.V(v, 1)});
-        guess.row(Eigen::Index(k)).setZero();
-        for (int c = 0; c < 3; ++c) guess.row(Eigen::Index(k)) += at.bary[std::size_t(c)] * cs->W.row(cm->mesh.F(at.triangle, c));
-      }
-    }
-  }
-  Result<BbwSolution> sol = solve_bbw(*problem, options.solver, wp, guess.size() ? &guess : nullptr);
+  Result<BbwSolution> sol = solve_weights(doc, rig, mesh->mesh, *problem, options, options.mesh.merge_tolerance, name,
+                                          keep_going, progress, wp);
   if (!sol) return sol.error();
   rep.weights_seconds = seconds_since(t1);
   rep.factor_seconds = sol->factor_seconds;
