@@ -321,6 +321,7 @@ void EditorApp::update_image() {
     image_dirty_ = false;
     return;
   }
+  topology_ = find_topology(d);  // the junction overlay follows the document
   RenderOptions ro;
   ro.scale = dragging ? 0.5 : 1.0;
   const double t0 = now_s();
@@ -375,14 +376,7 @@ void EditorApp::draw_overlays() {
       }
   }
   if (show_junctions_) {
-    static Topology topo;
-    static std::uint64_t seen = ~0ull;
-    const std::uint64_t key = std::uint64_t(d.paths.size()) * 1315423911ull + (d.paths.empty() ? 0 : d.paths[0].points.size());
-    if (key != seen || session_->dragging_local() || session_->dragging_handle()) {
-      topo = find_topology(d);
-      seen = key;
-    }
-    for (const Junction& j : topo.junctions) {
+    for (const Junction& j : topology_.junctions) {
       const ImVec2 q = iv(view_.to_window(j.position));
       if (j.smooth)
         dl->AddCircle(q, 4.0f, IM_COL32(30, 200, 90, 230), 12, 2.0f);

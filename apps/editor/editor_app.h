@@ -52,6 +52,7 @@ class EditorApp {
   std::unique_ptr<EditorSession> session_;
   Renderer renderer_{2};
   Image image_;
+  Topology topology_;  // of the document as last rendered (junction overlay)
   unsigned texture_ = 0;
   int tex_w_ = 0, tex_h_ = 0;
   bool image_dirty_ = true;

@@ -43,7 +43,7 @@ struct EditorSession::Job {
 };
 
 EditorSession::EditorSession(Document doc, const SessionOptions& options)
-    : options_(options), doc_(std::move(doc)), base_(doc_) {
+    : options_(options), doc_(std::move(doc)) {
   local_ = std::make_unique<LocalEditor>(doc_, local_history_, options_.local);
 }
 
@@ -112,7 +112,6 @@ BindStage EditorSession::bind_progress() const {
 }
 
 void EditorSession::rebase() {
-  base_ = doc_;
   for (PointHandle& h : handles_) h = PointHandle{h.rest + h.translate, {}, 0.0, 1.0};
 }
 
@@ -174,7 +173,6 @@ bool EditorSession::poll() {
     stale_ = true;
   } else if (current) {
     deformer_ = job->result;
-    base_ = job->doc;
     stale_ = false;
     bind_error_.clear();
   } else {

@@ -65,7 +65,7 @@ class EditorSession {
   // --- Handles (each call is one step; the binding becomes stale).
   /// Adds a point handle at `p` (canvas pixels). Returns its index.
   int add_handle(Vec2 p);
-  /// Removes handle i (its deformation stays in the document: the document is rebased first).
+  /// Removes handle i (what it deformed stays in the document; the binding becomes stale).
   void remove_handle(int i);
 
   // --- Binding.
@@ -122,14 +122,13 @@ class EditorSession {
   Rig rig() const;
 
  private:
-  void rebase();  // base = current document, handles rest where they are, binding stale
+  void rebase();  // the handles rest where they are now, identity transforms
   void push(SessionStep step);
   void apply_step(const SessionStep& s, bool forward);
   bool deformation_reproduces_document() const;
 
   SessionOptions options_;
   Document doc_;
-  Document base_;  // what the binding deforms
   std::vector<PointHandle> handles_;
   History local_history_;  // LocalEditor pushes here; the session moves it into its own steps
   std::unique_ptr<LocalEditor> local_;
