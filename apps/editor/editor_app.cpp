@@ -10,6 +10,7 @@
 
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/mesh/scalar_raster.h"
 
 namespace dcshape::editor {
 
@@ -33,6 +34,17 @@ const char* state_name(BindState s) {
 }
 
 constexpr float kHandleRadius = 7.0f;  // screen pixels, whatever the zoom
+constexpr float kCageVertex = 5.0f;    // half the side of a cage vertex's square, screen pixels
+
+// A perceptually ordered map for weights in [0, 1]: dark blue, teal, green, yellow.
+void weight_colour(float w, std::uint8_t* rgba) {
+  static const float stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  const float t = std::clamp(w, 0.0f, 1.0f) * 4.0f;
+  const int i = std::min(3, int(t));
+  const float f = t - float(i);
+  for (int c = 0; c < 3; ++c) rgba[c] = std::uint8_t(stops[i][c] + f * (stops[i + 1][c] - stops[i][c]) + 0.5f);
+  rgba[3] = 170;
+}
 
 }  // namespace
 
@@ -40,6 +52,7 @@ EditorApp::EditorApp() : session_(std::make_unique<EditorSession>(Document{})) {
 
 EditorApp::~EditorApp() {
   if (texture_) glDeleteTextures(1, &texture_);
+  if (weights_texture_) glDeleteTextures(1, &weights_texture_);
 }
 
 Status EditorApp::open(const std::string& path) {
@@ -48,6 +61,9 @@ Status EditorApp::open(const std::string& path) {
   session_ = std::make_unique<EditorSession>(d->document);
   path_ = path;
   selected_handle_ = -1;
+  selected_cage_vertex_ = -1;
+  draft_.clear();
+  mesh_dirty_ = weights_dirty_ = true;
   need_fit_ = true;
   image_dirty_ = true;
   renderer_.reset_warm_start();
@@ -59,9 +75,13 @@ Status EditorApp::open(const std::string& path) {
 Status EditorApp::load_rig(const std::string& path) {
   Result<Rig> r = read_rig(path);
   if (!r) return r.error();
-  if (r->has_cage()) return Error{path + ": cages are not supported by the editor yet (point handles only)"};
-  for (const PointHandle& h : r->handles) session_->add_handle(h.rest + h.translate);
-  message_ = "loaded " + std::to_string(r->handles.size()) + " handles from " + path;
+  if (Status s = session_->set_rig(*r); !s) return Error{path + ": " + s.error().message};
+  selected_handle_ = selected_cage_vertex_ = -1;
+  message_ = "loaded " + std::to_string(r->handles.size()) + " handles" +
+             (r->has_cage() ? " and a " + std::to_string(r->cage.rest.size()) + "-vertex cage" : "") + " from " + path;
+  need_fit_ = r->has_cage();  // the cage may reach beyond the canvas
+  if (r->has_cage() && r->handles.empty()) tool_ = Tool::kCage;
+  else if (!r->handles.empty()) tool_ = Tool::kHandles;
   return {};
 }
 
@@ -70,8 +90,13 @@ bool EditorApp::busy() const {
 }
 
 void EditorApp::fit() {
+  // The canvas, and the cage where it reaches beyond the canvas.
   const Document& d = session_->document();
-  view_.fit(std::max(1, d.width), std::max(1, d.height), win_w_, win_h_ - 50.0);
+  Box2 box;
+  box.add(Vec2{0, 0});
+  box.add(Vec2{double(std::max(1, d.width)), double(std::max(1, d.height))});
+  for (const Vec2& v : session_->cage().target) box.add(v);
+  view_.fit_box(box, win_w_, win_h_ - 50.0);
   view_.offset.y += 22;  // below the menu bar
 }
 
@@ -101,8 +126,10 @@ void EditorApp::frame(int window_w, int window_h) {
   last_frame_time_ = t;
 
   if (session_->poll()) image_dirty_ = true;
-  // The handle tool keeps the binding current: a stale binding starts binding by itself.
-  if (tool_ == Tool::kHandles && session_->bind_state() == BindState::kStale) session_->start_bind();
+  // The handle and cage tools keep the binding current: a stale binding starts binding by itself.
+  if ((tool_ == Tool::kHandles || (tool_ == Tool::kCage && draft_.empty())) &&
+      session_->bind_state() == BindState::kStale)
+    session_->start_bind();
 
   draw_menu();
   handle_shortcuts();
@@ -116,6 +143,12 @@ void EditorApp::frame(int window_w, int window_h) {
   if (texture_) {
     bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), iv(view_.to_window({0, 0})),
                  iv(view_.to_window({double(d.width), double(d.height)})));
+  }
+  if (show_weights_) {
+    update_weights_texture();
+    if (weights_function_ >= 0)
+      bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(weights_texture_)), iv(view_.to_window({0, 0})),
+                   iv(view_.to_window({double(d.width), double(d.height)})));
   }
   draw_overlays();
   draw_status(window_w, window_h);
@@ -155,7 +188,14 @@ void EditorApp::draw_menu() {
   if (ImGui::BeginMenu("Tools")) {
     if (ImGui::MenuItem("Local edit", "L", tool_ == Tool::kLocal)) tool_ = Tool::kLocal;
     if (ImGui::MenuItem("Point handles", "H", tool_ == Tool::kHandles)) tool_ = Tool::kHandles;
-    if (ImGui::MenuItem("Bind now", "B", false, !session_->handles().empty())) session_->start_bind();
+    if (ImGui::MenuItem("Cage", "G", tool_ == Tool::kCage)) tool_ = Tool::kCage;
+    if (ImGui::MenuItem("Cage around all paths", "A")) default_cage();
+    if (ImGui::MenuItem("Remove cage", nullptr, false, session_->has_cage())) {
+      session_->remove_cage();
+      selected_cage_vertex_ = -1;
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Bind now", "B", false, session_->bind_state() != BindState::kNoHandles)) session_->start_bind();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -167,7 +207,9 @@ void EditorApp::draw_menu() {
     ImGui::MenuItem("Paths", "P", &show_paths_);
     ImGui::MenuItem("Control points", "C", &show_points_);
     ImGui::MenuItem("Junctions", "J", &show_junctions_);
-    ImGui::MenuItem("Handles", nullptr, &show_handles_);
+    ImGui::MenuItem("Handles and cage", nullptr, &show_handles_);
+    ImGui::MenuItem("Triangulation", "T", &show_mesh_);
+    ImGui::MenuItem("Weights of the selected handle", "W", &show_weights_);
     ImGui::MenuItem("Help", "F1", &show_help_);
     ImGui::EndMenu();
   }
@@ -203,6 +245,19 @@ void EditorApp::handle_shortcuts() {
   }
   if (pressed(GLFW_KEY_L)) tool_ = Tool::kLocal;
   if (pressed(GLFW_KEY_H)) tool_ = Tool::kHandles;
+  if (pressed(GLFW_KEY_G)) tool_ = Tool::kCage;
+  if (pressed(GLFW_KEY_A)) default_cage();
+  if (pressed(GLFW_KEY_T)) show_mesh_ = !show_mesh_;
+  if (pressed(GLFW_KEY_W)) show_weights_ = !show_weights_;
+  if (tool_ == Tool::kCage && !draft_.empty()) {
+    if (pressed(GLFW_KEY_ENTER) && draft_.close()) close_draft();
+    if (pressed(GLFW_KEY_BACKSPACE)) draft_.remove_last();
+    if (pressed(GLFW_KEY_ESCAPE)) {
+      draft_.clear();
+      message_ = "cage cancelled";
+    }
+    return;
+  }
   if (pressed(GLFW_KEY_B)) session_->start_bind();
   if (pressed(GLFW_KEY_F)) fit();
   if (pressed(GLFW_KEY_1)) {
@@ -225,9 +280,15 @@ void EditorApp::handle_shortcuts() {
     if (session_->bind_state() == BindState::kRunning) session_->cancel_bind();
     image_dirty_ = true;
   }
-  if ((pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE)) && selected_handle_ >= 0) {
-    session_->remove_handle(selected_handle_);
-    selected_handle_ = -1;
+  if ((pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE))) {
+    if (tool_ == Tool::kCage && session_->has_cage()) {
+      session_->remove_cage();
+      selected_cage_vertex_ = -1;
+      message_ = "cage removed";
+    } else if (selected_handle_ >= 0) {
+      session_->remove_handle(selected_handle_);
+      selected_handle_ = -1;
+    }
   }
 }
 
@@ -262,6 +323,10 @@ void EditorApp::handle_canvas_input() {
     }
   }
 
+  if (tool_ == Tool::kCage) {
+    cage_tool_input(cm, kCageVertex * 2.0 / view_.zoom);
+    return;
+  }
   if (tool_ == Tool::kLocal) {
     if (!io.WantCaptureMouse && ImGui::IsMouseClicked(0)) {
       const Pick p = session_->begin_local_drag(cm);
@@ -286,6 +351,7 @@ void EditorApp::handle_canvas_input() {
     const int h = session_->handle_at(cm, handle_pick);
     if (h >= 0) {
       selected_handle_ = h;
+      selected_cage_vertex_ = -1;
       if (!session_->begin_handle_drag(h)) message_ = std::string("cannot move the handle yet: ") + state_name(session_->bind_state());
     } else if (cm.x >= 0 && cm.y >= 0 && cm.x <= session_->document().width && cm.y <= session_->document().height) {
       selected_handle_ = session_->add_handle(cm);
@@ -312,6 +378,151 @@ void EditorApp::handle_canvas_input() {
   }
 }
 
+void EditorApp::default_cage() {
+  if (Status st = session_->set_default_cage(); !st) {
+    message_ = st.error().message;
+    return;
+  }
+  draft_.clear();
+  tool_ = Tool::kCage;
+  selected_cage_vertex_ = -1;
+  fit();
+  message_ = "cage around all paths (" + std::to_string(session_->cage().rest.size()) + " vertices)";
+}
+
+void EditorApp::close_draft() {
+  if (Status st = session_->set_cage(draft_.polygon()); !st) {
+    message_ = st.error().message + " — keep placing vertices, Backspace removes the last";
+    draft_.remove_last();  // reopen: the user can fix it
+    return;
+  }
+  message_ = "cage closed (" + std::to_string(draft_.polygon().size()) + " vertices)";
+  draft_.clear();
+  selected_cage_vertex_ = -1;
+}
+
+void EditorApp::cage_tool_input(Vec2 cm, double pick_radius) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (!io.WantCaptureMouse && ImGui::IsMouseClicked(0)) {
+    const int v = draft_.empty() ? session_->cage_vertex_at(cm, pick_radius) : -1;
+    if (v >= 0) {
+      selected_cage_vertex_ = v;
+      selected_handle_ = -1;
+      if (!session_->begin_cage_drag(v))
+        message_ = std::string("cannot move the cage yet: ") + state_name(session_->bind_state());
+    } else {
+      // A click away from the cage places a vertex of a new cage (it replaces the old one
+      // when closed; Escape cancels it).
+      if (draft_.click(cm, pick_radius) == CageDraft::Click::kClosed) close_draft();
+      else if (!draft_.empty()) message_ = "cage: " + std::to_string(draft_.polygon().size()) + " vertices; click the first to close (or Enter)";
+    }
+  }
+  if (session_->dragging_handle()) {
+    if (io.MouseDown[0]) {
+      if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
+        session_->move_handle_drag(cm);
+        image_dirty_ = true;
+      }
+    } else {
+      session_->end_handle_drag();
+      image_dirty_ = true;
+    }
+  }
+}
+
+int EditorApp::selected_function() const {
+  const int nc = int(session_->cage().rest.size());
+  if (selected_cage_vertex_ >= 0 && selected_cage_vertex_ < nc) return selected_cage_vertex_;
+  if (selected_handle_ >= 0 && selected_handle_ < int(session_->handles().size())) return nc + selected_handle_;
+  return -1;
+}
+
+const Eigen::MatrixX2d& EditorApp::deformed_mesh(const Deformer& def) {
+  if (mesh_dirty_ || mesh_vertices_.rows() != def.binding().mesh.V.rows()) {
+    mesh_vertices_ = def.deform_vertices(handle_transforms(session_->rig()));
+    mesh_dirty_ = false;
+  }
+  return mesh_vertices_;
+}
+
+void EditorApp::update_weights_texture() {
+  const Deformer* def = session_->deformer();
+  const int fn = def ? selected_function() : -1;
+  if (fn < 0 || fn >= def->handle_count()) {
+    weights_function_ = -1;
+    return;
+  }
+  if (!weights_dirty_ && fn == weights_function_) return;
+  // Half the canvas resolution: the texture is filtered, the weights are smooth.
+  const Document& d = session_->document();
+  const double scale = 0.5;
+  const int w = std::max(1, int(d.width * scale)), h = std::max(1, int(d.height * scale));
+  const Eigen::VectorXd f = def->binding().vertex_weights.col(fn);
+  const std::vector<float> r = rasterize_scalar(deformed_mesh(*def), def->binding().mesh.F, f, w, h, scale);
+  std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4, 0);
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (!std::isnan(r[i])) weight_colour(r[i], &rgba[4 * i]);
+  if (!weights_texture_) glGenTextures(1, &weights_texture_);
+  glBindTexture(GL_TEXTURE_2D, weights_texture_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  weights_function_ = fn;
+  weights_dirty_ = false;
+}
+
+void EditorApp::draw_mesh_overlay(ImDrawList* dl) {
+  const Deformer* def = session_->deformer();
+  if (!def) return;
+  if (edges_of_ != def) {
+    // Each edge once: (a, b) with a < b, from every triangle.
+    const Eigen::MatrixX3i& F = def->binding().mesh.F;
+    mesh_edges_.clear();
+    mesh_edges_.reserve(std::size_t(F.rows()) * 3);
+    for (Eigen::Index t = 0; t < F.rows(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        const int a = F(t, k), b = F(t, (k + 1) % 3);
+        mesh_edges_.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    std::sort(mesh_edges_.begin(), mesh_edges_.end());
+    mesh_edges_.erase(std::unique(mesh_edges_.begin(), mesh_edges_.end()), mesh_edges_.end());
+    edges_of_ = def;
+    mesh_dirty_ = true;
+  }
+  const Eigen::MatrixX2d& V = deformed_mesh(*def);
+  for (const auto& [a, b] : mesh_edges_)
+    dl->AddLine(iv(view_.to_window({V(a, 0), V(a, 1)})), iv(view_.to_window({V(b, 0), V(b, 1)})),
+                IM_COL32(255, 255, 255, 90));
+}
+
+void EditorApp::draw_cage_overlay(ImDrawList* dl) {
+  const ImU32 dark = IM_COL32(0, 0, 0, 220), light = IM_COL32(120, 230, 255, 255);
+  auto square = [&](ImVec2 q, bool selected) {
+    dl->AddRectFilled(ImVec2(q.x - kCageVertex - 1.5f, q.y - kCageVertex - 1.5f),
+                      ImVec2(q.x + kCageVertex + 1.5f, q.y + kCageVertex + 1.5f), dark);
+    dl->AddRectFilled(ImVec2(q.x - kCageVertex, q.y - kCageVertex), ImVec2(q.x + kCageVertex, q.y + kCageVertex),
+                      selected ? IM_COL32(255, 210, 40, 255) : light);
+  };
+  if (session_->has_cage()) {
+    std::vector<ImVec2> pts;
+    for (const Vec2& v : session_->cage().target) pts.push_back(iv(view_.to_window(v)));
+    // A dark line under a light one: readable on any colour.
+    dl->AddPolyline(pts.data(), int(pts.size()), dark, ImDrawFlags_Closed, 3.5f);
+    dl->AddPolyline(pts.data(), int(pts.size()), light, ImDrawFlags_Closed, 1.5f);
+    for (int v = 0; v < int(pts.size()); ++v) square(pts[std::size_t(v)], v == selected_cage_vertex_);
+  }
+  if (!draft_.empty()) {
+    std::vector<ImVec2> pts;
+    for (const Vec2& v : draft_.polygon()) pts.push_back(iv(view_.to_window(v)));
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!draft_.closed()) pts.push_back(io.MousePos);  // the rubber band to the cursor
+    dl->AddPolyline(pts.data(), int(pts.size()), dark, draft_.closed() ? ImDrawFlags_Closed : 0, 3.0f);
+    dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(255, 160, 60, 255), draft_.closed() ? ImDrawFlags_Closed : 0, 1.5f);
+    for (std::size_t v = 0; v < draft_.polygon().size(); ++v) square(pts[v], v == 0);
+  }
+}
+
 void EditorApp::update_image() {
   const bool dragging = session_->dragging_handle() || session_->dragging_local();
   // While dragging: a half-size preview every frame; on release: full size.
@@ -322,6 +533,7 @@ void EditorApp::update_image() {
     return;
   }
   topology_ = find_topology(d);  // the junction overlay follows the document
+  mesh_dirty_ = weights_dirty_ = true;  // and so do the mesh and weights overlays
   RenderOptions ro;
   ro.scale = dragging ? 0.5 : 1.0;
   const double t0 = now_s();
@@ -351,6 +563,7 @@ void EditorApp::upload_texture() {
 void EditorApp::draw_overlays() {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const Document& d = session_->document();
+  if (show_mesh_) draw_mesh_overlay(dl);
   if (show_paths_) {
     std::vector<ImVec2> pts;
     for (const Path& p : d.paths) {
@@ -397,6 +610,7 @@ void EditorApp::draw_overlays() {
                   IM_COL32(0, 0, 0, 255), 2.0f);
     }
   }
+  if (show_handles_ || tool_ == Tool::kCage) draw_cage_overlay(dl);
 }
 
 void EditorApp::draw_status(int window_w, int window_h) {
@@ -408,8 +622,10 @@ void EditorApp::draw_status(int window_w, int window_h) {
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 cm = view_.to_canvas({io.MousePos.x, io.MousePos.y});
   const BindState bs = session_->bind_state();
-  ImGui::Text("%s | (%.1f, %.1f) | %d handles, %s", tool_ == Tool::kLocal ? "local edit" : "handles", cm.x, cm.y,
-              int(session_->handles().size()), state_name(bs));
+  static const char* tools[] = {"local edit", "handles", "cage"};
+  ImGui::Text("%s | (%.1f, %.1f) | %d handles%s, %s", tools[int(tool_)], cm.x, cm.y, int(session_->handles().size()),
+              session_->has_cage() ? (" + " + std::to_string(session_->cage().rest.size()) + "-vertex cage").c_str() : "",
+              state_name(bs));
   ImGui::SameLine();
   if (bs == BindState::kRunning) {
     const BindStage st = session_->bind_progress();
@@ -434,11 +650,16 @@ void EditorApp::draw_help() {
       {"H", "point-handle tool: click to add, drag to move, right-click or Delete to remove"},
       {"Alt + wheel", "turn the handle under the cursor by 5 degrees"},
       {"Shift + wheel", "scale the handle under the cursor by 5 %"},
-      {"B", "bind now (the handle tool binds by itself when needed)"},
+      {"G", "cage tool: click to place vertices, click the first (or Enter) to close; drag vertices"},
+      {"A", "a cage around all paths in one click"},
+      {"Backspace / Escape", "while placing a cage: remove the last vertex / cancel"},
+      {"Delete (cage tool)", "remove the cage"},
+      {"B", "bind now (the handle and cage tools bind by itself when needed)"},
       {"wheel", "zoom about the cursor"},
       {"middle drag, Space + drag", "pan"},
       {"F / 1", "fit to window / 100 %"},
       {"P / C / J", "toggle paths / control points / junctions"},
+      {"T / W", "toggle the triangulation / the selected handle's weights (colour map)"},
       {"O", "all overlays off / on"},
       {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo (one drag per step)"},
       {"Ctrl+S / Ctrl+O / Ctrl+Q", "save / open / quit"},

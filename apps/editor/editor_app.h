@@ -7,13 +7,16 @@
 #include <memory>
 #include <string>
 
+#include "dcshape/edit/cage_draft.h"
 #include "dcshape/edit/session.h"
 #include "dcshape/edit/view.h"
 #include "dcshape/render/renderer.h"
 
+struct ImDrawList;
+
 namespace dcshape::editor {
 
-enum class Tool { kLocal, kHandles };
+enum class Tool { kLocal, kHandles, kCage };
 
 class EditorApp {
  public:
@@ -40,6 +43,14 @@ class EditorApp {
   void handle_shortcuts();
   void draw_menu();
   void draw_overlays();
+  void draw_cage_overlay(ImDrawList* dl);
+  void draw_mesh_overlay(ImDrawList* dl);
+  void update_weights_texture();
+  void cage_tool_input(Vec2 cm, double pick_radius);
+  void default_cage();
+  void close_draft();
+  /// The weight function shown by the weights overlay (cage vertices first), or −1.
+  int selected_function() const;
   void draw_status(int window_w, int window_h);
   void draw_help();
   void draw_path_prompt();
@@ -63,8 +74,20 @@ class EditorApp {
   int win_w_ = 0, win_h_ = 0;
   Tool tool_ = Tool::kLocal;
   int selected_handle_ = -1;
+  int selected_cage_vertex_ = -1;
+  CageDraft draft_;
   bool panning_ = false;
   bool show_paths_ = true, show_points_ = false, show_junctions_ = true, show_handles_ = true, show_help_ = false;
+  bool show_mesh_ = false, show_weights_ = false;
+  // The overlays' mesh as deformed now, and the weights texture, for the document as last drawn.
+  const Eigen::MatrixX2d& deformed_mesh(const Deformer& def);
+  Eigen::MatrixX2d mesh_vertices_;
+  bool mesh_dirty_ = true;  // mesh_vertices_ are out of date (the document changed)
+  std::vector<std::pair<int, int>> mesh_edges_;
+  const Deformer* edges_of_ = nullptr;  // whose mesh mesh_edges_ are
+  unsigned weights_texture_ = 0;
+  int weights_function_ = -1;  // drawn in weights_texture_, −1: none
+  bool weights_dirty_ = true;
   bool quit_ = false;
   std::string message_;
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.

@@ -133,6 +133,27 @@ TEST(Deformer, PrecomputedMapEqualsSkinningAndRefittingEachFrame) {
   for (std::size_t v = 0; v < fast.size(); ++v) EXPECT_NEAR(distance(fast[v], direct2[v]), 0.0, 1e-9) << v;
 }
 
+TEST(Deformer, DeformVerticesSkinsTheMesh) {
+  Fixture f = make(20);
+  ASSERT_TRUE(f.deformer);
+  const Eigen::MatrixX2d& V = f.deformer->binding().mesh.V;
+  // One motion for every handle moves every vertex by it (partition of unity).
+  const Affine2 global = Affine2::similarity({200, 300}, -20, 1.3, {7, -4});
+  const std::vector<Affine2> same(std::size_t(f.deformer->handle_count()), global);
+  const Eigen::MatrixX2d moved = f.deformer->deform_vertices(same);
+  ASSERT_EQ(moved.rows(), V.rows());
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+    EXPECT_LT(distance(Vec2{moved(v, 0), moved(v, 1)}, global.apply(Vec2{V(v, 0), V(v, 1)})), 1e-9) << v;
+  // Each handle's vertex (weight one for it, zero for the others) follows its own transform.
+  const std::vector<Affine2> T = handle_transforms(strong(f.rig));
+  const Eigen::MatrixX2d bent = f.deformer->deform_vertices(T);
+  const auto& hv = f.deformer->binding().mesh.handle_vertex;
+  for (std::size_t i = 0; i < hv.size(); ++i) {
+    const int v = hv[i];
+    EXPECT_LT(distance(Vec2{bent(v, 0), bent(v, 1)}, T[i].apply(Vec2{V(v, 0), V(v, 1)})), 1e-9) << i;
+  }
+}
+
 TEST(Deformer, ContinuityAfterDeformation) {
   Fixture f = make(20);
   ASSERT_TRUE(f.deformer);

@@ -34,6 +34,14 @@ TEST(View, ZoomAboutTheCursorKeepsThePointUnderIt) {
   EXPECT_NEAR(distance(v.to_canvas(cursor), under), 0.0, 1e-6);
   v.pan({10, -5});
   EXPECT_NEAR(distance(v.to_canvas(cursor + Vec2{10, -5}), under), 0.0, 1e-6);
+  // A box beyond the canvas (a cage): its centre at the window centre, all of it inside.
+  Box2 box;
+  box.add(Vec2{-100, -50});
+  box.add(Vec2{600, 450});
+  v.fit_box(box, 1000, 700, 20);
+  EXPECT_NEAR(v.to_window({250, 200}).x, 500, 1e-9);
+  EXPECT_NEAR(v.to_window({250, 200}).y, 350, 1e-9);
+  EXPECT_NEAR(v.zoom, 660.0 / 500.0, 1e-12);
   v.actual_size(512, 512, 1000, 700);
   EXPECT_EQ(v.zoom, 1.0);
   EXPECT_NEAR(v.to_window({256, 256}).x, 500, 1e-12);
@@ -167,6 +175,99 @@ TEST(EditorSession, SavedStateFollowsUndo) {
   EXPECT_FALSE(s.modified());
   s.undo();
   EXPECT_TRUE(s.modified());
+}
+
+TEST(EditorSession, CageDragDeformsAsAnIndependentDeformerAndUndoRestoresTheCage) {
+  const Document original = testing::load_example("lady_bug.xml");
+  EditorSession s(original, quick());
+  ASSERT_TRUE(s.set_default_cage(8).ok());
+  ASSERT_TRUE(s.has_cage());
+  EXPECT_EQ(s.cage().rest.size(), 8u);
+  EXPECT_EQ(s.undo_label(), "add cage");
+  EXPECT_EQ(s.bind_state(), BindState::kStale);
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+
+  const Vec2 v0 = s.cage_vertex(0);
+  EXPECT_EQ(s.cage_vertex_at(v0 + Vec2{2, 1}, 5.0), 0);
+  EXPECT_EQ(s.cage_vertex_at(v0 + Vec2{20, 0}, 5.0), -1);
+  ASSERT_TRUE(s.begin_cage_drag(0));
+  EXPECT_FALSE(s.begin_handle_drag(0));  // one drag at a time
+  for (int k = 1; k <= 4; ++k) s.move_handle_drag(v0 + Vec2{-10.0 * k, 5.0 * k});
+  EXPECT_TRUE(s.end_handle_drag());
+  EXPECT_EQ(s.undo_label(), "move cage vertex");
+  EXPECT_EQ(s.cage_vertex(0), (v0 + Vec2{-40, 20}));
+  EXPECT_GT(max_move(s.document(), original), 3.0);
+
+  // Exactly what the command line's path makes of the same rig: bind the rest cage, deform.
+  Rig at_rest = s.rig();
+  at_rest.cage.target = at_rest.cage.rest;
+  Result<Binding> b = bind(original, at_rest, quick().bind);
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  Result<Deformer> ref = Deformer::build(original, std::make_shared<const Binding>(std::move(*b)));
+  ASSERT_TRUE(ref.ok());
+  Result<Document> expected = ref->deform(handle_transforms(s.rig()));
+  ASSERT_TRUE(expected.ok());
+  EXPECT_LT(max_move(*expected, s.document()), 1e-12);
+
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), original);
+  EXPECT_EQ(s.cage_vertex(0), v0);
+  EXPECT_EQ(s.bind_state(), BindState::kReady);  // no rebind
+  ASSERT_TRUE(s.undo());                          // the cage goes
+  EXPECT_FALSE(s.has_cage());
+  EXPECT_EQ(s.bind_state(), BindState::kNoHandles);
+  ASSERT_TRUE(s.redo());
+  EXPECT_TRUE(s.has_cage());
+}
+
+TEST(EditorSession, CageAndPointHandlesTogetherAndBadCagesRefused) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  EXPECT_FALSE(s.set_cage({{0, 0}, {100, 0}}).ok());                 // two vertices
+  EXPECT_FALSE(s.set_cage({{0, 0}, {100, 0}, {200, 0}}).ok());       // zero area
+  const Status bowtie = s.set_cage({{0, 0}, {500, 500}, {500, 0}, {0, 500}});
+  ASSERT_FALSE(bowtie.ok());
+  EXPECT_NE(bowtie.error().message.find("cross"), std::string::npos) << bowtie.error().message;
+  EXPECT_FALSE(s.set_cage({{0, 0}, {1, std::nan("")}, {5, 5}}).ok());
+  EXPECT_FALSE(s.has_cage());
+  EXPECT_FALSE(s.can_undo());  // refused cages are not steps
+
+  ASSERT_TRUE(s.set_cage({{-20, -20}, {540, -20}, {540, 540}, {-20, 540}}).ok());
+  const int h = s.add_handle({256, 256});
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  s.move_handle_drag({270, 250});
+  s.end_handle_drag();
+  const Document after_handle = s.document();
+  EXPECT_GT(max_move(after_handle, original), 3.0);
+  // The rig carries both, cage first in the weights' order.
+  const Rig r = s.rig();
+  EXPECT_EQ(r.handle_count(), 5);
+  EXPECT_EQ(handle_transforms(r).size(), 5u);
+
+  // A handle outside the cage: the bind fails with the binding's message, nothing changes.
+  s.add_handle({600, 600});
+  s.start_bind();
+  s.wait_for_bind();
+  EXPECT_EQ(s.bind_state(), BindState::kFailed);
+  EXPECT_NE(s.bind_error().find("outside"), std::string::npos) << s.bind_error();
+  EXPECT_EQ(s.document(), after_handle);
+
+  // set_rig replaces everything in one step, placed where the rig puts it now.
+  Rig rig;
+  rig.handles.push_back(PointHandle{{100, 100}, {5, 5}, 0, 1});
+  ASSERT_TRUE(s.set_rig(rig).ok());
+  EXPECT_FALSE(s.has_cage());
+  ASSERT_EQ(s.handles().size(), 1u);
+  EXPECT_EQ(s.handle_position(0), (Vec2{105, 105}));
+  EXPECT_EQ(s.undo_label(), "load rig");
+  s.undo();
+  EXPECT_TRUE(s.has_cage());
+  EXPECT_EQ(s.handles().size(), 2u);
 }
 
 }  // namespace

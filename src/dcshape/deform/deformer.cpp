@@ -209,6 +209,21 @@ std::vector<Vec2> Deformer::deform_samples(const std::vector<Affine2>& transform
   return out;
 }
 
+Eigen::MatrixX2d Deformer::deform_vertices(const std::vector<Affine2>& transforms) const {
+  const Eigen::MatrixX2d& V = binding_->mesh.V;
+  const Eigen::MatrixXd& W = binding_->vertex_weights;
+  Eigen::MatrixX2d out(V.rows(), 2);
+  for (Eigen::Index v = 0; v < V.rows(); ++v) {
+    const Vec2 p{V(v, 0), V(v, 1)};
+    Vec2 q{0, 0};
+    for (Eigen::Index i = 0; i < W.cols(); ++i)
+      if (W(v, i) != 0.0) q += W(v, i) * transforms[std::size_t(i)].apply(p);
+    out(v, 0) = q.x;
+    out(v, 1) = q.y;
+  }
+  return out;
+}
+
 double Deformer::refit_error(const Document& deformed, const std::vector<Affine2>& transforms, ThreadPool* pool) const {
   if (binding_->options.mesh.at_control_points) return 0.0;  // nothing is fitted
   return dcshape::refit_error(deformed, binding_->samples, deform_samples(transforms, pool), nullptr, pool);

@@ -1,7 +1,7 @@
 // Deformer: the global deformation — handle transforms → every control point of every path —
 // precomputed as one linear map so that an update costs a sparse matrix–vector product.
 //
-// Index: DeformOptions · DeformerStats · Deformer (build · update · deform · deform_samples) ·
+// Index: DeformOptions · DeformerStats · Deformer (build · update · deform · deform_samples · deform_vertices) ·
 // check_transforms.
 //
 // The paper's pipeline per frame is: move every curve sample by linear blend skinning,
@@ -69,6 +69,9 @@ class Deformer {
   /// Linear blend skinning of every binding sample, p' = Σ_i w_i T_i p (#samples, pixels): the
   /// per-frame work of the direct method, and what the refit error is measured against.
   std::vector<Vec2> deform_samples(const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr) const;
+  /// The binding mesh's vertices skinned the same way, p' = Σ_i w_i T_i p (#V by 2, pixels): the
+  /// triangulation as the handles deform it (the editor's mesh and weights overlays).
+  Eigen::MatrixX2d deform_vertices(const std::vector<Affine2>& transforms) const;
   /// Largest distance from a deformed sample to its refitted segment, pixels (refit_error).
   double refit_error(const Document& deformed, const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr) const;
 

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "dcshape/deform/rig_presets.h"
+#include "dcshape/mesh/domain.h"
+
 namespace dcshape {
 
 namespace {
@@ -19,9 +22,12 @@ bool same(const std::vector<PointHandle>& a, const std::vector<PointHandle>& b) 
   return true;
 }
 
-Rig rig_of(const std::vector<PointHandle>& handles) {
+bool same(const Cage& a, const Cage& b) { return a.rest == b.rest && a.target == b.target; }
+
+Rig rig_of(const std::vector<PointHandle>& handles, const Cage& cage) {
   Rig r;
   r.handles = handles;
+  r.cage = cage;
   return r;
 }
 
@@ -36,6 +42,7 @@ struct EditorSession::Job {
   std::atomic<bool> done{false};
   Document doc;
   std::vector<PointHandle> rests;  // the handles bound, at rest with identity transforms
+  Cage cage;                       // the cage bound, target == rest
   std::uint64_t version = 0;
   std::shared_ptr<const Deformer> result;
   std::string error;
@@ -67,39 +74,109 @@ int EditorSession::handle_at(Vec2 p, double radius) const {
   return best;
 }
 
+Vec2 EditorSession::cage_vertex(int v) const { return cage_.target[std::size_t(v)]; }
+
+int EditorSession::cage_vertex_at(Vec2 p, double radius) const {
+  int best = -1;
+  double best_d = radius;
+  for (int v = 0; v < int(cage_.target.size()); ++v) {
+    const double d = distance(cage_.target[std::size_t(v)], p);
+    if (d <= best_d) {
+      best = v;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
 void EditorSession::push(SessionStep step) {
-  if (step.paths.empty() && same(step.handles_before, step.handles_after)) return;
+  if (step.paths.empty() && same(step.handles_before, step.handles_after) && same(step.cage_before, step.cage_after))
+    return;
   undo_.push_back(std::move(step));
   redo_.clear();
   ++generation_;
 }
 
-int EditorSession::add_handle(Vec2 p) {
+SessionStep EditorSession::begin_step(const char* label) const {
   SessionStep s;
-  s.label = "add handle";
+  s.label = label;
   s.handles_before = handles_;
-  handles_.push_back(PointHandle{p, {}, 0.0, 1.0});
+  s.cage_before = cage_;
+  return s;
+}
+
+void EditorSession::commit_step(SessionStep s) {
   s.handles_after = handles_;
+  s.cage_after = cage_;
   push(std::move(s));
   stale_ = true;
   bind_error_.clear();
+}
+
+int EditorSession::add_handle(Vec2 p) {
+  cancel_handle_drag();
+  SessionStep s = begin_step("add handle");
+  handles_.push_back(PointHandle{p, {}, 0.0, 1.0});
+  commit_step(std::move(s));
   return int(handles_.size()) - 1;
 }
 
 void EditorSession::remove_handle(int i) {
   if (i < 0 || i >= int(handles_.size())) return;
-  SessionStep s;
-  s.label = "remove handle";
-  s.handles_before = handles_;
+  cancel_handle_drag();
+  SessionStep s = begin_step("remove handle");
   handles_.erase(handles_.begin() + i);
-  s.handles_after = handles_;
-  push(std::move(s));
-  stale_ = true;
-  bind_error_.clear();
+  commit_step(std::move(s));
+}
+
+Status EditorSession::set_cage(const std::vector<Vec2>& polygon) {
+  if (polygon.size() < 3)
+    return Error{"cage: needs at least 3 vertices, got " + std::to_string(polygon.size())};
+  for (std::size_t v = 0; v < polygon.size(); ++v)
+    if (!is_finite(polygon[v])) return Error{"cage: vertex " + std::to_string(v) + " is not a finite point"};
+  int ea = -1, eb = -1;
+  if (!is_simple(polygon, &ea, &eb))
+    return Error{"cage: edges " + std::to_string(ea) + " and " + std::to_string(eb) + " cross (a cage must not cross itself)"};
+  if (std::abs(signed_area(polygon)) < 1e-9) return Error{"cage: the polygon has zero area"};
+  cancel_handle_drag();
+  SessionStep s = begin_step(has_cage() ? "replace cage" : "add cage");
+  cage_.rest = polygon;
+  cage_.target = polygon;
+  commit_step(std::move(s));
+  return {};
+}
+
+Status EditorSession::set_default_cage(int n, double margin) {
+  if (doc_.paths.empty()) return Error{"cage: the document has no paths to put a cage around"};
+  return set_cage(ellipse_cage(doc_, n, margin).cage.rest);
+}
+
+void EditorSession::remove_cage() {
+  if (!has_cage()) return;
+  cancel_handle_drag();
+  SessionStep s = begin_step("remove cage");
+  cage_ = {};
+  commit_step(std::move(s));
+}
+
+Status EditorSession::set_rig(const Rig& rig) {
+  std::vector<Vec2> polygon;
+  if (rig.has_cage()) {
+    polygon = rig.cage.target.empty() ? rig.cage.rest : rig.cage.target;
+    if (polygon.size() < 3 || std::abs(signed_area(polygon)) < 1e-9 || !is_simple(polygon))
+      return Error{"cage: the rig's cage has fewer than 3 vertices, zero area or crossing edges"};
+  }
+  cancel_handle_drag();
+  SessionStep s = begin_step("load rig");
+  handles_.clear();
+  for (const PointHandle& h : rig.handles) handles_.push_back(PointHandle{h.rest + h.translate, {}, 0.0, 1.0});
+  cage_.rest = cage_.target = polygon;
+  commit_step(std::move(s));
+  return {};
 }
 
 BindState EditorSession::bind_state() const {
-  if (handles_.empty()) return BindState::kNoHandles;
+  if (handles_.empty() && !has_cage()) return BindState::kNoHandles;
   if (job_ && !job_->done.load()) return BindState::kRunning;
   if (!stale_ && deformer_) return BindState::kReady;
   return bind_error_.empty() ? BindState::kStale : BindState::kFailed;
@@ -113,11 +190,12 @@ BindStage EditorSession::bind_progress() const {
 
 void EditorSession::rebase() {
   for (PointHandle& h : handles_) h = PointHandle{h.rest + h.translate, {}, 0.0, 1.0};
+  cage_.rest = cage_.target;
 }
 
 void EditorSession::start_bind() {
   cancel_bind();
-  if (handles_.empty()) return;
+  if (handles_.empty() && !has_cage()) return;
   cancel_handle_drag();
   // The binding is made on the shape as it is now; the handles rest where they are. This
   // changes how the handles are written (not where they are), so it is not a step.
@@ -126,6 +204,7 @@ void EditorSession::start_bind() {
   auto job = std::make_shared<Job>();
   job->doc = doc_;
   job->rests = handles_;
+  job->cage = cage_;
   job->version = generation_;
   job_ = job;
   const SessionOptions options = options_;
@@ -138,7 +217,7 @@ void EditorSession::start_bind() {
       }
       return !job->cancel.load();
     };
-    Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests), options.bind, nullptr, progress, "handles");
+    Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests, job->cage), options.bind, nullptr, progress, "handles");
     if (!b) {
       job->error = b.error().message;
     } else {
@@ -167,7 +246,8 @@ bool EditorSession::poll() {
   job_.reset();
   bind_seconds_ = job->seconds;
   // Edits made while the bind ran make its result stale: keep it only if nothing changed.
-  const bool current = job->version == generation_ && same(job->rests, handles_) && job->doc == doc_;
+  const bool current = job->version == generation_ && same(job->rests, handles_) &&
+                       same(job->cage, cage_) && job->doc == doc_;
   if (!job->error.empty()) {
     if (job->error != "cancelled") bind_error_ = job->error;
     stale_ = true;
@@ -187,59 +267,88 @@ void EditorSession::wait_for_bind() {
 }
 
 bool EditorSession::begin_handle_drag(int i) {
-  if (bind_state() != BindState::kReady || i < 0 || i >= int(handles_.size()) || dragging_local()) return false;
+  if (bind_state() != BindState::kReady || i < 0 || i >= int(handles_.size()) || dragging_local() || dragging_handle())
+    return false;
   drag_handle_ = i;
   drag_start_doc_ = doc_;
   drag_start_handles_ = handles_;
+  drag_start_cage_ = cage_;
+  return true;
+}
+
+bool EditorSession::begin_cage_drag(int v) {
+  if (bind_state() != BindState::kReady || v < 0 || v >= int(cage_.target.size()) || dragging_local() ||
+      dragging_handle())
+    return false;
+  drag_cage_ = v;
+  drag_start_doc_ = doc_;
+  drag_start_handles_ = handles_;
+  drag_start_cage_ = cage_;
   return true;
 }
 
 void EditorSession::move_handle_drag(Vec2 position) {
+  if (drag_cage_ >= 0) {
+    move_handle_drag(position, 0.0, 1.0);
+    return;
+  }
   if (drag_handle_ < 0) return;
   const PointHandle& h = handles_[std::size_t(drag_handle_)];
   move_handle_drag(position, h.rotate_deg, h.scale);
 }
 
-void EditorSession::move_handle_drag(Vec2 position, double rotate_deg, double scale) {
-  if (drag_handle_ < 0 || !std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(rotate_deg) ||
-      !std::isfinite(scale))
-    return;
-  PointHandle& h = handles_[std::size_t(drag_handle_)];
-  h.translate = position - h.rest;
-  h.rotate_deg = rotate_deg;
-  h.scale = scale;
+void EditorSession::update_document() {
   const auto t0 = std::chrono::steady_clock::now();
   thread_local std::vector<Vec2> points;
-  if (!deformer_->update(handle_transforms(rig_of(handles_)), points)) return;
+  if (!deformer_->update(handle_transforms(rig()), points)) return;
   for (Vec2 p : points)
     if (!is_finite(p)) return;
   deformer_->apply(points, doc_);
   update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+void EditorSession::move_handle_drag(Vec2 position, double rotate_deg, double scale) {
+  if (!dragging_handle() || !std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(rotate_deg) ||
+      !std::isfinite(scale))
+    return;
+  if (drag_cage_ >= 0) {
+    cage_.target[std::size_t(drag_cage_)] = position;
+  } else {
+    PointHandle& h = handles_[std::size_t(drag_handle_)];
+    h.translate = position - h.rest;
+    h.rotate_deg = rotate_deg;
+    h.scale = scale;
+  }
+  update_document();
+}
+
 bool EditorSession::end_handle_drag() {
-  if (drag_handle_ < 0) return false;
+  if (!dragging_handle()) return false;
   SessionStep s;
-  s.label = "move handle";
+  s.label = drag_cage_ >= 0 ? "move cage vertex" : "move handle";
   s.paths = make_step(drag_start_doc_, doc_, s.label);
   s.handles_before = std::move(drag_start_handles_);
   s.handles_after = handles_;
-  drag_handle_ = -1;
-  const bool changed = !s.paths.empty() || !same(s.handles_before, s.handles_after);
+  s.cage_before = std::move(drag_start_cage_);
+  s.cage_after = cage_;
+  drag_handle_ = drag_cage_ = -1;
+  const bool changed =
+      !s.paths.empty() || !same(s.handles_before, s.handles_after) || !same(s.cage_before, s.cage_after);
   push(std::move(s));
   local_->document_changed();
   return changed;
 }
 
 void EditorSession::cancel_handle_drag() {
-  if (drag_handle_ < 0) return;
+  if (!dragging_handle()) return;
   doc_ = drag_start_doc_;
   handles_ = drag_start_handles_;
-  drag_handle_ = -1;
+  cage_ = drag_start_cage_;
+  drag_handle_ = drag_cage_ = -1;
 }
 
 Pick EditorSession::begin_local_drag(Vec2 q) {
-  if (drag_handle_ >= 0 || local_->dragging()) return {};
+  if (dragging_handle() || local_->dragging()) return {};
   drag_start_doc_ = doc_;
   return local_->begin_drag(q);
 }
@@ -254,6 +363,7 @@ bool EditorSession::end_local_drag() {
   s.label = "drag curve";
   s.paths = make_step(drag_start_doc_, doc_, s.label);
   s.handles_before = s.handles_after = handles_;
+  s.cage_before = s.cage_after = cage_;
   if (s.paths.empty()) return false;
   push(std::move(s));
   stale_ = true;  // the shape changed in a way the binding did not make
@@ -263,16 +373,18 @@ bool EditorSession::end_local_drag() {
 void EditorSession::cancel_local_drag() { local_->cancel_drag(); }
 
 bool EditorSession::deformation_reproduces_document() const {
-  if (!deformer_ || handles_.size() != std::size_t(deformer_->handle_count())) return false;
-  // The handles must rest where the binding put them (its handle vertices), and their
-  // transforms must deform the binding's document into this one.
+  const std::size_t nc = cage_.rest.size();
+  if (!deformer_ || nc + handles_.size() != std::size_t(deformer_->handle_count())) return false;
+  // The handles and cage must rest where the binding put them (its handle vertices, cage
+  // first), and their transforms must deform the binding's document into this one.
   const BindMesh& mesh = deformer_->binding().mesh;
-  for (std::size_t i = 0; i < handles_.size(); ++i) {
+  for (std::size_t i = 0; i < nc + handles_.size(); ++i) {
     const int v = mesh.handle_vertex[i];
-    if (!(handles_[i].rest == Vec2{mesh.V(v, 0), mesh.V(v, 1)})) return false;
+    const Vec2 rest = i < nc ? cage_.rest[i] : handles_[i - nc].rest;
+    if (!(rest == Vec2{mesh.V(v, 0), mesh.V(v, 1)})) return false;
   }
   std::vector<Vec2> points;
-  if (!deformer_->update(handle_transforms(rig_of(handles_)), points)) return false;
+  if (!deformer_->update(handle_transforms(rig()), points)) return false;
   Document d = deformer_->rest();
   deformer_->apply(points, d);
   return d == doc_;
@@ -281,6 +393,7 @@ bool EditorSession::deformation_reproduces_document() const {
 void EditorSession::apply_step(const SessionStep& s, bool forward) {
   for (const PathChange& c : s.paths.changes) doc_.paths[std::size_t(c.path)] = forward ? c.after : c.before;
   if (!same(s.handles_before, s.handles_after)) handles_ = forward ? s.handles_after : s.handles_before;
+  if (!same(s.cage_before, s.cage_after)) cage_ = forward ? s.cage_after : s.cage_before;
   stale_ = !deformation_reproduces_document();
   local_->document_changed();
 }
@@ -309,6 +422,6 @@ bool EditorSession::redo() {
   return true;
 }
 
-Rig EditorSession::rig() const { return rig_of(handles_); }
+Rig EditorSession::rig() const { return rig_of(handles_, cage_); }
 
 }  // namespace dcshape

@@ -1,8 +1,8 @@
 // EditorSession: everything the editor edits, with no window — the document, the point handles
 // and their binding, global and local edits in any order, and one undo history over both.
 //
-// Index: SessionOptions · BindState · SessionStep · EditorSession (handles · binding on a
-// worker thread · handle drags · local drags · undo/redo · saved state).
+// Index: SessionOptions · BindState · SessionStep · EditorSession (handles · cage · binding on a
+// worker thread · handle and cage drags · local drags · undo/redo · saved state · recovery).
 //
 // Global and local editing combine like this. A binding is made for the document as it is
 // (the "base") and the handles' rest positions; a handle drag sets that handle's transform and
@@ -10,8 +10,12 @@
 // geometry the deformation did not make) rebases: the current document becomes the new base,
 // every handle rests where it now is with an identity transform, and the binding is stale until
 // bind() runs again on the current shape. Adding or removing a handle also makes it stale.
-// Every completed drag, added or removed handle is one step; undo restores document and
-// handles together, bit for bit.
+// Every completed drag, added or removed handle, cage set or removed is one step; undo restores
+// document, handles and cage together, bit for bit.
+//
+// The cage (at most one) is a closed polygon whose vertices are translation-only handles; with a
+// cage the binding's domain is the cage (deform/rig.h: cage vertices come first in the weights'
+// order), and samples outside it follow the nearest point of its boundary.
 #pragma once
 
 #include <atomic>
@@ -41,10 +45,11 @@ enum class BindState {
   kFailed,     ///< the last bind failed (bind_error() says why); editing the rig retries
 };
 
-/// One undoable step: the paths it changed and the handles before and after.
+/// One undoable step: the paths it changed and the handles and cage before and after.
 struct SessionStep {
   EditStep paths;
   std::vector<PointHandle> handles_before, handles_after;
+  Cage cage_before, cage_after;
   std::string label;
 };
 
@@ -68,6 +73,23 @@ class EditorSession {
   /// Removes handle i (what it deformed stays in the document; the binding becomes stale).
   void remove_handle(int i);
 
+  // --- Cage (each call is one step; the binding becomes stale).
+  bool has_cage() const { return !cage_.rest.empty(); }
+  /// The cage: `rest` where it was bound, `target` where its vertices are now (#C each).
+  const Cage& cage() const { return cage_; }
+  /// Where cage vertex v is now, canvas pixels.
+  Vec2 cage_vertex(int v) const;
+  /// The cage vertex nearest `p` within `radius` (canvas pixels), or −1.
+  int cage_vertex_at(Vec2 p, double radius) const;
+  /// Sets the cage to `polygon` (#C ≥ 3 vertices, canvas pixels, closed implicitly, either
+  /// orientation). Errors (nothing changes): fewer than 3 vertices, a non-finite vertex, zero
+  /// area, crossing edges (named).
+  Status set_cage(const std::vector<Vec2>& polygon);
+  /// A cage of `n` vertices around every path in one click (deform/rig_presets.h ellipse_cage,
+  /// `margin` pixels outside the paths' box).
+  Status set_default_cage(int n = 12, double margin = 10.0);
+  void remove_cage();
+
   // --- Binding.
   BindState bind_state() const;
   const std::string& bind_error() const { return bind_error_; }
@@ -83,10 +105,16 @@ class EditorSession {
   /// Blocks until the running bind finishes, then polls (scripts and tests).
   void wait_for_bind();
   double last_bind_seconds() const { return bind_seconds_; }
+  /// The deformer of the current binding (null unless bind_state() is kReady): its binding's
+  /// mesh and weights are what the editor's overlays draw.
+  const Deformer* deformer() const { return bind_state() == BindState::kReady ? deformer_.get() : nullptr; }
 
-  // --- Global: dragging a handle (needs BindState::kReady).
+  // --- Global: dragging a handle or a cage vertex (needs BindState::kReady).
   /// Starts a drag of handle i. False if the binding is not ready or i is out of range.
   bool begin_handle_drag(int i);
+  /// Starts a drag of cage vertex v; move_handle_drag(position) then moves it (rotation and
+  /// scale do not apply to a cage vertex), end/cancel_handle_drag end it.
+  bool begin_cage_drag(int v);
   /// Sets the dragged handle's transform: its position moves to `position`, and it turns by
   /// `rotate_deg` and scales by `scale` about itself; the document follows (one update).
   void move_handle_drag(Vec2 position, double rotate_deg, double scale);
@@ -94,8 +122,10 @@ class EditorSession {
   /// Ends the drag: one step. Returns whether anything changed.
   bool end_handle_drag();
   void cancel_handle_drag();
-  bool dragging_handle() const { return drag_handle_ >= 0; }
+  /// True while a point handle or a cage vertex is dragged.
+  bool dragging_handle() const { return drag_handle_ >= 0 || drag_cage_ >= 0; }
   int dragged_handle() const { return drag_handle_; }
+  int dragged_cage_vertex() const { return drag_cage_; }
   double last_update_ms() const { return update_ms_; }
 
   // --- Local: dragging a curve point or junction (local_edit.h).
@@ -118,18 +148,34 @@ class EditorSession {
   bool modified() const { return generation_ != saved_generation_; }
   void mark_saved() { saved_generation_ = generation_; }
 
-  /// The rig of the current handles (rest positions and transforms), for saving.
+  /// The rig of the current handles and cage (rest positions and transforms), for saving.
   Rig rig() const;
+  /// Replaces handles and cage by `rig`'s, placed where the rig puts them now (rest +
+  /// transform; they rest there, with identity transforms): one step. Errors (nothing changes):
+  /// a cage refused by set_cage.
+  Status set_rig(const Rig& rig);
+
+  // --- Recovery: everything needed to continue after a crash.
+  /// The current document, handles and cage (the history is not kept).
+  struct Snapshot {
+    Document document;
+    Rig rig;
+  };
+  Snapshot snapshot() const { return {doc_, rig()}; }
 
  private:
-  void rebase();  // the handles rest where they are now, identity transforms
+  void rebase();  // the handles and cage rest where they are now, identity transforms
   void push(SessionStep step);
+  SessionStep begin_step(const char* label) const;  // handles and cage before
+  void commit_step(SessionStep s);                   // handles and cage after; binding stale
+  void update_document();                            // deforms doc_ by the current transforms
   void apply_step(const SessionStep& s, bool forward);
   bool deformation_reproduces_document() const;
 
   SessionOptions options_;
   Document doc_;
   std::vector<PointHandle> handles_;
+  Cage cage_;  // target always #C (equal to rest after a rebase)
   History local_history_;  // LocalEditor pushes here; the session moves it into its own steps
   std::unique_ptr<LocalEditor> local_;
 
@@ -142,9 +188,10 @@ class EditorSession {
   std::shared_ptr<Job> job_;
   std::thread worker_;
 
-  int drag_handle_ = -1;
+  int drag_handle_ = -1, drag_cage_ = -1;
   Document drag_start_doc_;
   std::vector<PointHandle> drag_start_handles_;
+  Cage drag_start_cage_;
   double update_ms_ = 0;
 
   std::vector<SessionStep> undo_, redo_;

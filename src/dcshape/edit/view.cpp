@@ -12,10 +12,18 @@ void View::zoom_about(Vec2 window_point, double factor) {
 }
 
 void View::fit(double w, double h, double ww, double wh, double margin) {
-  if (w <= 0 || h <= 0) return;
+  Box2 b;
+  b.add(Vec2{0, 0});
+  b.add(Vec2{w, h});
+  fit_box(b, ww, wh, margin);
+}
+
+void View::fit_box(const Box2& box, double ww, double wh, double margin) {
+  const double w = box.max.x - box.min.x, h = box.max.y - box.min.y;
+  if (!(w > 0) || !(h > 0)) return;
   const double aw = std::max(1.0, ww - 2 * margin), ah = std::max(1.0, wh - 2 * margin);
   zoom = std::clamp(std::min(aw / w, ah / h), kMinZoom, kMaxZoom);
-  offset = Vec2{(ww - w * zoom) / 2, (wh - h * zoom) / 2};
+  offset = Vec2{(ww - w * zoom) / 2, (wh - h * zoom) / 2} - box.min * zoom;
 }
 
 void View::actual_size(double w, double h, double ww, double wh) {

@@ -22,6 +22,8 @@ struct View {
   /// The whole canvas (w × h canvas pixels) centred in a window of ww × wh pixels with
   /// `margin` window pixels around it.
   void fit(double w, double h, double ww, double wh, double margin = 20.0);
+  /// The same for any box of canvas pixels (the canvas and a cage that reaches beyond it).
+  void fit_box(const Box2& box, double ww, double wh, double margin = 20.0);
   /// 100 %: one canvas pixel per window pixel, the canvas centre at the window centre.
   void actual_size(double w, double h, double ww, double wh);
 
