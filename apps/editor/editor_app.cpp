@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
@@ -48,7 +49,10 @@ void weight_colour(float w, std::uint8_t* rgba) {
 
 }  // namespace
 
-EditorApp::EditorApp() : session_(std::make_unique<EditorSession>(Document{})) {}
+EditorApp::EditorApp(RecoveryStore recovery, double autosave_seconds)
+    : session_(std::make_unique<EditorSession>(Document{})),
+      recovery_(std::move(recovery)),
+      autosave_seconds_(autosave_seconds) {}
 
 EditorApp::~EditorApp() {
   if (texture_) glDeleteTextures(1, &texture_);
@@ -69,7 +73,81 @@ Status EditorApp::open(const std::string& path) {
   renderer_.reset_warm_start();
   message_ = "opened " + path;
   for (const std::string& w : d->warnings) message_ += "; " + w;
+  autosaved_generation_ = session_->generation();
+  recovery_offer_.reset();
+  Result<std::optional<Recovered>> rec = recovery_.find(path);
+  if (!rec)
+    message_ += "; a recovery file exists but cannot be read: " + rec.error().message;
+  else if (rec->has_value())
+    recovery_offer_ = std::move(**rec);
   return {};
+}
+
+void EditorApp::request_open(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".json") {  // a rig: it adds to the document, nothing is lost
+    if (Status s = load_rig(path); !s) message_ = s.error().message;
+    return;
+  }
+  if (session_->modified()) {
+    pending_ = Pending::kOpen;
+    pending_path_ = path;
+    return;
+  }
+  if (Status s = open(path); !s) message_ = s.error().message;
+}
+
+void EditorApp::request_quit() {
+  if (session_->modified()) {
+    pending_ = Pending::kQuit;
+    return;
+  }
+  recovery_.discard(path_);
+  quit_ = true;
+}
+
+void EditorApp::run_pending() {
+  const Pending p = pending_;
+  pending_ = Pending::kNone;
+  if (p == Pending::kQuit) {
+    recovery_.discard(path_);
+    quit_ = true;
+  } else if (p == Pending::kOpen) {
+    recovery_.discard(path_);
+    if (Status s = open(pending_path_); !s) message_ = s.error().message;
+  }
+}
+
+void EditorApp::start_recording(int window_w, int window_h, const std::string& path) {
+  recorder_ = std::make_unique<ReplayRecorder>(window_w, window_h);
+  record_path_ = path;
+  message_ = "recording input";
+}
+
+Status EditorApp::stop_recording(const std::string& path) {
+  if (!recorder_) return {};
+  const std::string out = path.empty() ? record_path_ : path;
+  const Status s = write_file_atomically(out, write_replay(recorder_->replay()));
+  if (s) message_ = "recorded " + std::to_string(recorder_->frames()) + " frames to " + out;
+  recorder_.reset();
+  return s;
+}
+
+void EditorApp::autosave() {
+  if (autosave_seconds_ <= 0 || !session_->modified()) return;
+  const double t = now_s();
+  const bool stepped = session_->generation() != autosaved_generation_ && !session_->dragging_handle() &&
+                       !session_->dragging_local();
+  const bool due = session_->dragging_handle() || session_->dragging_local()
+                       ? t - last_autosave_ >= autosave_seconds_
+                       : false;
+  if (!stepped && !due) return;
+  const EditorSession::Snapshot snap = session_->snapshot();
+  if (Status s = recovery_.save(path_, snap.document, snap.rig); !s) {
+    message_ = "autosave failed: " + s.error().message;
+  }
+  autosaved_generation_ = session_->generation();
+  last_autosave_ = t;
 }
 
 Status EditorApp::load_rig(const std::string& path) {
@@ -108,6 +186,8 @@ bool EditorApp::save(const std::string& path) {
     return false;
   }
   session_->mark_saved();
+  recovery_.discard(path_);  // the file has it all now
+  recovery_.discard(path);
   path_ = path;
   message_ = "saved " + path;
   return true;
@@ -132,9 +212,14 @@ void EditorApp::frame(int window_w, int window_h) {
     session_->start_bind();
 
   draw_menu();
-  handle_shortcuts();
-  handle_canvas_input();
+  // While a dialog is open, the canvas and the shortcuts wait.
+  if (!ImGui::IsPopupOpen(nullptr, ImGuiPopupFlags_AnyPopupId) && prompt_ == Prompt::kNone &&
+      pending_ == Pending::kNone && !recovery_offer_) {
+    handle_shortcuts();
+    handle_canvas_input();
+  }
   update_image();
+  autosave();
 
   // The image, then the overlays, behind every ImGui window.
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
@@ -154,6 +239,8 @@ void EditorApp::frame(int window_w, int window_h) {
   draw_status(window_w, window_h);
   if (show_help_) draw_help();
   draw_path_prompt();
+  draw_confirm();
+  draw_recovery_offer();
 }
 
 void EditorApp::draw_menu() {
@@ -171,7 +258,13 @@ void EditorApp::draw_menu() {
     if (ImGui::MenuItem("Load handles (rig)...")) start_prompt(Prompt::kLoadRig, "rig.json");
     if (ImGui::MenuItem("Save handles (rig)...")) start_prompt(Prompt::kSaveRig, "rig.json");
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) quit_ = true;
+    if (!recording()) {
+      if (ImGui::MenuItem("Record input...")) start_recording(win_w_, win_h_);
+    } else if (ImGui::MenuItem("Stop recording and save...")) {
+      start_prompt(Prompt::kSaveRecording, record_path_.empty() ? "recording.json" : record_path_);
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -239,8 +332,11 @@ void EditorApp::handle_shortcuts() {
         save(path_);
       }
     }
-    if (pressed(GLFW_KEY_O)) prompt_ = Prompt::kOpen;
-    if (pressed(GLFW_KEY_Q)) quit_ = true;
+    if (pressed(GLFW_KEY_O)) {
+      prompt_ = Prompt::kOpen;
+      std::snprintf(prompt_text_, sizeof prompt_text_, "%s", path_.c_str());
+    }
+    if (pressed(GLFW_KEY_Q)) request_quit();
     return;
   }
   if (pressed(GLFW_KEY_L)) tool_ = Tool::kLocal;
@@ -535,7 +631,7 @@ void EditorApp::update_image() {
   topology_ = find_topology(d);  // the junction overlay follows the document
   mesh_dirty_ = weights_dirty_ = true;  // and so do the mesh and weights overlays
   RenderOptions ro;
-  ro.scale = dragging ? 0.5 : 1.0;
+  ro.scale = dragging ? preview_scale_ : 1.0;
   const double t0 = now_s();
   Status s = renderer_.render_into(d, ro, image_);
   render_ms_ = (now_s() - t0) * 1000.0;
@@ -675,21 +771,24 @@ void EditorApp::draw_help() {
 
 void EditorApp::draw_path_prompt() {
   if (prompt_ == Prompt::kNone) return;
-  static const char* titles[] = {"", "Open file", "Save as", "Export PNG", "Load handles", "Save handles"};
+  static const char* titles[] = {"", "Open file", "Save as", "Export PNG", "Load handles", "Save handles",
+                                 "Save the recording"};
   const char* title = titles[int(prompt_)];
   ImGui::OpenPopup(title);
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("Path:");
     ImGui::SetNextItemWidth(480);
     const bool enter = ImGui::InputText("##path", prompt_text_, sizeof prompt_text_, ImGuiInputTextFlags_EnterReturnsTrue);
-    const bool ok = ImGui::Button("OK") || enter;
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
+    const bool picked = draw_file_list();
+    const bool ok = ImGui::Button("OK") || enter || picked;
     ImGui::SameLine();
     const bool cancel = ImGui::Button("Cancel");
     if (ok) {
       const std::string p = prompt_text_;
       Status s;
       switch (prompt_) {
-        case Prompt::kOpen: s = open(p); break;
+        case Prompt::kOpen: request_open(p); break;
         case Prompt::kSaveAs: save(p); break;
         case Prompt::kExport: {
           Renderer r(2);
@@ -700,6 +799,7 @@ void EditorApp::draw_path_prompt() {
         }
         case Prompt::kLoadRig: s = load_rig(p); break;
         case Prompt::kSaveRig: s = write_file_atomically(p, write_rig(session_->rig())); if (s) message_ = "saved " + p; break;
+        case Prompt::kSaveRecording: s = stop_recording(p); break;
         case Prompt::kNone: break;
       }
       if (!s) message_ = s.error().message;
@@ -707,6 +807,118 @@ void EditorApp::draw_path_prompt() {
     }
     if (ok || cancel) {
       prompt_ = Prompt::kNone;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+}
+
+bool EditorApp::draw_file_list() {
+  // The folder of the typed path: its sub-folders and the files the prompt is for; a click
+  // fills the path in (a folder: opens it), a double click on a file is OK.
+  namespace fs = std::filesystem;
+  std::string typed = prompt_text_;
+  fs::path folder = typed.empty() ? fs::path(".") : fs::path(typed);
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) folder = folder.parent_path();
+  if (folder.empty()) folder = ".";
+  const char* want = prompt_ == Prompt::kExport ? ".png"
+                     : prompt_ == Prompt::kLoadRig || prompt_ == Prompt::kSaveRig || prompt_ == Prompt::kSaveRecording
+                         ? ".json"
+                         : ".xml";
+  std::vector<std::pair<std::string, bool>> entries;  // name, is folder
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end && entries.size() < 2000; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    const bool dir = it->is_directory(ec);
+    if (dir || it->path().extension() == want) entries.emplace_back(name, dir);
+  }
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second : a.first < b.first;
+  });
+  bool accept = false;
+  ImGui::BeginChild("files", ImVec2(480, 180), true);
+  if (ImGui::Selectable("../")) {
+    const fs::path up = fs::absolute(folder, ec).parent_path();
+    std::snprintf(prompt_text_, sizeof prompt_text_, "%s/", up.string().c_str());
+  }
+  for (const auto& [name, dir] : entries) {
+    const std::string label = dir ? name + "/" : name;
+    const fs::path full = folder == "." && typed.rfind("./", 0) != 0 ? fs::path(name) : folder / name;
+    if (ImGui::Selectable(label.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick)) {
+      std::snprintf(prompt_text_, sizeof prompt_text_, "%s%s", full.string().c_str(), dir ? "/" : "");
+      if (!dir && ImGui::IsMouseDoubleClicked(0)) accept = true;  // as if OK was pressed
+    }
+  }
+  ImGui::EndChild();
+  return accept;
+}
+
+void EditorApp::draw_confirm() {
+  if (pending_ == Pending::kNone) return;
+  const char* title = "Unsaved changes";
+  ImGui::OpenPopup(title);
+  if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has changes that are not saved.", path_.empty() ? "The document" : path_.c_str());
+    ImGui::Text(pending_ == Pending::kQuit ? "Save them before quitting?" : "Save them before opening another file?");
+    bool close = false;
+    if (ImGui::Button("Save")) {
+      close = true;
+      if (path_.empty()) {
+        pending_ = Pending::kNone;
+        prompt_ = Prompt::kSaveAs;
+      } else if (save(path_)) {
+        run_pending();
+      } else {
+        pending_ = Pending::kNone;  // the message says why; nothing is lost
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard changes")) {
+      close = true;
+      run_pending();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+      close = true;
+      pending_ = Pending::kNone;
+    }
+    if (close) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+void EditorApp::draw_recovery_offer() {
+  if (!recovery_offer_) return;
+  const char* title = "Recover unsaved changes?";
+  ImGui::OpenPopup(title);
+  if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The editor stopped before %s was saved.", path_.empty() ? "the document" : path_.c_str());
+    ImGui::Text("An autosave from %s (UTC) has %d handles%s.", recovery_offer_->saved_at.c_str(),
+                int(recovery_offer_->rig.handles.size()), recovery_offer_->rig.has_cage() ? " and a cage" : "");
+    bool close = false;
+    if (ImGui::Button("Recover (R)") || ImGui::IsKeyPressed(GLFW_KEY_R, false)) {
+      close = true;
+      Recovered r = std::move(*recovery_offer_);
+      // The file as opened, then the recovery as one step (undo shows the file); a file that
+      // changed shape since: the recovery alone, unsaved.
+      if (!session_->replace_document(r.document)) {
+        session_ = std::make_unique<EditorSession>(r.document);
+        session_->mark_unsaved();
+      }
+      if (Status s = session_->set_rig(r.rig); !s) message_ = "recovered the document; the rig: " + s.error().message;
+      else message_ = "recovered the autosave of " + r.saved_at;
+      image_dirty_ = true;
+      need_fit_ = true;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard it (D)") || ImGui::IsKeyPressed(GLFW_KEY_D, false)) {
+      close = true;
+      recovery_.discard(path_);
+      message_ = "discarded the autosave";
+    }
+    if (close) {
+      recovery_offer_.reset();
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();

@@ -8,6 +8,8 @@
 #include <string>
 
 #include "dcshape/edit/cage_draft.h"
+#include "dcshape/edit/recovery.h"
+#include "dcshape/edit/replay.h"
 #include "dcshape/edit/session.h"
 #include "dcshape/edit/view.h"
 #include "dcshape/render/renderer.h"
@@ -21,10 +23,28 @@ enum class Tool { kLocal, kHandles, kCage };
 class EditorApp {
  public:
   /// `path` may be empty (an empty canvas until a file is opened).
-  EditorApp();
+  /// Autosaves go to `recovery` every `autosave_seconds` while a drag runs and after every
+  /// completed step (autosave_seconds ≤ 0: never).
+  explicit EditorApp(RecoveryStore recovery = RecoveryStore(), double autosave_seconds = 30.0);
   ~EditorApp();
+  /// Opens a document now (unsaved changes are lost: request_open asks first). If a recovery of
+  /// the file exists, the editor offers it.
   Status open(const std::string& path);
   Status load_rig(const std::string& path);
+  /// Opens a document (.xml) or loads a rig (.json), asking first about unsaved changes: what
+  /// File > Open, drag and drop and the command line do.
+  void request_open(const std::string& path);
+  /// Quits, asking first about unsaved changes (Ctrl+Q, closing the window).
+  void request_quit();
+
+  /// Input recording (File > Record input, --record): the devices' state of this frame.
+  bool recording() const { return recorder_ != nullptr; }
+  void start_recording(int window_w, int window_h, const std::string& path = "");
+  void record(const InputFrame& in) {
+    if (recorder_) recorder_->frame(in);
+  }
+  /// Writes the recording to `path` (or the path given to start_recording) and stops.
+  Status stop_recording(const std::string& path = "");
 
   /// One frame: handle input, draw the UI (between ImGui::NewFrame and ImGui::Render), render
   /// the image if the document changed. `window_w/h` in pixels.
@@ -37,6 +57,11 @@ class EditorApp {
   bool busy() const;
   EditorSession* session() { return session_.get(); }
   void set_tool(Tool t) { tool_ = t; }
+  /// Resolution of the image while dragging, relative to full size (0, 1].
+  void set_preview_scale(double s) { preview_scale_ = s; }
+  double last_render_ms() const { return render_ms_; }
+  bool showing_preview() const { return image_preview_; }
+  bool dragging() const { return session_->dragging_handle() || session_->dragging_local(); }
 
  private:
   void handle_canvas_input();
@@ -54,6 +79,11 @@ class EditorApp {
   void draw_status(int window_w, int window_h);
   void draw_help();
   void draw_path_prompt();
+  bool draw_file_list();  // true: a file was double-clicked
+  void draw_confirm();
+  void draw_recovery_offer();
+  void autosave();
+  void run_pending();
   void update_image();
   void upload_texture();
   bool save(const std::string& path);
@@ -69,6 +99,7 @@ class EditorApp {
   bool image_dirty_ = true;
   bool image_preview_ = false;  // the image on screen is the preview resolution
   double render_ms_ = 0;
+  double preview_scale_ = 0.5;
   View view_;
   bool need_fit_ = true;
   int win_w_ = 0, win_h_ = 0;
@@ -91,10 +122,22 @@ class EditorApp {
   bool quit_ = false;
   std::string message_;
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
-  enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig };
+  enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording };
   Prompt prompt_ = Prompt::kNone;
   char prompt_text_[1024] = {};
   double fps_ = 0, last_frame_time_ = 0;
+  // What waits for the answer to "unsaved changes": open `pending_path_`, or quit.
+  enum class Pending { kNone, kOpen, kQuit };
+  Pending pending_ = Pending::kNone;
+  std::string pending_path_;
+  // Recording and recovery.
+  std::unique_ptr<ReplayRecorder> recorder_;
+  std::string record_path_;
+  RecoveryStore recovery_;
+  double autosave_seconds_;
+  std::uint64_t autosaved_generation_ = 0;
+  double last_autosave_ = 0;
+  std::optional<Recovered> recovery_offer_;
 };
 
 }  // namespace dcshape::editor

@@ -94,6 +94,75 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
   return r;
 }
 
+std::string write_replay(const Replay& replay) {
+  using nlohmann::json;
+  static const char* types[] = {"mouse_move", "mouse_down", "mouse_up", "scroll", "key"};
+  static const char* buttons[] = {"left", "right", "middle"};
+  std::string out = "{\"version\": 1, \"window\": [" + std::to_string(replay.width) + ", " +
+                    std::to_string(replay.height) + "], \"events\": [";
+  for (std::size_t i = 0; i < replay.events.size(); ++i) {
+    const ReplayEvent& e = replay.events[i];
+    json j = json::object();
+    j["frame"] = e.frame;
+    j["type"] = types[int(e.type)];
+    if (e.has_pos) j[e.canvas ? "canvas" : "pos"] = {e.pos.x, e.pos.y};
+    if (e.type == ReplayEvent::Type::kMouseDown || e.type == ReplayEvent::Type::kMouseUp) j["button"] = buttons[e.button];
+    if (e.type == ReplayEvent::Type::kScroll) j["delta"] = e.delta;
+    if (e.type == ReplayEvent::Type::kKey) j["key"] = e.key;
+    json mods = json::array();
+    if (e.ctrl) mods.push_back("ctrl");
+    if (e.shift) mods.push_back("shift");
+    if (e.alt) mods.push_back("alt");
+    if (!mods.empty()) j["mods"] = mods;
+    out += (i ? ",\n  " : "\n  ") + j.dump();
+  }
+  out += "\n]}\n";
+  return out;
+}
+
+ReplayRecorder::ReplayRecorder(int window_w, int window_h) {
+  replay_.width = window_w;
+  replay_.height = window_h;
+  last_.mouse = {-1e9, -1e9};
+}
+
+void ReplayRecorder::frame(const InputFrame& in) {
+  auto event = [&](ReplayEvent::Type t) {
+    ReplayEvent e;
+    e.frame = frame_;
+    e.type = t;
+    e.ctrl = in.ctrl;
+    e.shift = in.shift;
+    e.alt = in.alt;
+    return e;
+  };
+  const bool moved = !(in.mouse == last_.mouse) && is_finite(in.mouse);
+  if (moved) {
+    ReplayEvent e = event(ReplayEvent::Type::kMouseMove);
+    e.has_pos = true;
+    e.pos = in.mouse;
+    replay_.events.push_back(e);
+  }
+  for (int b = 0; b < 3; ++b)
+    if (in.down[b] != last_.down[b]) {
+      ReplayEvent e = event(in.down[b] ? ReplayEvent::Type::kMouseDown : ReplayEvent::Type::kMouseUp);
+      e.button = b;
+      replay_.events.push_back(e);
+    }
+  if (in.wheel != 0) {
+    ReplayEvent e = event(ReplayEvent::Type::kScroll);
+    e.delta = in.wheel;
+    replay_.events.push_back(e);
+  }
+  for (const std::string& k : in.keys) {
+    ReplayEvent e = event(ReplayEvent::Type::kKey);
+    e.key = k;
+    replay_.events.push_back(e);
+  }
+  last_ = in;
+  ++frame_;
+}
+
 Result<Replay> read_replay(const std::string& path) {
   Result<std::string> text = read_file(path);
   if (!text) return text.error();

@@ -1,7 +1,8 @@
 // Replay files: recorded input events for the editor (`dcshape-editor FILE --replay F.json`),
 // played frame by frame through the same input path as a user's.
 //
-// Index: ReplayEvent · Replay · parse_replay / read_replay · key_code (the shortcut names).
+// Index: ReplayEvent · Replay · parse_replay / read_replay · write_replay · InputFrame ·
+// ReplayRecorder (input states frame by frame → events: the editor's "Record input").
 //
 // {"version": 1, "window": [w, h], "events": [{"frame": n, "type": "mouse_move" | "mouse_down" |
 //  "mouse_up" | "scroll" | "key", "pos": [x, y] | "canvas": [x, y], "button": "left" | "right" |
@@ -40,5 +41,34 @@ struct Replay {
 /// Parses a replay file's text; messages name `name` and the event ("events[3].pos: ...").
 Result<Replay> parse_replay(const std::string& text, const std::string& name);
 Result<Replay> read_replay(const std::string& path);
+/// The file's text (one event per line; positions as recorded, "pos" or "canvas"):
+/// parse_replay(write_replay(r)) gives r back.
+std::string write_replay(const Replay& replay);
+
+/// The devices' state in one frame, as the editor reads it.
+struct InputFrame {
+  Vec2 mouse;                     ///< window pixels
+  bool down[3] = {false, false, false};  ///< left, right, middle
+  double wheel = 0;               ///< wheel steps this frame
+  std::vector<std::string> keys;  ///< keys pressed this frame (shortcut-table names)
+  bool ctrl = false, shift = false, alt = false;
+};
+
+/// Turns input states, frame by frame, into replay events: a mouse_move when the mouse moved,
+/// mouse_down/up when a button changed, scroll when the wheel turned, key per key pressed, each
+/// carrying the modifiers held. Positions are window pixels ("pos"); frames count from the
+/// first frame recorded.
+class ReplayRecorder {
+ public:
+  ReplayRecorder(int window_w, int window_h);
+  void frame(const InputFrame& in);
+  const Replay& replay() const { return replay_; }
+  int frames() const { return frame_; }
+
+ private:
+  Replay replay_;
+  InputFrame last_;
+  int frame_ = 0;
+};
 
 }  // namespace dcshape

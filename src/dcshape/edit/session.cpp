@@ -159,6 +159,19 @@ void EditorSession::remove_cage() {
   commit_step(std::move(s));
 }
 
+Status EditorSession::replace_document(const Document& doc, const std::string& label) {
+  if (doc.width != doc_.width || doc.height != doc_.height || doc.paths.size() != doc_.paths.size())
+    return Error{"the document has another canvas size or number of paths"};
+  cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  SessionStep s = begin_step(label.c_str());
+  s.paths = make_step(doc_, doc, label);
+  doc_ = doc;
+  local_->document_changed();
+  commit_step(std::move(s));
+  return {};
+}
+
 Status EditorSession::set_rig(const Rig& rig) {
   std::vector<Vec2> polygon;
   if (rig.has_cage()) {

@@ -146,10 +146,19 @@ class EditorSession {
 
   // --- Saved state: modified() is true when document or handles differ from the last mark.
   bool modified() const { return generation_ != saved_generation_; }
+  /// Counts every change of document, handles or cage (steps, undo, redo): the editor autosaves
+  /// when it moves.
+  std::uint64_t generation() const { return generation_; }
   void mark_saved() { saved_generation_ = generation_; }
+  /// The document differs from its file even with no step (a recovered autosave).
+  void mark_unsaved() { saved_generation_ = ~generation_; }
 
   /// The rig of the current handles and cage (rest positions and transforms), for saving.
   Rig rig() const;
+  /// Replaces the whole document by `doc` as one undoable step labelled `label` (a recovered
+  /// autosave over the file it came from). Errors (nothing changes): a different canvas size or
+  /// number of paths.
+  Status replace_document(const Document& doc, const std::string& label = "recover");
   /// Replaces handles and cage by `rig`'s, placed where the rig puts them now (rest +
   /// transform; they rest there, with identity transforms): one step. Errors (nothing changes):
   /// a cage refused by set_cage.

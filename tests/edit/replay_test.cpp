@@ -1,0 +1,87 @@
+// Replay files: the recorder turns input states into the events a user made, and
+// write_replay / parse_replay round-trip them.
+#include "dcshape/edit/replay.h"
+
+#include <gtest/gtest.h>
+
+namespace dcshape {
+namespace {
+
+TEST(ReplayRecorder, RecordsWhatChangedFrameByFrame) {
+  ReplayRecorder rec(1000, 700);
+  InputFrame in;
+  in.mouse = {100, 200};
+  rec.frame(in);  // frame 0: the mouse appears
+  rec.frame(in);  // frame 1: nothing
+  in.down[0] = true;
+  rec.frame(in);  // frame 2: press
+  in.mouse = {110, 205};
+  rec.frame(in);  // frame 3: drag
+  in.down[0] = false;
+  in.alt = true;
+  in.wheel = -2;
+  rec.frame(in);  // frame 4: release, Alt + wheel
+  in.wheel = 0;
+  in.alt = false;
+  in.ctrl = true;
+  in.keys = {"Z"};
+  rec.frame(in);  // frame 5: Ctrl+Z
+  const Replay& r = rec.replay();
+  ASSERT_EQ(r.events.size(), 6u);
+  using T = ReplayEvent::Type;
+  EXPECT_EQ(r.events[0].type, T::kMouseMove);
+  EXPECT_EQ(r.events[0].frame, 0);
+  EXPECT_EQ(r.events[1].type, T::kMouseDown);
+  EXPECT_EQ(r.events[1].frame, 2);
+  EXPECT_EQ(r.events[2].type, T::kMouseMove);
+  EXPECT_EQ(r.events[2].pos, (Vec2{110, 205}));
+  EXPECT_EQ(r.events[3].type, T::kMouseUp);
+  EXPECT_EQ(r.events[4].type, T::kScroll);
+  EXPECT_EQ(r.events[4].delta, -2);
+  EXPECT_TRUE(r.events[4].alt);
+  EXPECT_EQ(r.events[5].type, T::kKey);
+  EXPECT_EQ(r.events[5].key, "Z");
+  EXPECT_TRUE(r.events[5].ctrl);
+  EXPECT_EQ(rec.frames(), 6);
+
+  // The written file parses back to the same events.
+  Result<Replay> back = parse_replay(write_replay(r), "rec.json");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->width, 1000);
+  EXPECT_EQ(back->height, 700);
+  ASSERT_EQ(back->events.size(), r.events.size());
+  for (std::size_t i = 0; i < r.events.size(); ++i) {
+    const ReplayEvent &a = r.events[i], &b = back->events[i];
+    EXPECT_EQ(a.frame, b.frame);
+    EXPECT_EQ(a.type, b.type);
+    EXPECT_EQ(a.has_pos, b.has_pos);
+    EXPECT_EQ(a.pos, b.pos);
+    EXPECT_EQ(a.button, b.button);
+    EXPECT_EQ(a.delta, b.delta);
+    EXPECT_EQ(a.key, b.key);
+    EXPECT_EQ(a.ctrl, b.ctrl);
+    EXPECT_EQ(a.alt, b.alt);
+    EXPECT_EQ(a.shift, b.shift);
+  }
+}
+
+TEST(Replay, CanvasPositionsRoundTripAndBadFilesNameThePlace) {
+  const std::string text = R"({"version": 1, "window": [800, 600], "events": [
+    {"frame": 3, "type": "mouse_move", "canvas": [12.5, 7]},
+    {"frame": 4, "type": "mouse_down", "button": "right"},
+    {"frame": 5, "type": "key", "key": "S", "mods": ["ctrl", "shift"]}]})";
+  Result<Replay> r = parse_replay(text, "a.json");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  Result<Replay> again = parse_replay(write_replay(*r), "b.json");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(write_replay(*again), write_replay(*r));
+  EXPECT_TRUE(again->events[0].canvas);
+  EXPECT_EQ(again->events[1].button, 1);
+  EXPECT_TRUE(again->events[2].shift);
+  Result<Replay> bad = parse_replay(R"({"version": 1, "events": [{"frame": 1, "type": "jump"}]})", "c.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("c.json: events[0].type"), std::string::npos) << bad.error().message;
+}
+
+}  // namespace
+}  // namespace dcshape
