@@ -15,3 +15,9 @@ target_compile_definitions(deform_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA
 add_executable(scale_bench scale_bench.cpp)
 target_link_libraries(scale_bench PRIVATE dcshape::core)
 target_compile_definitions(scale_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")
+if(DCSHAPE_HAVE_EDITOR)
+  add_executable(editor_fps_bench editor_fps_bench.cpp)
+  target_link_libraries(editor_fps_bench PRIVATE dcshape::core nlohmann_json::nlohmann_json)
+  target_compile_definitions(editor_fps_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}"
+    DCSHAPE_EDITOR_PATH="$<TARGET_FILE:dcshape-editor>")
+endif()

@@ -71,6 +71,8 @@ Status EditorApp::open(const std::string& path) {
   need_fit_ = true;
   image_dirty_ = true;
   renderer_.reset_warm_start();
+  // Thousands of curves cover the picture: their outlines start hidden (P shows them).
+  show_paths_ = d->document.segment_count() <= 1000;
   message_ = "opened " + path;
   for (const std::string& w : d->warnings) message_ += "; " + w;
   autosaved_generation_ = session_->generation();
@@ -628,10 +630,26 @@ void EditorApp::update_image() {
     image_dirty_ = false;
     return;
   }
-  topology_ = find_topology(d);  // the junction overlay follows the document
+  // The junction overlay follows the document: found again when a drag ends; during a drag the
+  // junctions stay the same and only move with their ends (finding them costs more than a frame).
+  if (dragging && !topology_.junctions.empty() && topology_paths_ == d.paths.size()) {
+    for (Junction& j : topology_.junctions) {
+      Vec2 sum{0, 0};
+      for (const PathEnd& e : j.ends) {
+        const std::vector<Vec2>& pts = d.paths[std::size_t(e.path)].points;
+        sum += e.at_end ? pts.back() : pts.front();
+      }
+      j.position = sum / double(j.ends.size());
+    }
+  } else {
+    topology_ = find_topology(d);
+    topology_paths_ = d.paths.size();
+  }
   mesh_dirty_ = weights_dirty_ = true;  // and so do the mesh and weights overlays
   RenderOptions ro;
-  ro.scale = dragging ? preview_scale_ : 1.0;
+  // The preview: about 256² pixels (half size for poivron's 512²), unless set.
+  const double auto_scale = std::min(0.5, std::sqrt(65536.0 / (double(d.width) * d.height)));
+  ro.scale = dragging ? (preview_scale_ > 0 ? preview_scale_ : auto_scale) : 1.0;
   const double t0 = now_s();
   Status s = renderer_.render_into(d, ro, image_);
   render_ms_ = (now_s() - t0) * 1000.0;
@@ -660,13 +678,19 @@ void EditorApp::draw_overlays() {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const Document& d = session_->document();
   if (show_mesh_) draw_mesh_overlay(dl);
+  // Thousands of curves: thin lines without anti-aliasing cost a third as much to draw.
+  const ImDrawListFlags flags = dl->Flags;
+  if (d.segment_count() > 1000) dl->Flags &= ~ImDrawListFlags_AntiAliasedLines;
   if (show_paths_) {
     std::vector<ImVec2> pts;
     for (const Path& p : d.paths) {
       pts.clear();
       for (int s = 0; s < p.segment_count(); ++s) {
         const Cubic c = p.segment(s);
-        for (int k = (s == 0 ? 0 : 1); k <= 12; ++k) pts.push_back(iv(view_.to_window(c.eval(k / 12.0))));
+        // As many pieces as the control polygon is long on screen / 6 px, 1 to 12.
+        const double len = (distance(c.p[0], c.p[1]) + distance(c.p[1], c.p[2]) + distance(c.p[2], c.p[3])) * view_.zoom;
+        const int n = std::clamp(int(std::ceil(len / 6.0)), 1, 12);
+        for (int k = (s == 0 ? 0 : 1); k <= n; ++k) pts.push_back(iv(view_.to_window(c.eval(double(k) / n))));
       }
       if (pts.size() >= 2) dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(20, 20, 20, 110), 0, 1.0f);
     }
@@ -707,6 +731,7 @@ void EditorApp::draw_overlays() {
     }
   }
   if (show_handles_ || tool_ == Tool::kCage) draw_cage_overlay(dl);
+  dl->Flags = flags;
 }
 
 void EditorApp::draw_status(int window_w, int window_h) {

@@ -57,7 +57,8 @@ class EditorApp {
   bool busy() const;
   EditorSession* session() { return session_.get(); }
   void set_tool(Tool t) { tool_ = t; }
-  /// Resolution of the image while dragging, relative to full size (0, 1].
+  /// Resolution of the image while dragging, relative to full size (0, 1]; ≤ 0: automatic
+  /// (min(0.5, √(65536 / canvas pixels)): about 256² pixels).
   void set_preview_scale(double s) { preview_scale_ = s; }
   double last_render_ms() const { return render_ms_; }
   bool showing_preview() const { return image_preview_; }
@@ -94,12 +95,13 @@ class EditorApp {
   Renderer renderer_{2};
   Image image_;
   Topology topology_;  // of the document as last rendered (junction overlay)
+  std::size_t topology_paths_ = 0;  // paths of the document topology_ was found for
   unsigned texture_ = 0;
   int tex_w_ = 0, tex_h_ = 0;
   bool image_dirty_ = true;
   bool image_preview_ = false;  // the image on screen is the preview resolution
   double render_ms_ = 0;
-  double preview_scale_ = 0.5;
+  double preview_scale_ = 0;  // ≤ 0: about 256² pixels
   View view_;
   bool need_fit_ = true;
   int win_w_ = 0, win_h_ = 0;

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dcshape-editor: reshape diffusion curve images interactively"};
   std::string file, rig, replay_path, screenshot, record_path, stats_path, recovery_dir;
   int width = 1280, height = 800;
-  double preview_scale = 0.5, autosave_interval = 30.0;
+  double preview_scale = 0, autosave_interval = 30.0;
   app.add_option("FILE", file, "CurveSetXML or SceneXML file to open");
   app.add_option("--rig", rig, "Point handles to start with (a rig file)");
   app.add_option("--replay", replay_path, "Play recorded input events (JSON), then exit");
@@ -110,8 +110,9 @@ int main(int argc, char** argv) {
   app.add_option("--record", record_path, "Record the input from the first frame to a replay file (written at exit)");
   app.add_option("--frame-stats", stats_path,
                  "Write every frame's time and what it did (dragging, preview) as JSON at exit (the FPS benchmark)");
-  app.add_option("--preview-scale", preview_scale, "Resolution of the image while dragging, relative to full size")
-      ->check(CLI::Range(0.05, 1.0));
+  app.add_option("--preview-scale", preview_scale,
+                 "Resolution of the image while dragging, relative to full size (default 0: about 256x256 pixels, at most half size)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--recovery-dir", recovery_dir, "Folder of the autosaves (default: $DCSHAPE_RECOVERY_DIR, else ~/.local/state/dcshape/recovery)");
   app.add_option("--autosave-interval", autosave_interval,
                  "Seconds between autosaves during a drag (every completed step is autosaved too); 0: no autosave")

@@ -1,0 +1,173 @@
+// Frames per second while dragging in the editor, measured by replays: for each case the
+// editor opens a bundled example with a rig, binds, and a replay drags one handle (or cage
+// vertex) around a circle for 120 frames; the editor's --frame-stats gives every frame's time.
+// Baseline in the same run: the same drag rendering every frame at full resolution
+// (--preview-scale 1) instead of the preview.
+//
+// Usage: editor_fps_bench [--frames N] [--only NAME] [--xvfb | --display]
+// Runs under xvfb-run (Mesa's software OpenGL: the window's drawing is on the CPU too) unless
+// --display is given. Needs the editor built (dcshape-editor beside this program's build).
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "bench_common.h"
+#include "dcshape/deform/rig.h"
+#include "dcshape/deform/rig_presets.h"
+#include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/document_io.h"
+
+using namespace dcshape;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Case {
+  std::string name, file, rig;  // rig: a bundled rig file, or "grid:N"
+};
+
+struct Figures {
+  bool ok = false;
+  std::string error;
+  int frames = 0;
+  double median_ms = 0, fps = 0, render_ms = 0;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The drag: press on `at` (canvas pixels), circle of 30 px radius around it, release.
+std::string drag_replay(Vec2 at, int frames) {
+  nlohmann::json ev = nlohmann::json::array();
+  ev.push_back({{"frame", 3}, {"type", "mouse_move"}, {"canvas", {at.x, at.y}}});
+  ev.push_back({{"frame", 4}, {"type", "mouse_down"}, {"button", "left"}});
+  for (int k = 1; k <= frames; ++k) {
+    const double a = 2 * M_PI * k / frames;
+    const Vec2 p = at + Vec2{30 * (1 - std::cos(a)), 30 * std::sin(a)};
+    ev.push_back({{"frame", 4 + k}, {"type", "mouse_move"}, {"canvas", {p.x, p.y}}});
+  }
+  ev.push_back({{"frame", 5 + frames}, {"type", "mouse_up"}, {"button", "left"}});
+  return nlohmann::json({{"version", 1}, {"window", {1280, 800}}, {"events", ev}}).dump();
+}
+
+Figures run(const std::string& editor, const std::string& doc, const std::string& rig, const std::string& replay,
+            double preview, const std::string& dir, bool xvfb) {
+  Figures f;
+  const std::string stats = dir + "/stats.json", err = dir + "/err.txt";
+  const std::string cmd = std::string(xvfb ? "xvfb-run -a -s '-screen 0 1400x900x24' " : "") + "'" + editor + "' '" + doc +
+                          "' --rig '" + rig + "' --replay '" + replay + "' --frame-stats '" + stats +
+                          "' --preview-scale " + std::to_string(preview) + " --autosave-interval 0 2>'" + err + "'";
+  if (std::system(cmd.c_str()) != 0) {
+    f.error = "the editor failed: " + slurp(err);
+    return f;
+  }
+  const nlohmann::json j = nlohmann::json::parse(slurp(stats), nullptr, false);
+  if (j.is_discarded()) {
+    f.error = "no frame stats";
+    return f;
+  }
+  std::vector<double> render;
+  for (const auto& fr : j["frames"])
+    if (fr["dragging"].get<bool>() && fr["render_ms"].get<double>() > 0) render.push_back(fr["render_ms"].get<double>());
+  f.frames = j["dragging_frames"].get<int>();
+  f.median_ms = j["dragging_median_ms"].get<double>();
+  f.fps = j["dragging_fps"].get<double>();
+  f.render_ms = median(render);
+  f.ok = f.frames > 0;
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 120;
+  std::string only;
+  bool xvfb = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--frames" && i + 1 < argc) frames = std::max(10, std::atoi(argv[++i]));
+    else if (a == "--only" && i + 1 < argc) only = argv[++i];
+    else if (a == "--display") xvfb = false;
+    else if (a == "--xvfb") xvfb = true;
+    else {
+      std::fprintf(stderr, "usage: editor_fps_bench [--frames N] [--only NAME] [--xvfb | --display]\n");
+      return 2;
+    }
+  }
+  const std::string editor = DCSHAPE_EDITOR_PATH;
+  if (!fs::exists(editor)) {
+    std::fprintf(stderr, "editor_fps_bench: %s was not built\n", editor.c_str());
+    return 1;
+  }
+  if (xvfb && std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "editor_fps_bench: xvfb-run is not installed (or pass --display)\n");
+    return 1;
+  }
+  const std::string data = DCSHAPE_DATA_DIR;
+  const std::vector<Case> cases = {
+      {"poivron", "poivron.xml", "rigs/poivron_points.json"},
+      {"lady_bug", "lady_bug.xml", "rigs/lady_bug_cage.json"},
+      {"roses", "roses.xml", "grid:40"},
+  };
+  const fs::path dir = fs::temp_directory_path() / ("dcshape_editor_fps_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::printf("editor_fps_bench: machine %s, %s build, window 1280x800 under %s, drag of %d frames\n",
+              machine_name().c_str(), kBuildType, xvfb ? "xvfb-run (Mesa llvmpipe)" : "the display", frames);
+  std::printf("%-10s %9s %17s | %-26s | %-26s | %s\n", "file", "segments", "rig (drag the first)", "preview: size  frame ms  FPS",
+              "full size: frame ms  FPS", "preview render ms");
+  int failures = 0;
+  for (const Case& c : cases) {
+    if (!only.empty() && c.name != only) continue;
+    const std::string doc = data + "/examples/" + c.file;
+    Result<LoadedDocument> d = load_document(doc);
+    if (!d) {
+      std::printf("%-10s error: %s\n", c.name.c_str(), d.error().message.c_str());
+      ++failures;
+      continue;
+    }
+    Rig rig;
+    std::string rig_path;
+    if (c.rig.rfind("grid:", 0) == 0) {
+      rig = grid_handles(d->document, std::atoi(c.rig.c_str() + 5));
+      rig_path = (dir / (c.name + "_rig.json")).string();
+      if (!write_file_atomically(rig_path, write_rig(rig))) return 1;
+    } else {
+      rig_path = data + "/examples/" + c.rig;
+      Result<Rig> r = read_rig(rig_path);
+      if (!r) return 1;
+      rig = *r;
+    }
+    // Drag the first point handle, else cage vertex 0, from where the rig puts it.
+    const Vec2 at = !rig.handles.empty() ? rig.handles[0].rest + rig.handles[0].translate
+                                         : (rig.cage.target.empty() ? rig.cage.rest[0] : rig.cage.target[0]);
+    const std::string replay = (dir / (c.name + "_drag.json")).string();
+    if (!write_file_atomically(replay, drag_replay(at, frames))) return 1;
+    const Figures prev = run(editor, doc, rig_path, replay, 0.0, dir.string(), xvfb);
+    const Figures full = run(editor, doc, rig_path, replay, 1.0, dir.string(), xvfb);
+    if (!prev.ok || !full.ok) {
+      std::printf("%-10s error: %s\n", c.name.c_str(), (prev.ok ? full.error : prev.error).c_str());
+      ++failures;
+      continue;
+    }
+    const std::string what = rig.has_cage() ? std::to_string(rig.cage.rest.size()) + "-vertex cage"
+                                            : std::to_string(rig.handles.size()) + " points";
+    const double ps = std::min(0.5, std::sqrt(65536.0 / (double(d->document.width) * d->document.height)));
+    char size[32];
+    std::snprintf(size, sizeof size, "%dx%d", int(d->document.width * ps), int(d->document.height * ps));
+    std::printf("%-10s %9d %17s | %9s %8.1f %5.0f | %13.1f %10.0f | %.1f (frames %.2fx faster than full)\n", c.name.c_str(),
+                d->document.segment_count(), what.c_str(), size, prev.median_ms, prev.fps, full.median_ms, full.fps,
+                prev.render_ms, full.median_ms / prev.median_ms);
+  }
+  std::printf("Frame ms: median wall time of the frames during the drag (input, deformation update, render,\n"
+              "texture upload, overlays, OpenGL). Targets (issue 7): poivron >= 60 FPS, roses >= 30 FPS.\n");
+  fs::remove_all(dir);
+  return failures ? 1 : 0;
+}
