@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace dcshape {
 namespace {
@@ -78,6 +79,107 @@ TEST(Blur, ReducedResolutionLevelsMatchTheExactGaussian) {
     for (int y = m; y < 120 - m; ++y)
       for (int x = m; x < 160 - m; ++x) worst = std::max(worst, double(std::fabs(a.pixel(x, y)[1] - b.pixel(x, y)[1])));
     EXPECT_LT(worst, 0.02) << "sigma " << sigma;
+  }
+}
+
+}  // namespace
+}  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// The blur stack as first written (and as the paper describes it): every level stored side by
+// side, each pixel interpolating between the two that bracket its σ. The production blur adds
+// the levels into the result as they are made; it must give the same image.
+Image reference_variable_blur(const Image& img, const std::vector<float>& sigma) {
+  const int W = img.width, H = img.height, C = img.channels;
+  float smax = 0.0f;
+  for (float v : sigma) smax = std::max(smax, v);
+  if (smax < 0.05f) return img;
+  std::vector<float> s{0.0f, 0.5f};
+  while (s.back() < smax) s.push_back(s.back() * 2.0f);
+  std::vector<int> f(s.size(), 1);
+  for (std::size_t k = 1; k < s.size(); ++k) f[k] = s[k] >= 4.0f ? f[k - 1] * 2 : 1;
+  std::vector<Image> level(s.size());
+  level[0] = img;
+  double variance = 0.0;
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    const Image& prev = level[k - 1];
+    Image& L = level[k];
+    if (f[k] == f[k - 1]) {
+      L = prev;
+    } else {  // 2 × 2 averages, the last row / column repeated
+      L = Image((prev.width + 1) / 2, (prev.height + 1) / 2, C);
+      for (int y = 0; y < L.height; ++y)
+        for (int x = 0; x < L.width; ++x)
+          for (int c = 0; c < C; ++c) {
+            const int x1 = std::min(2 * x + 1, prev.width - 1), y1 = std::min(2 * y + 1, prev.height - 1);
+            L.pixel(x, y)[c] = 0.25f * (prev.pixel(2 * x, 2 * y)[c] + prev.pixel(x1, 2 * y)[c] +
+                                        prev.pixel(2 * x, y1)[c] + prev.pixel(x1, y1)[c]);
+          }
+      variance += 0.25 * double(f[k - 1]) * f[k - 1];
+    }
+    const double step = double(s[k]) * s[k] - variance;
+    if (step > 0.0) gaussian_blur(L, std::sqrt(step) / f[k]);
+    variance = double(s[k]) * s[k];
+  }
+  auto sample = [&](std::size_t k, int x, int y, int c) {
+    const Image& L = level[k];
+    if (f[k] == 1) return L.pixel(x, y)[c];
+    const float fx = (x + 0.5f) / f[k] - 0.5f, fy = (y + 0.5f) / f[k] - 0.5f;
+    const int x0 = std::clamp(int(std::floor(fx)), 0, L.width - 1), y0 = std::clamp(int(std::floor(fy)), 0, L.height - 1);
+    const int x1 = std::min(x0 + 1, L.width - 1), y1 = std::min(y0 + 1, L.height - 1);
+    const float tx = std::clamp(fx - x0, 0.0f, 1.0f), ty = std::clamp(fy - y0, 0.0f, 1.0f);
+    const float top = L.pixel(x0, y0)[c] + tx * (L.pixel(x1, y0)[c] - L.pixel(x0, y0)[c]);
+    const float bottom = L.pixel(x0, y1)[c] + tx * (L.pixel(x1, y1)[c] - L.pixel(x0, y1)[c]);
+    return top + ty * (bottom - top);
+  };
+  Image out(W, H, C);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const float sp = std::clamp(sigma[std::size_t(y) * W + x], 0.0f, s.back());
+      std::size_t k = 0;
+      while (k + 1 < s.size() && s[k + 1] <= sp) ++k;
+      for (int c = 0; c < C; ++c) {
+        if (k + 1 == s.size()) {
+          out.pixel(x, y)[c] = sample(k, x, y, c);
+        } else {
+          const float t = (sp - s[k]) / (s[k + 1] - s[k]), a = sample(k, x, y, c), b = sample(k + 1, x, y, c);
+          out.pixel(x, y)[c] = a + t * (b - a);
+        }
+      }
+    }
+  return out;
+}
+
+// σ varying smoothly over 0 … 11 px (every level, full and reduced resolution, and values
+// exactly on levels), on odd sizes, one thread and two.
+TEST(Blur, VariableBlurMatchesThePlainBlurStack) {
+  for (int threads : {1, 2}) {
+    ThreadPool pool(threads);
+    for (auto [w, h] : {std::pair{97, 75}, std::pair{130, 66}}) {
+      Image img(w, h, 3);
+      std::vector<float> sigma(std::size_t(w) * h);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          for (int c = 0; c < 3; ++c) img.pixel(x, y)[c] = float(((x / (5 + c) + y / 7) % 2) ? 1.0 : 0.1 * c);
+          float v = 11.0f * float(x) / float(w - 1) * (0.5f + 0.5f * std::sin(0.1f * y));
+          if (x % 17 == 0) v = float(1 << (y % 4));  // exactly on a level (1, 2, 4, 8)
+          if (x % 23 == 0) v = -1.0f;                 // negative: no blur
+          sigma[std::size_t(y) * w + x] = v;
+        }
+      const Image expect = reference_variable_blur(img, sigma);
+      VariableBlur blur;
+      Image got = img;
+      blur.apply(got, sigma, &pool);
+      blur.apply(img, sigma, &pool);  // again with the scratch of the first call
+      double worst = 0.0;
+      for (std::size_t i = 0; i < got.data.size(); ++i) {
+        worst = std::max(worst, double(std::fabs(got.data[i] - expect.data[i])));
+        ASSERT_EQ(got.data[i], img.data[i]);
+      }
+      EXPECT_LT(worst, 1e-5) << w << "×" << h << ", threads " << threads;
+    }
   }
 }
 

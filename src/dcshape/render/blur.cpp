@@ -1,9 +1,12 @@
 // Index: Gaussian kernels · separable passes on interleaved rows · 2 × 2 downsampling ·
-// the blur stack and its per-pixel interpolation.
+// level weights · the blur stack, added up level by level.
 #include "dcshape/render/blur.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <type_traits>
 
 namespace dcshape {
 
@@ -27,52 +30,75 @@ void rows(ThreadPool* pool, int n, Body&& body) {
   pool->parallel_for(n, [&](std::int64_t a, std::int64_t b) { body(int(a), int(b)); });
 }
 
-// Separable Gaussian, in place. The inner loops run over contiguous floats of a row (all
-// channels interleaved), so they vectorize.
-void separable_blur(Image& img, double sigma, ThreadPool* pool, Image& tmp) {
+// out[i] = Σ_t w[t] · src[t][i] for i < n, in the order of t. Blocks of 16 floats stay in
+// registers across the taps (one store per output, not one per tap).
+inline void weighted_sum(const float* const* src, const float* w, int taps, std::size_t n, float* out) {
+  typedef float f8 __attribute__((vector_size(32)));
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    f8 a0 = {}, a1 = {};
+    for (int t = 0; t < taps; ++t) {
+      f8 v0, v1;
+      std::memcpy(&v0, src[t] + i, sizeof v0);
+      std::memcpy(&v1, src[t] + i + 8, sizeof v1);
+      a0 += w[t] * v0;
+      a1 += w[t] * v1;
+    }
+    std::memcpy(out + i, &a0, sizeof a0);
+    std::memcpy(out + i + 8, &a1, sizeof a1);
+  }
+  for (; i < n; ++i) {
+    float a = 0.0f;
+    for (int t = 0; t < taps; ++t) a += w[t] * src[t][i];
+    out[i] = a;
+  }
+}
+
+// Separable Gaussian, in place. Rows are contiguous floats (all channels interleaved), so
+// both passes are sums of shifted rows. `row_done(y, row)`, if given, is called with each
+// finished row of the blurred image (on the thread that made it).
+template <class RowDone>
+void separable_blur(Image& img, double sigma, ThreadPool* pool, Image& tmp, RowDone&& row_done) {
   if (sigma <= 0.0) return;
   const std::vector<float> k = gaussian_kernel(sigma);
-  const int r = static_cast<int>(k.size() / 2);
+  const int r = static_cast<int>(k.size() / 2), taps = 2 * r + 1;
   const int W = img.width, H = img.height, C = img.channels;
   const std::size_t rowlen = std::size_t(W) * C;
   if (tmp.width != W || tmp.height != H || tmp.channels != C) tmp = Image(W, H, C);
   // Horizontal: a row padded by r clamped pixels on each side.
   rows(pool, H, [&](int y0, int y1) {
     std::vector<float> pad(std::size_t(W + 2 * r) * C);
+    std::vector<const float*> src(static_cast<std::size_t>(taps));
+    for (int t = 0; t < taps; ++t) src[std::size_t(t)] = &pad[std::size_t(t) * C];
     for (int y = y0; y < y1; ++y) {
-      const float* src = img.pixel(0, y);
-      for (int x = -r; x < W + r; ++x) {
-        const float* s = src + std::size_t(std::clamp(x, 0, W - 1)) * C;
-        std::copy(s, s + C, &pad[std::size_t(x + r) * C]);
-      }
-      float* dst = tmp.pixel(0, y);
-      std::fill(dst, dst + rowlen, 0.0f);
-      for (int t = 0; t <= 2 * r; ++t) {
-        const float w = k[std::size_t(t)];
-        const float* s = &pad[std::size_t(t) * C];
-        for (std::size_t i = 0; i < rowlen; ++i) dst[i] += w * s[i];
-      }
+      const float* row = img.pixel(0, y);
+      std::memcpy(&pad[std::size_t(r) * C], row, rowlen * sizeof(float));
+      for (int x = 0; x < r; ++x)
+        for (int c = 0; c < C; ++c) {
+          pad[std::size_t(x) * C + c] = row[c];
+          pad[std::size_t(W + r + x) * C + c] = row[std::size_t(W - 1) * C + c];
+        }
+      weighted_sum(src.data(), k.data(), taps, rowlen, tmp.pixel(0, y));
     }
   });
   // Vertical, back into img.
   rows(pool, H, [&](int y0, int y1) {
+    std::vector<const float*> src(static_cast<std::size_t>(taps));
     for (int y = y0; y < y1; ++y) {
+      for (int t = -r; t <= r; ++t) src[std::size_t(t + r)] = tmp.pixel(0, std::clamp(y + t, 0, H - 1));
       float* dst = img.pixel(0, y);
-      std::fill(dst, dst + rowlen, 0.0f);
-      for (int t = -r; t <= r; ++t) {
-        const float w = k[std::size_t(t + r)];
-        const float* s = tmp.pixel(0, std::clamp(y + t, 0, H - 1));
-        for (std::size_t i = 0; i < rowlen; ++i) dst[i] += w * s[i];
-      }
+      weighted_sum(src.data(), k.data(), taps, rowlen, dst);
+      if constexpr (!std::is_same_v<std::decay_t<RowDone>, std::nullptr_t>) row_done(y, dst);
     }
   });
 }
 
 // out = 2 × 2 averages of in (the last row/column repeats when a size is odd).
-void downsample(const Image& in, Image& out) {
+void downsample(const Image& in, Image& out, ThreadPool* pool) {
   const int W = (in.width + 1) / 2, H = (in.height + 1) / 2, C = in.channels;
   if (out.width != W || out.height != H || out.channels != C) out = Image(W, H, C);
-  for (int y = 0; y < H; ++y)
+  rows(pool, H, [&](int ya, int yb) {
+  for (int y = ya; y < yb; ++y)
     for (int x = 0; x < W; ++x) {
       const int x0 = 2 * x, y0 = 2 * y;
       const int x1 = std::min(x0 + 1, in.width - 1), y1 = std::min(y0 + 1, in.height - 1);
@@ -80,24 +106,15 @@ void downsample(const Image& in, Image& out) {
       const float *a = in.pixel(x0, y0), *b = in.pixel(x1, y0), *c = in.pixel(x0, y1), *e = in.pixel(x1, y1);
       for (int ch = 0; ch < C; ++ch) d[ch] = 0.25f * (a[ch] + b[ch] + c[ch] + e[ch]);
     }
+  });
 }
 
-// Bilinear read of a level stored at 1/f of full resolution, at full-resolution pixel (x, y).
-inline void sample_level(const Image& L, int f, int x, int y, float* out) {
-  if (f == 1) {
-    const float* s = L.pixel(x, y);
-    for (int c = 0; c < L.channels; ++c) out[c] = s[c];
-    return;
-  }
-  const float fx = (x + 0.5f) / f - 0.5f, fy = (y + 0.5f) / f - 0.5f;
-  const int x0 = std::clamp(int(std::floor(fx)), 0, L.width - 1), y0 = std::clamp(int(std::floor(fy)), 0, L.height - 1);
-  const int x1 = std::min(x0 + 1, L.width - 1), y1 = std::min(y0 + 1, L.height - 1);
-  const float tx = std::clamp(fx - x0, 0.0f, 1.0f), ty = std::clamp(fy - y0, 0.0f, 1.0f);
-  const float *a = L.pixel(x0, y0), *b = L.pixel(x1, y0), *c = L.pixel(x0, y1), *d = L.pixel(x1, y1);
-  for (int ch = 0; ch < L.channels; ++ch) {
-    const float top = a[ch] + tx * (b[ch] - a[ch]), bottom = c[ch] + tx * (d[ch] - c[ch]);
-    out[ch] = top + ty * (bottom - top);
-  }
+// Weight of blur level k (σ levels s, increasing) for a pixel of blur σ: the hat function that
+// interpolates linearly between the two levels bracketing σ (1 on the last level beyond it).
+inline float level_weight(const std::vector<float>& s, std::size_t k, float sp) {
+  if (sp <= s[k]) return k == 0 ? 1.0f : (sp > s[k - 1] ? (sp - s[k - 1]) / (s[k] - s[k - 1]) : 0.0f);
+  if (k + 1 == s.size()) return 1.0f;
+  return sp < s[k + 1] ? (s[k + 1] - sp) / (s[k + 1] - s[k]) : 0.0f;
 }
 
 }  // namespace
@@ -105,13 +122,17 @@ inline void sample_level(const Image& L, int f, int x, int y, float* out) {
 void gaussian_blur(Image& img, double sigma, ThreadPool* pool) {
   if (sigma <= 0.0 || img.width == 0 || img.height == 0) return;
   Image tmp;
-  separable_blur(img, sigma, pool, tmp);
+  separable_blur(img, sigma, pool, tmp, nullptr);
 }
 
 void variable_blur(Image& img, const std::vector<float>& sigma, ThreadPool* pool) {
   VariableBlur().apply(img, sigma, pool);
 }
 
+// The levels are not kept side by side: every pixel's result is the sum of its hat weights
+// times the levels, so each level is added into the result as soon as it is made (in the
+// vertical pass, while its rows are in cache), and the full-resolution levels are blurred one
+// from the other in place. Memory: the result and one scratch image besides the input.
 void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool* pool) {
   const int W = img.width, H = img.height, C = img.channels;
   const std::size_t n = std::size_t(W) * H;
@@ -124,49 +145,116 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   while (s.back() < smax) s.push_back(s.back() * 2.0f);
   std::vector<int> f(s.size(), 1);
   for (std::size_t k = 1; k < s.size(); ++k) f[k] = s[k] >= 4.0f ? f[k - 1] * 2 : 1;
+  const float top = s.back();
 
-  // Level 0 is the sharp image itself; levels_[k] is blurred from level k − 1. The last two
-  // entries are scratch: the separable passes' and the output.
-  levels_.resize(s.size() + 2);
-  Image& tmp = levels_[s.size()];
-  Image& result = levels_[s.size() + 1];
-  auto level = [&](std::size_t k) -> const Image& { return k == 0 ? img : levels_[k]; };
+  // levels_[k] holds reduced-resolution level k (level_tmp_[k] its scratch); full-resolution
+  // levels live in `img` itself, one after the other.
+  if (levels_.size() < s.size()) {
+    levels_.resize(s.size());
+    level_tmp_.resize(s.size());
+  }
+  Image& tmp = tmp_;
+  Image& result = result_;
+  if (result.width != W || result.height != H || result.channels != C) result = Image(W, H, C);
+  // Level 0 (the sharp image) starts the result.
+  rows(pool, H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* src = img.pixel(0, y);
+      float* out = result.pixel(0, y);
+      const float* sg = &sigma[std::size_t(y) * W];
+      for (int x = 0; x < W; ++x) {
+        const float w = level_weight(s, 0, std::clamp(sg[x], 0.0f, top));
+        for (int c = 0; c < C; ++c) out[std::size_t(x) * C + c] = w * src[std::size_t(x) * C + c];
+      }
+    }
+  });
+
   double variance = 0.0;  // of the current level, in full-resolution pixels²
   for (std::size_t k = 1; k < s.size(); ++k) {
-    Image& L = levels_[k];
-    if (f[k] == f[k - 1]) {
-      if (L.width != level(k - 1).width || L.height != level(k - 1).height) L = level(k - 1);
-      else std::copy(level(k - 1).data.begin(), level(k - 1).data.end(), L.data.begin());
-    } else {
-      downsample(level(k - 1), L);
-      variance += 0.25 * double(f[k - 1]) * f[k - 1];  // the 2-tap box at the old spacing
+    if (f[k] == 1) {
+      // Full resolution: blur the previous level in place and add this one as its rows are done.
+      const double step = double(s[k]) * s[k] - variance;
+      auto add_row = [&](int y, const float* row) {
+        float* out = result.pixel(0, y);
+        const float* sg = &sigma[std::size_t(y) * W];
+        for (int x = 0; x < W; ++x) {
+          const float w = level_weight(s, k, std::clamp(sg[x], 0.0f, top));
+          if (w == 0.0f) continue;
+          for (int c = 0; c < C; ++c) out[std::size_t(x) * C + c] += w * row[std::size_t(x) * C + c];
+        }
+      };
+      if (step > 0.0) {
+        separable_blur(img, std::sqrt(step), pool, tmp, add_row);
+      } else {
+        rows(pool, H, [&](int y0, int y1) {
+          for (int y = y0; y < y1; ++y) add_row(y, img.pixel(0, y));
+        });
+      }
+      variance = double(s[k]) * s[k];
+      continue;
     }
+    // Reduced resolution: 2 × 2 averages of the previous level, blurred to σ (added below).
+    const Image& prev = f[k - 1] == 1 ? img : levels_[k - 1];
+    Image& L = levels_[k];
+    downsample(prev, L, pool);
+    variance += 0.25 * double(f[k - 1]) * f[k - 1];  // the 2-tap box at the old spacing
     const double step = double(s[k]) * s[k] - variance;
-    if (step > 0.0) separable_blur(L, std::sqrt(step) / f[k], pool, tmp);
+    if (step > 0.0) separable_blur(L, std::sqrt(step) / f[k], pool, level_tmp_[k], nullptr);
     variance = double(s[k]) * s[k];
   }
 
-  // Per pixel: linear in σ between the two bracketing levels.
-  if (result.width != W || result.height != H || result.channels != C) result = Image(W, H, C);
-  const float top = s.back();
-  rows(pool, H, [&](int y0, int y1) {
-    float a[4], b[4];
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < W; ++x) {
-        const float sp = std::clamp(sigma[std::size_t(y) * W + x], 0.0f, top);
-        std::size_t k = 0;
-        while (k + 1 < s.size() && s[k + 1] <= sp) ++k;
-        float* out = result.pixel(x, y);
-        if (k + 1 == s.size()) {
-          sample_level(level(k), f[k], x, y, out);
-          continue;
-        }
-        const float t = (sp - s[k]) / (s[k + 1] - s[k]);
-        sample_level(level(k), f[k], x, y, a);
-        sample_level(level(k + 1), f[k + 1], x, y, b);
-        for (int c = 0; c < C; ++c) out[c] = a[c] + t * (b[c] - a[c]);
+  // The reduced-resolution levels, read bilinearly, in one pass: only pixels whose σ lies
+  // above the last full-resolution level take part.
+  std::size_t first_reduced = 1;
+  while (first_reduced < s.size() && f[first_reduced] == 1) ++first_reduced;
+  if (first_reduced < s.size()) {
+    const float from = s[first_reduced - 1];
+    // Bilinear taps of every reduced level stored at 1/f of full resolution, per full-resolution
+    // column and row (pixel centres aligned, edges clamped).
+    struct Tap {
+      int i0, i1;
+      float t;
+    };
+    auto taps_of = [](int full, int f, int size) {
+      std::vector<Tap> taps(static_cast<std::size_t>(full));
+      for (int x = 0; x < full; ++x) {
+        const float fx = (x + 0.5f) / f - 0.5f;
+        const int x0 = std::clamp(int(std::floor(fx)), 0, size - 1);
+        taps[std::size_t(x)] = Tap{x0, std::min(x0 + 1, size - 1), std::clamp(fx - x0, 0.0f, 1.0f)};
       }
-  });
+      return taps;
+    };
+    std::vector<std::vector<Tap>> xtaps(s.size()), ytaps(s.size());
+    for (std::size_t j = first_reduced; j < s.size(); ++j) {
+      xtaps[j] = taps_of(W, f[j], levels_[j].width);
+      ytaps[j] = taps_of(H, f[j], levels_[j].height);
+    }
+    rows(pool, H, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        float* out = result.pixel(0, y);
+        const float* sg = &sigma[std::size_t(y) * W];
+        for (int x = 0; x < W; ++x) {
+          const float sp = std::clamp(sg[x], 0.0f, top);
+          if (!(sp > from)) continue;
+          std::size_t k = first_reduced - 1;  // s[k] < sp ≤ s[k + 1]
+          while (k + 1 < s.size() && s[k + 1] < sp) ++k;
+          for (std::size_t j : {k, k + 1}) {
+            if (j < first_reduced || j >= s.size()) continue;
+            const float w = level_weight(s, j, sp);
+            if (w == 0.0f) continue;
+            const Image& L = levels_[j];
+            const Tap tx = xtaps[j][std::size_t(x)], ty = ytaps[j][std::size_t(y)];
+            const float *a = L.pixel(tx.i0, ty.i0), *b = L.pixel(tx.i1, ty.i0);
+            const float *c = L.pixel(tx.i0, ty.i1), *d = L.pixel(tx.i1, ty.i1);
+            for (int ch = 0; ch < C; ++ch) {
+              const float top_v = a[ch] + tx.t * (b[ch] - a[ch]), bottom_v = c[ch] + tx.t * (d[ch] - c[ch]);
+              out[std::size_t(x) * C + ch] += w * (top_v + ty.t * (bottom_v - top_v));
+            }
+          }
+        }
+      }
+    });
+  }
   img.data.swap(result.data);
 }
 

@@ -25,8 +25,10 @@ class VariableBlur {
   void apply(Image& image, const std::vector<float>& sigma, ThreadPool* pool = nullptr);
 
  private:
-  std::vector<Image> levels_;  // scratch, kept between calls
-  std::vector<float> row_;
+  // Scratch, kept between calls: the reduced-resolution levels and their separable passes'
+  // scratch, the full-resolution passes' scratch and the result.
+  std::vector<Image> levels_, level_tmp_;
+  Image tmp_, result_;
 };
 
 /// One-shot form of VariableBlur::apply.

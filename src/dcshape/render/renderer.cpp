@@ -154,7 +154,8 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
   const int W = sys.width, H = sys.height;
   if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3);
   if (blur && sigma.size() != std::size_t(W) * H) assign_big(sigma, std::size_t(W) * H, 0.0f);
-  for (int y = 0; y < H; ++y)
+  auto compose_rows = [&](std::int64_t y0, std::int64_t y1) {
+  for (int y = int(y0); y < int(y1); ++y)
     for (int x = 0; x < W; ++x) {
       const std::size_t p = sys.index(x, y);
       f4 v = u[p];
@@ -171,6 +172,9 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
       d[2] = v[2];
       if (blur) sigma[std::size_t(y) * W + x] = std::max(0.0f, u[p][3]);
     }
+  };
+  if (pool != nullptr && std::int64_t(W) * H >= 16384) pool->parallel_for(H, compose_rows);
+  else compose_rows(0, H);
   if (blur) blurrer->apply(img, sigma, pool);
 }
 
