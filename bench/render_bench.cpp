@@ -30,6 +30,7 @@ struct Row {
   double warm_ms, warm_noblur_ms, warm_iterations;
   double direct_ms, max_error_255;
   double export_ms;  // 2048² export, < 0 if not run
+  double stage_ms[4];  // warm frames with blur, medians: raster, setup, solve, finish
   double peak_mb;
   int ok;
   char error[256];
@@ -89,7 +90,7 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
         q += Vec2{l * std::cos(a), l * std::sin(a)};
       }
   };
-  std::vector<double> warm, warm_nb, iters;
+  std::vector<double> warm, warm_nb, iters, stages[4];
   Image frame;  // reused, as a live view does
   for (int f = 0; f < frames; ++f) {
     step();
@@ -97,6 +98,10 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
     Status st = r.render_into(doc, o, frame);
     warm.push_back(now_ms() - t);
     iters.push_back(r.stats().solve.iterations);
+    stages[0].push_back(r.stats().raster_ms);
+    stages[1].push_back(r.stats().setup_ms);
+    stages[2].push_back(r.stats().solve_ms);
+    stages[3].push_back(r.stats().finish_ms);
   }
   RenderOptions nb = o;
   nb.blur = false;
@@ -109,6 +114,7 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
   row.warm_ms = median(warm);
   row.warm_noblur_ms = median(warm_nb);
   row.warm_iterations = median(iters);
+  for (int k = 0; k < 4; ++k) row.stage_ms[k] = median(stages[k]);
 
   if (export_2048) {
     Renderer big(threads);
@@ -153,6 +159,7 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   int failures = 0;
+  std::vector<Row> done;
   for (const std::string& f : files) {
     const bool is_poivron = f.find("poivron") != std::string::npos;
     const std::optional<Row> result = run_in_child<Row>([&] { return run(f, frames, threads, is_poivron); });
@@ -170,7 +177,12 @@ int main(int argc, char** argv) {
                 row.warm_noblur_ms, row.warm_iterations, row.direct_ms, row.direct_ms / row.cold_ms,
                 row.max_error_255, exp, row.peak_mb);
     std::fflush(stdout);
+    done.push_back(row);
   }
+  std::printf("\nWarm frames with blur by stage (medians, ms):\n\n| dataset | raster | operator update | solve | compose + blur |\n|---|---|---|---|---|\n");
+  for (const Row& row : done)
+    std::printf("| %s | %.1f | %.1f | %.1f | %.1f |\n", row.name, row.stage_ms[0], row.stage_ms[1], row.stage_ms[2],
+                row.stage_ms[3]);
   std::printf("\nTargets (issue 3): warm ≤ 16 ms for poivron at 512², ≤ 33 ms for roses at its size, 2048² export of poivron ≤ 1500 ms.\n");
   return failures ? 1 : 0;
 }
