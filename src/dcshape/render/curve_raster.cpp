@@ -1,5 +1,7 @@
-// Index: flattening of a path into a polyline with side values · crossings of polyline edges
-// with the links of the pixel grid · assembly of cuts and Dirichlet terms · incremental reset.
+// Index: flattening of a path into a polyline with side values · merging a band's crossings ·
+// assembling a band's Dirichlet terms · rasterize: incremental reset, crossings of polyline
+// edges with the links of the pixel grid (in parallel over paths), merge and assembly (in
+// parallel over row bands).
 #include "dcshape/render/curve_raster.h"
 
 #include <algorithm>
@@ -49,15 +51,81 @@ void flatten(const Path& path, double sx, double sy, double blur_scale, double t
 
 }  // namespace
 
-void CurveRasterizer::add_crossing(bool horizontal_link, std::size_t link, const Crossing& c) {
-  const auto idx = static_cast<std::int32_t>(crossings_.size());
-  crossings_.push_back(c);
-  auto& best_a = horizontal_link ? best_xa_ : best_ya_;
-  auto& best_b = horizontal_link ? best_xb_ : best_yb_;
-  auto& touched = horizontal_link ? touched_x_ : touched_y_;
-  if (best_a[link] < 0 && best_b[link] < 0) touched.push_back(link);
-  if (best_a[link] < 0 || c.theta_a < crossings_[std::size_t(best_a[link])].theta_a) best_a[link] = idx;
-  if (best_b[link] < 0 || c.theta_a > crossings_[std::size_t(best_b[link])].theta_a) best_b[link] = idx;
+// Merges the band's pending crossings of every path chunk, in chunk (= path) order: for each
+// link the crossings nearest to its two pixels, then cuts the link.
+void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
+  band.crossings.clear();
+  for (auto& chunk : pending_) {
+    for (const Pending& pc : chunk[std::size_t(b)]) {
+      const auto idx = static_cast<std::int32_t>(band.crossings.size());
+      band.crossings.push_back(pc.crossing);
+      auto& best_a = pc.horizontal ? best_xa_ : best_ya_;
+      auto& best_b = pc.horizontal ? best_xb_ : best_yb_;
+      const std::size_t link = pc.link;
+      if (best_a[link] < 0 && best_b[link] < 0) {
+        (pc.horizontal ? band.touched_x : band.touched_y).push_back(link);
+        (pc.horizontal ? sys.wx : sys.wy)[link] = 0.0f;
+      }
+      const float th = pc.crossing.theta_a;
+      if (best_a[link] < 0 || th < band.crossings[std::size_t(best_a[link])].theta_a) best_a[link] = idx;
+      if (best_b[link] < 0 || th > band.crossings[std::size_t(best_b[link])].theta_a) best_b[link] = idx;
+    }
+  }
+}
+
+// Dirichlet terms and edge coverage of the band's pixels next to a cut link. Each pixel is
+// done once, from its four links in a fixed order; it reads the best crossings of links in
+// the band above too (merged before), and writes only its own pixel.
+void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt, GridSystem& sys,
+                                    EdgeCoverage& cov) {
+  const std::size_t stride = std::size_t(sys.stride);
+  const float min_theta = float(opt.min_theta);
+  const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
+  auto crossing = [&](std::size_t link, std::int32_t idx) -> const Crossing& {
+    const int y = int(link / stride) - 1;
+    return bands_[std::size_t(band_of_row(y))].crossings[std::size_t(idx)];
+  };
+  auto impose = [&](std::size_t pixel, std::size_t across, const Crossing& c, bool pixel_is_a) {
+    const float theta = std::max(pixel_is_a ? c.theta_a : 1.0f - c.theta_a, min_theta);
+    const bool pixel_left = pixel_is_a == c.a_is_left;
+    const bool own_has = pixel_left ? c.has_left : c.has_right;
+    const bool other_has = pixel_left ? c.has_right : c.has_left;
+    if (own_has) {
+      const float w = 1.0f / theta;
+      sys.dir[pixel] += w;
+      sys.rhs[pixel] += w * (pixel_left ? c.left : c.right);
+    }
+    const float dist = theta * c.normal;
+    if (dist < cov.distance[pixel]) {
+      cov.distance[pixel] = dist;
+      cov.other[pixel] = other_has ? (pixel_left ? c.right : c.left) : f4{0, 0, 0, -1};
+      cov.neighbour[pixel] = static_cast<std::int32_t>(across);
+    }
+  };
+  // cov.neighbour is −1 exactly on the pixels not yet done (it is set by the first term).
+  auto pixel_done = [&](std::size_t p) {
+    if (cov.neighbour[p] >= 0) return;
+    band.touched_pixels.push_back(p);
+    if (best_xb_[p - 1] >= 0) impose(p, p - 1, crossing(p - 1, best_xb_[p - 1]), false);
+    if (best_xa_[p] >= 0) impose(p, p + 1, crossing(p, best_xa_[p]), true);
+    if (best_yb_[p - stride] >= 0) impose(p, p - stride, crossing(p - stride, best_yb_[p - stride]), false);
+    if (best_ya_[p] >= 0) impose(p, p + stride, crossing(p, best_ya_[p]), true);
+  };
+  for (std::size_t k : band.touched_x) {
+    pixel_done(k);
+    pixel_done(k + 1);
+  }
+  const std::size_t last_row_begin = sys.index(0, y1 - 1);
+  for (std::size_t k : band.touched_y) {
+    pixel_done(k);
+    if (k < last_row_begin) pixel_done(k + stride);  // else the pixel below is the next band's
+  }
+  // Lower pixels of the band above's cut links on its last row.
+  if (y0 > 0)
+    for (int x = 0; x < sys.width; ++x) {
+      const std::size_t p = sys.index(x, y0);
+      if (best_yb_[p - stride] >= 0) pixel_done(p);
+    }
 }
 
 void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, GridSystem& sys,
@@ -74,35 +142,45 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     assign_big(cov.distance, n, kInf);
     assign_big(cov.other, n, f4{0, 0, 0, 0});
     assign_big(cov.neighbour, n, std::int32_t(-1));
-    touched_x_.clear();
-    touched_y_.clear();
-    touched_pixels_.clear();
+    bands_.clear();
+    changed_.clear();
     width_ = W;
     height_ = H;
     reset_ = true;
   } else {
     reset_ = false;
-    // Undo the previous frame's cuts only.
-    for (std::size_t k : touched_x_) {
-      sys.wx[k] = 1.0f;
-      best_xa_[k] = best_xb_[k] = -1;
+    // Undo the previous frame's cuts only (each band its own links and pixels).
+    changed_.clear();
+    for (const Band& band : bands_) changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
+    auto undo = [&](Band& band) {
+      for (std::size_t k : band.touched_x) {
+        sys.wx[k] = 1.0f;
+        best_xa_[k] = best_xb_[k] = -1;
+      }
+      for (std::size_t k : band.touched_y) {
+        sys.wy[k] = 1.0f;
+        best_ya_[k] = best_yb_[k] = -1;
+      }
+      for (std::size_t p : band.touched_pixels) {
+        sys.dir[p] = 0.0f;
+        sys.rhs[p] = f4{0, 0, 0, 0};
+        cov.distance[p] = kInf;
+        cov.neighbour[p] = -1;
+      }
+    };
+    if (pool != nullptr && bands_.size() > 1 && changed_.size() > 4096) {
+      pool->parallel_for(std::int64_t(bands_.size()), [&](std::int64_t a, std::int64_t b) {
+        for (std::int64_t k = a; k < b; ++k) undo(bands_[std::size_t(k)]);
+      });
+    } else {
+      for (Band& band : bands_) undo(band);
     }
-    for (std::size_t k : touched_y_) {
-      sys.wy[k] = 1.0f;
-      best_ya_[k] = best_yb_[k] = -1;
-    }
-    changed_ = touched_pixels_;
-    for (std::size_t p : touched_pixels_) {
-      sys.dir[p] = 0.0f;
-      sys.rhs[p] = f4{0, 0, 0, 0};
-      cov.distance[p] = kInf;
-      cov.neighbour[p] = -1;
-    }
-    touched_x_.clear();
-    touched_y_.clear();
-    touched_pixels_.clear();
   }
-  crossings_.clear();
+  for (Band& band : bands_) {
+    band.touched_x.clear();
+    band.touched_y.clear();
+    band.touched_pixels.clear();
+  }
 
   const double sx = doc.width > 0 ? double(W) / doc.width : 1.0;
   const double sy = doc.height > 0 ? double(H) / doc.height : 1.0;
@@ -111,7 +189,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   auto index = [stride](int x, int y) { return std::size_t(y + 1) * stride + std::size_t(x + 1); };
 
   // Crossings of paths [p0, p1), in path order, into `out`. Pure: runs on any thread.
-  auto collect = [&](std::size_t p0, std::size_t p1, std::vector<Pending>& out) {
+  auto collect = [&](std::size_t p0, std::size_t p1, std::vector<std::vector<Pending>>& out) {
   std::vector<PolyVertex> poly;
   for (std::size_t pi = p0; pi < p1; ++pi) {
     const Path& path = doc.paths[pi];
@@ -146,7 +224,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
           const float tf = float(t);
           c.left = a.left + tf * (b.left - a.left);
           c.right = a.right + tf * (b.right - a.right);
-          out.push_back({false, index(i, j), c});
+          out[std::size_t(band_of_row(j))].push_back({false, index(i, j), c});
         }
       }
       // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
@@ -170,19 +248,26 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
           const float tf = float(t);
           c.left = a.left + tf * (b.left - a.left);
           c.right = a.right + tf * (b.right - a.right);
-          out.push_back({true, index(i, j), c});
+          out[std::size_t(band_of_row(j))].push_back({true, index(i, j), c});
         }
       }
     }
   }
   };
 
-  // Paths are flattened and crossed in parallel; the crossings are then merged in path order,
-  // so the result does not depend on the number of threads.
+  // Paths are flattened and crossed in parallel, each chunk's crossings sorted into row bands;
+  // each band then merges its crossings in chunk (= path) order and assembles its pixels.
+  const int threads = pool != nullptr ? pool->size() : 1;
+  const int nbands = std::max(1, std::min(threads, H));
+  band_rows_ = (H + nbands - 1) / nbands;
+  if (bands_.size() != std::size_t(nbands)) bands_.resize(std::size_t(nbands));
   const std::size_t np = doc.paths.size();
-  const int chunks = (pool != nullptr && np >= 64) ? pool->size() : 1;
-  if (pending_.size() < std::size_t(chunks)) pending_.resize(std::size_t(chunks));
-  for (auto& v : pending_) v.clear();
+  const int chunks = (threads > 1 && np >= 64) ? threads : 1;
+  if (pending_.size() != std::size_t(chunks)) pending_.resize(std::size_t(chunks));
+  for (auto& chunk : pending_) {
+    chunk.resize(std::size_t(nbands));
+    for (auto& v : chunk) v.clear();
+  }
   if (chunks == 1) {
     collect(0, np, pending_[0]);
   } else {
@@ -190,44 +275,22 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
       collect(std::size_t(a), std::size_t(b), pending_[std::size_t(pool->chunk_index(std::int64_t(np), a))]);
     });
   }
-  for (int k = 0; k < chunks; ++k)
-    for (const Pending& c : pending_[std::size_t(k)]) add_crossing(c.horizontal, c.link, c.crossing);
-
-  // Assemble: cut the links, add the Dirichlet terms, record edge coverage.
-  const float min_theta = float(opt.min_theta);
-  auto impose = [&](std::size_t pixel, std::size_t across, const Crossing& c, bool pixel_is_a) {
-    const float theta = std::max(pixel_is_a ? c.theta_a : 1.0f - c.theta_a, min_theta);
-    const bool pixel_left = pixel_is_a == c.a_is_left;
-    const bool own_has = pixel_left ? c.has_left : c.has_right;
-    const bool other_has = pixel_left ? c.has_right : c.has_left;
-    if (sys.dir[pixel] == 0.0f && cov.distance[pixel] == kInf) touched_pixels_.push_back(pixel);
-    if (own_has) {
-      const float w = 1.0f / theta;
-      sys.dir[pixel] += w;
-      sys.rhs[pixel] += w * (pixel_left ? c.left : c.right);
-    }
-    const float dist = theta * c.normal;
-    if (dist < cov.distance[pixel]) {
-      cov.distance[pixel] = dist;
-      if (other_has) {
-        cov.other[pixel] = pixel_left ? c.right : c.left;
-      } else {
-        cov.other[pixel] = f4{0, 0, 0, -1};
-      }
-      cov.neighbour[pixel] = static_cast<std::int32_t>(across);
+  auto for_bands = [&](auto&& body) {
+    if (nbands == 1) {
+      body(0);
+    } else {
+      pool->parallel_for(nbands, [&](std::int64_t a, std::int64_t b) {
+        for (std::int64_t k = a; k < b; ++k) body(int(k));
+      });
     }
   };
-  for (std::size_t k : touched_x_) {
-    sys.wx[k] = 0.0f;
-    impose(k, k + 1, crossings_[std::size_t(best_xa_[k])], true);
-    impose(k + 1, k, crossings_[std::size_t(best_xb_[k])], false);
+  for_bands([&](int b) { merge_band(bands_[std::size_t(b)], b, sys); });
+  for_bands([&](int b) { assemble_band(bands_[std::size_t(b)], b, opt, sys, cov); });
+  crossing_count_ = 0;
+  for (const Band& band : bands_) {
+    crossing_count_ += band.crossings.size();
+    if (!reset_) changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
   }
-  for (std::size_t k : touched_y_) {
-    sys.wy[k] = 0.0f;
-    impose(k, k + stride, crossings_[std::size_t(best_ya_[k])], true);
-    impose(k + stride, k, crossings_[std::size_t(best_yb_[k])], false);
-  }
-  if (!reset_) changed_.insert(changed_.end(), touched_pixels_.begin(), touched_pixels_.end());
 }
 
 }  // namespace dcshape

@@ -6,7 +6,10 @@
 // between two pixel centres cuts that link; each of the two pixels takes the colour on its own
 // side of the nearest crossing (left = viewer's left walking along the path on the y-down
 // screen). Work is proportional to the curves' length: only links touched in the previous
-// frame are reset, so a warm frame never clears the whole grid.
+// frame are reset, so a warm frame never clears the whole grid. Paths are crossed in parallel;
+// the crossings are then merged and assembled in parallel bands of rows, each pixel's terms
+// added in a fixed order (west, east, north, south link), so the result does not depend on the
+// number of threads.
 #pragma once
 
 #include <cstdint>
@@ -44,7 +47,7 @@ class CurveRasterizer {
                  EdgeCoverage& coverage, ThreadPool* pool = nullptr);
 
   /// Number of link crossings found by the last call.
-  std::size_t crossing_count() const { return crossings_.size(); }
+  std::size_t crossing_count() const { return crossing_count_; }
 
   /// Pixels (padded indices, may repeat) whose Dirichlet term or links changed in the last call:
   /// those touched by the previous and by this call. Meaningful only if !was_reset().
@@ -60,19 +63,30 @@ class CurveRasterizer {
     bool has_left, has_right;
     f4 left, right;  // R, G, B, blur on each side
   };
-  void add_crossing(bool horizontal_link, std::size_t link, const Crossing& c);
-
   struct Pending {
     bool horizontal;
     std::size_t link;
     Crossing crossing;
   };
-  std::vector<std::vector<Pending>> pending_;  // per thread chunk, kept between calls
+  // A band of whole pixel rows. It owns the links stored at its pixels (a vertical link belongs
+  // to the band of its upper pixel) and the Dirichlet terms of its pixels, so bands are merged
+  // and assembled in parallel without sharing a write.
+  struct Band {
+    std::vector<Crossing> crossings;  // of its links, in path order per link
+    std::vector<std::size_t> touched_x, touched_y, touched_pixels;
+  };
+  int band_of_row(int y) const { return y / band_rows_; }
+  void merge_band(Band& band, int b, GridSystem& sys);
+  void assemble_band(Band& band, int b, const RasterOptions& options, GridSystem& sys, EdgeCoverage& cov);
 
-  std::vector<Crossing> crossings_;
-  // Best crossing per link and side (index into crossings_, −1 if none), padded indices.
+  std::vector<std::vector<std::vector<Pending>>> pending_;  // [path chunk][band], kept between calls
+  std::vector<Band> bands_;
+  int band_rows_ = 1;
+  std::size_t crossing_count_ = 0;
+  // Best crossing per link and side (index into the link's band's crossings, −1 if none),
+  // padded indices.
   std::vector<std::int32_t> best_xa_, best_xb_, best_ya_, best_yb_;
-  std::vector<std::size_t> touched_x_, touched_y_, touched_pixels_, changed_;
+  std::vector<std::size_t> changed_;
   bool reset_ = true;
   int width_ = 0, height_ = 0;
 };
