@@ -14,6 +14,7 @@ Runner add_render_command(CLI::App& app) {
     std::string file, out;
     int width = 0, height = 0, threads = 0;
     double scale = 1.0;
+    long long max_pixels = RenderOptions{}.max_pixels;
     bool no_blur = false, no_aa = false, json = false;
   };
   auto args = std::make_shared<Args>();
@@ -28,6 +29,8 @@ Runner add_render_command(CLI::App& app) {
   s->check(CLI::PositiveNumber);
   cmd->add_flag("--no-blur", args->no_blur, "skip the blur stops");
   cmd->add_flag("--no-antialias", args->no_aa, "hard curve edges");
+  cmd->add_option("--max-pixels", args->max_pixels, "largest output width x height accepted (a memory guard)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", args->json, "Print one JSON object with the timings on stdout");
   return [args]() -> int {
@@ -39,6 +42,7 @@ Runner add_render_command(CLI::App& app) {
     ro.scale = args->scale;
     ro.blur = !args->no_blur;
     ro.antialias = !args->no_aa;
+    ro.max_pixels = args->max_pixels;
     // A progress line on stderr once a render has taken more than a second.
     const auto start = std::chrono::steady_clock::now();
     bool progress_shown = false;

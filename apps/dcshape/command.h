@@ -36,7 +36,10 @@ void add_bind_options(CLI::App* cmd, BindOptions& options);
 int fail(const Error& error);
 int fail(const std::string& message);
 
-/// Loads a document and prints its warnings to stderr.
+/// The read limits of every command (dcshape's global --max-* options).
+ReadLimits& read_limits();
+
+/// Loads a document with read_limits() and prints its warnings to stderr.
 Result<LoadedDocument> load_and_warn(const std::string& path);
 
 /// Prints one JSON object on stdout (what --json promises scripts).

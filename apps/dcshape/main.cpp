@@ -13,8 +13,13 @@ int fail(const std::string& message) {
   return kExitFailure;
 }
 
+ReadLimits& read_limits() {
+  static ReadLimits limits;
+  return limits;
+}
+
 Result<LoadedDocument> load_and_warn(const std::string& path) {
-  Result<LoadedDocument> doc = load_document(path);
+  Result<LoadedDocument> doc = load_document(path, read_limits());
   if (doc)
     for (const std::string& w : doc->warnings) std::cerr << "dcshape: warning: " << w << "\n";
   return doc;
@@ -29,6 +34,20 @@ int main(int argc, char** argv) {
   CLI::App app{"dcshape: reshape diffusion curve images (global deformation and local editing)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "dcshape 0.1.0");
+  // The limits that keep hostile files from exhausting memory (dcshape::ReadLimits), for every
+  // command; given before or after the command's name.
+  dcshape::ReadLimits& lim = read_limits();
+  app.fallthrough();
+  app.add_option("--max-canvas-side", lim.max_canvas_side, "Largest canvas width or height accepted, pixels")
+      ->check(CLI::Range(1, 1 << 30))->capture_default_str();
+  app.add_option("--max-canvas-pixels", lim.max_canvas_pixels, "Largest canvas width x height accepted")
+      ->check(CLI::Range(1LL, 1LL << 40))->capture_default_str();
+  app.add_option("--max-control-points", lim.max_control_points, "Most control points accepted over all paths")
+      ->capture_default_str();
+  app.add_option("--max-stops", lim.max_stops, "Most colour and blur stops accepted over all paths")->capture_default_str();
+  app.add_option("--max-abs-coordinate", lim.max_abs_coordinate, "Largest |x| or |y| of a control point accepted, pixels")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-file-bytes", lim.max_file_bytes, "Largest file read, bytes")->capture_default_str();
   std::map<std::string, Runner> runners;
   runners["info"] = add_info_command(app);
   runners["convert"] = add_convert_command(app);

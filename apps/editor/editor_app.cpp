@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <thread>
 
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
@@ -120,6 +121,59 @@ void EditorApp::run_pending() {
   }
 }
 
+// The export renders a copy of the document on a thread of its own, so that editing goes on;
+// Cancel (or a new export) drops the result and nothing is written.
+struct EditorApp::ExportJob {
+  std::thread worker;
+  std::atomic<bool> done{false}, cancelled{false};
+  std::string path, error;
+  Image image;
+  ~ExportJob() {
+    if (worker.joinable()) worker.join();
+  }
+};
+
+void EditorApp::start_export(const std::string& path) {
+  cancel_export();
+  auto job = std::make_shared<ExportJob>();
+  job->path = path;
+  RenderOptions ro;
+  ro.scale = export_scale_;
+  ExportJob* j = job.get();
+  job->worker = std::thread([j, doc = session_->document(), ro] {
+    Renderer r(2);
+    Result<Image> img = r.render(doc, ro);
+    if (img)
+      j->image = std::move(*img);
+    else
+      j->error = img.error().message;
+    j->done.store(true);
+  });
+  export_ = job;
+  message_ = "exporting " + path + " ...";
+}
+
+void EditorApp::cancel_export() {
+  if (!export_) return;
+  export_->cancelled.store(true);
+  export_.reset();  // joins: the render finishes, its image is dropped
+  message_ = "export cancelled; nothing written";
+}
+
+void EditorApp::poll_export() {
+  if (!export_ || !export_->done.load()) return;
+  std::shared_ptr<ExportJob> job = std::move(export_);
+  export_.reset();
+  if (!job->error.empty()) {
+    message_ = job->error;
+    return;
+  }
+  const Status s = write_png(to_rgb8(job->image), job->path);
+  message_ = s ? "exported " + job->path + " (" + std::to_string(job->image.width) + " x " +
+                     std::to_string(job->image.height) + ")"
+               : s.error().message;
+}
+
 void EditorApp::start_recording(int window_w, int window_h, const std::string& path) {
   recorder_ = std::make_unique<ReplayRecorder>(window_w, window_h);
   record_path_ = path;
@@ -166,7 +220,7 @@ Status EditorApp::load_rig(const std::string& path) {
 }
 
 bool EditorApp::busy() const {
-  return session_->bind_state() == BindState::kRunning || image_dirty_ || image_preview_;
+  return session_->bind_state() == BindState::kRunning || image_dirty_ || image_preview_ || export_ != nullptr;
 }
 
 void EditorApp::fit() {
@@ -222,6 +276,7 @@ void EditorApp::frame(int window_w, int window_h) {
   }
   update_image();
   autosave();
+  poll_export();
 
   // The image, then the overlays, behind every ImGui window.
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
@@ -757,6 +812,12 @@ void EditorApp::draw_status(int window_w, int window_h) {
     if (ImGui::SmallButton("Cancel")) session_->cancel_bind();
     ImGui::SameLine();
   }
+  if (export_) {
+    ImGui::TextUnformatted("| exporting");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Cancel export")) cancel_export();
+    ImGui::SameLine();
+  }
   ImGui::Text("| bind %.2f s | update %.3f ms | render %.1f ms%s | %.0f FPS | %s%s", session_->last_bind_seconds(),
               session_->last_update_ms(), render_ms_, image_preview_ ? " (preview)" : "", fps_,
               session_->modified() ? "modified | " : "", message_.c_str());
@@ -806,6 +867,14 @@ void EditorApp::draw_path_prompt() {
     const bool enter = ImGui::InputText("##path", prompt_text_, sizeof prompt_text_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
     const bool picked = draw_file_list();
+    if (prompt_ == Prompt::kExport) {
+      const Document& d = session_->document();
+      ImGui::SetNextItemWidth(120);
+      ImGui::InputDouble("scale", &export_scale_, 0.5, 1.0, "%.2f");
+      export_scale_ = std::clamp(export_scale_, 0.05, 16.0);
+      ImGui::SameLine();
+      ImGui::Text("%d x %d pixels", int(std::lround(d.width * export_scale_)), int(std::lround(d.height * export_scale_)));
+    }
     const bool ok = ImGui::Button("OK") || enter || picked;
     ImGui::SameLine();
     const bool cancel = ImGui::Button("Cancel");
@@ -815,13 +884,7 @@ void EditorApp::draw_path_prompt() {
       switch (prompt_) {
         case Prompt::kOpen: request_open(p); break;
         case Prompt::kSaveAs: save(p); break;
-        case Prompt::kExport: {
-          Renderer r(2);
-          Result<Image> img = r.render(session_->document(), {});
-          s = img ? write_png(to_rgb8(*img), p) : Status(img.error());
-          if (s) message_ = "exported " + p;
-          break;
-        }
+        case Prompt::kExport: start_export(p); break;
         case Prompt::kLoadRig: s = load_rig(p); break;
         case Prompt::kSaveRig: s = write_file_atomically(p, write_rig(session_->rig())); if (s) message_ = "saved " + p; break;
         case Prompt::kSaveRecording: s = stop_recording(p); break;

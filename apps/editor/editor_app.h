@@ -84,6 +84,9 @@ class EditorApp {
   void draw_confirm();
   void draw_recovery_offer();
   void autosave();
+  void start_export(const std::string& path);
+  void cancel_export();
+  void poll_export();
   void run_pending();
   void update_image();
   void upload_texture();
@@ -140,6 +143,10 @@ class EditorApp {
   std::uint64_t autosaved_generation_ = 0;
   double last_autosave_ = 0;
   std::optional<Recovered> recovery_offer_;
+  // The PNG export running in the background.
+  struct ExportJob;
+  std::shared_ptr<ExportJob> export_;
+  double export_scale_ = 1.0;
 };
 
 }  // namespace dcshape::editor

@@ -92,4 +92,44 @@ TEST(Cli, FailedRenderLeavesTheOldFile) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, LimitsSayHowToRaiseThemAndCanBeRaised) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dcshape_cli_limits_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string wide = (dir / "wide.xml").string(), zero = (dir / "zero.xml").string();
+  {
+    std::string t = text;
+    t.replace(t.find("image_width=\"512\""), 17, "image_width=\"40000\"");
+    std::ofstream(wide) << t;
+    t = text;
+    t.replace(t.find("image_width=\"512\""), 17, "image_width=\"0\"");
+    std::ofstream(zero) << t;
+  }
+  CliRun r = run_cli("info '" + wide + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("limit of 32768 px"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--max-canvas-side"), std::string::npos) << r.err;
+  // Raised (before or after the command's name): the file reads.
+  r = run_cli("--max-canvas-side 50000 info '" + wide + "' --json");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["width"], 40000);
+  r = run_cli("info '" + wide + "' --max-canvas-side 50000");
+  EXPECT_EQ(r.status, 0) << r.err;
+  r = run_cli("info '" + zero + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("must be positive"), std::string::npos) << r.err;
+  // The render size has its own guard and flag.
+  const std::string png = (dir / "big.png").string();
+  r = run_cli("render " + kPoivron + " -o '" + png + "' --scale 100");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--max-pixels"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(png));
+  r = run_cli("render " + kPoivron + " -o '" + png + "' --scale 0.25 --max-pixels 1000");
+  EXPECT_EQ(r.status, 1);
+  r = run_cli("render " + kPoivron + " -o '" + png + "' --scale 0.25 --max-pixels 20000");
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

@@ -91,7 +91,7 @@ TEST(CurveSetXmlErrors, FractionalCanvasSize) {
 
 TEST(CurveSetXmlErrors, AbsurdCanvasSideNamesTheLimitAndHowToRaiseIt) {
   expect_error(parse_edited(R"(image_width="300")", R"(image_width="100000")"),
-               {"bad.xml:2:", "image_width = 100000", "32768", "ReadLimits::max_canvas_side"});
+               {"bad.xml:2:", "image_width = 100000", "32768", "ReadLimits::max_canvas_side", "dcshape --max-canvas-side"});
   ReadLimits raised;
   raised.max_canvas_side = 200000;
   raised.max_canvas_pixels = 1LL << 40;

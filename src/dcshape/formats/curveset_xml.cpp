@@ -165,8 +165,13 @@ struct Place {
   }
 };
 
+// "; it can be raised with ReadLimits::max_canvas_side (dcshape --max-canvas-side)": the
+// library's field and the command line's flag (the field's name with dashes).
 std::string limit_hint(const char* field) {
-  return std::string("; it can be raised with ReadLimits::") + field;
+  std::string flag = field;
+  for (char& c : flag)
+    if (c == '_') c = '-';
+  return std::string("; it can be raised with ReadLimits::") + field + " (dcshape --" + flag + ")";
 }
 
 // Reads numeric attribute `attr` of `element`.

@@ -34,7 +34,7 @@ Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions
   if (w * h > double(o.max_pixels))
     return Error{"render size " + std::to_string(static_cast<long long>(w)) + " × " + std::to_string(static_cast<long long>(h)) +
                  " exceeds the limit of " + std::to_string(o.max_pixels) +
-                 " pixels (RenderOptions::max_pixels)"};
+                 " pixels; it can be raised with RenderOptions::max_pixels (dcshape render --max-pixels)"};
   return std::pair<int, int>{int(w), int(h)};
 }
 
