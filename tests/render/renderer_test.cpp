@@ -152,6 +152,39 @@ TEST(Renderer, WarmRenderEqualsColdRender) {
   EXPECT_LE(warm_iterations, r.stats().solve.iterations);
 }
 
+// A few curves moved on a large canvas (few touched pixels): the warm start relaxes the old
+// solution around them first. The result is the cold render's, in no more iterations than
+// without the relaxation.
+TEST(Renderer, WarmRelaxationKeepsTheResultAndSavesIterations) {
+  Document doc;
+  doc.width = doc.height = 256;
+  doc.paths.push_back(circle_path({128, 128}, 40.0, 8, {230, 40, 10}, {20, 90, 250}));
+  doc.paths.push_back(line_path({20, 30}, {230, 60}, {255, 255, 0}, {0, 160, 60}));
+  doc.paths.push_back(line_path({30, 220}, {200, 240}, {0, 0, 0}, {255, 255, 255}));
+  RenderOptions o;
+  o.blur = false;
+  RenderOptions plain = o;
+  plain.warm_relax_sweeps = 0;
+  Renderer relaxed(2), unrelaxed(2);
+  ASSERT_TRUE(relaxed.render(doc, o).ok());
+  ASSERT_TRUE(unrelaxed.render(doc, plain).ok());
+  for (int frame = 0; frame < 3; ++frame) {
+    for (Path& p : doc.paths)
+      for (Vec2& q : p.points) q += Vec2{1.5, -1.1};
+    Result<Image> a = relaxed.render(doc, o);
+    Result<Image> b = unrelaxed.render(doc, plain);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_LE(relaxed.stats().solve.iterations, unrelaxed.stats().solve.iterations);
+    Renderer cold(2);
+    Result<Image> c = cold.render(doc, o);
+    ASSERT_TRUE(c.ok());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < c->data.size(); ++i)
+      worst = std::max(worst, double(std::fabs(a->data[i] - c->data[i])));
+    EXPECT_LT(worst, 3.0 / 255.0) << "frame " << frame;
+  }
+}
+
 TEST(Renderer, RefusesNonFiniteOrHugeCoordinatesAndNamesThePoint) {
   Document doc;
   doc.width = doc.height = 32;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "dcshape/render/blur.h"
@@ -90,6 +91,38 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
 }
 Renderer::~Renderer() = default;
 
+void Renderer::relax_changed_pixels(int sweeps) {
+  const GridSystem& S = system_;
+  const std::size_t n = S.padded_size(), st = std::size_t(S.stride);
+  if (relax_mark_.size() != n || relax_generation_ == UINT32_MAX) {
+    relax_mark_.assign(n, 0);
+    relax_generation_ = 0;
+  }
+  const std::uint32_t gen = ++relax_generation_;
+  relax_band_.clear();
+  for (std::size_t q : rasterizer_.changed_pixels()) {
+    const int x = int(q % st) - 1, y = int(q / st) - 1;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= S.width || yy >= S.height) continue;
+        const std::size_t k = S.index(xx, yy);
+        if (relax_mark_[k] != gen) {
+          relax_mark_[k] = gen;
+          relax_band_.push_back(k);
+        }
+      }
+  }
+  std::sort(relax_band_.begin(), relax_band_.end());  // row by row: lexicographic Gauss–Seidel
+  f4* u = solution_.data();
+  for (int s = 0; s < sweeps; ++s)
+    for (std::size_t k : relax_band_) {
+      const float wW = S.wx[k - 1], wE = S.wx[k], wN = S.wy[k - st], wS = S.wy[k];
+      const float d = S.dir[k] + wW + wE + wN + wS;
+      if (d > 0.0f) u[k] = (S.rhs[k] + wW * u[k - 1] + wE * u[k + 1] + wN * u[k - st] + wS * u[k + st]) * (1.0f / d);
+    }
+}
+
 Result<Image> Renderer::render(const Document& doc, const RenderOptions& options) {
   Image out;
   if (Status s = render_into(doc, options, out); !s) return s.error();
@@ -133,6 +166,9 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   if (solution_.empty() && options.cascade_above_pixels > 0 &&
       static_cast<long long>(W) * H > options.cascade_above_pixels)
     cascade_initial_guess(doc, options);
+  if (options.warm_relax_sweeps > 0 && !many_changed && !rasterizer_.was_reset() &&
+      solution_.size() == system_.padded_size())
+    relax_changed_pixels(options.warm_relax_sweeps);
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
   stats_.solve_ms = ms_since(t2);
   if (!stats_.solve.converged)

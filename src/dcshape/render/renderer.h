@@ -6,6 +6,7 @@
 // previous frame and needs few iterations (what the editor does while a handle is dragged).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "dcshape/model/document.h"
@@ -29,6 +30,12 @@ struct RenderOptions {
   /// and starts from that solution, upsampled: nested iteration, about halving the work of a
   /// large export. 0 disables it.
   long long cascade_above_pixels = 1'000'000;
+  /// Warm start: when the curves touched few pixels (under 1/8 of the image), the previous
+  /// frame's solution is first relaxed by this many Gauss–Seidel sweeps over the touched pixels
+  /// and their 8 neighbours, where it is most wrong (a pixel the curve swept now belongs to the
+  /// other side), so that the solver needs fewer iterations. 0 disables it. The solver's
+  /// convergence test is unchanged.
+  int warm_relax_sweeps = 4;
   long long max_pixels = 64LL * 1024 * 1024;  ///< refuse larger outputs (memory guard)
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height here are ignored (taken from above)
@@ -92,6 +99,11 @@ class Renderer {
   RenderStats stats_;
   bool operator_ready_ = false;
   std::vector<float> sigma_;     // per-pixel blur σ of the last frame (scratch)
+  std::vector<std::uint32_t> relax_mark_;  // warm relaxation: pixels already in the band
+  std::uint32_t relax_generation_ = 0;
+  std::vector<std::size_t> relax_band_;
+  // Gauss–Seidel sweeps of solution_ over the changed pixels and their neighbours.
+  void relax_changed_pixels(int sweeps);
   VariableBlur blur_;  // solver_ holds the hierarchy of system_ as last rasterized
 };
 
