@@ -99,27 +99,39 @@ void Renderer::relax_changed_pixels(int sweeps) {
     relax_generation_ = 0;
   }
   const std::uint32_t gen = ++relax_generation_;
-  relax_band_.clear();
+  // Mark the changed pixels and their 8 neighbours, then list the marked pixels red first, then
+  // black (checkerboard colours, each row by row): a scan of the rows they span, so the order
+  // does not depend on the order of the changed list, and pixels of one colour do not depend on
+  // each other (red-black Gauss–Seidel, as the solver's smoother).
+  int ymin = S.height, ymax = -1;
   for (std::size_t q : rasterizer_.changed_pixels()) {
     const int x = int(q % st) - 1, y = int(q / st) - 1;
+    ymin = std::min(ymin, std::max(0, y - 1));
+    ymax = std::max(ymax, std::min(S.height - 1, y + 1));
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int xx = x + dx, yy = y + dy;
-        if (xx < 0 || yy < 0 || xx >= S.width || yy >= S.height) continue;
-        const std::size_t k = S.index(xx, yy);
-        if (relax_mark_[k] != gen) {
-          relax_mark_[k] = gen;
-          relax_band_.push_back(k);
-        }
+        if (xx >= 0 && yy >= 0 && xx < S.width && yy < S.height) relax_mark_[S.index(xx, yy)] = gen;
       }
   }
-  std::sort(relax_band_.begin(), relax_band_.end());  // row by row: lexicographic Gauss–Seidel
+  relax_band_.clear();
+  relax_inv_.clear();
+  for (int colour : {0, 1})
+    for (int y = ymin; y <= ymax; ++y)
+      for (int x = (y + colour) & 1; x < S.width; x += 2) {
+        const std::size_t k = S.index(x, y);
+        if (relax_mark_[k] != gen) continue;
+        const float d = S.dir[k] + S.wx[k - 1] + S.wx[k] + S.wy[k - st] + S.wy[k];
+        if (d <= 0.0f) continue;  // an isolated pixel: nothing to relax toward
+        relax_band_.push_back(k);
+        relax_inv_.push_back(1.0f / d);
+      }
   f4* u = solution_.data();
   for (int s = 0; s < sweeps; ++s)
-    for (std::size_t k : relax_band_) {
-      const float wW = S.wx[k - 1], wE = S.wx[k], wN = S.wy[k - st], wS = S.wy[k];
-      const float d = S.dir[k] + wW + wE + wN + wS;
-      if (d > 0.0f) u[k] = (S.rhs[k] + wW * u[k - 1] + wE * u[k + 1] + wN * u[k - st] + wS * u[k + st]) * (1.0f / d);
+    for (std::size_t i = 0; i < relax_band_.size(); ++i) {
+      const std::size_t k = relax_band_[i];
+      u[k] = (S.rhs[k] + S.wx[k - 1] * u[k - 1] + S.wx[k] * u[k + 1] + S.wy[k - st] * u[k - st] + S.wy[k] * u[k + st]) *
+             relax_inv_[i];
     }
 }
 

@@ -101,7 +101,8 @@ class Renderer {
   std::vector<float> sigma_;     // per-pixel blur σ of the last frame (scratch)
   std::vector<std::uint32_t> relax_mark_;  // warm relaxation: pixels already in the band
   std::uint32_t relax_generation_ = 0;
-  std::vector<std::size_t> relax_band_;
+  std::vector<std::size_t> relax_band_;  // the pixels relaxed, red ones first
+  std::vector<float> relax_inv_;         // their inverse diagonals
   // Gauss–Seidel sweeps of solution_ over the changed pixels and their neighbours.
   void relax_changed_pixels(int sweeps);
   VariableBlur blur_;  // solver_ holds the hierarchy of system_ as last rasterized
