@@ -1,5 +1,5 @@
 // The rasterizer (crossings merged and assembled in parallel row bands) against the serial
-// reference it replaced (serial_curve_raster_reference.h), cold and warm, on 1 to 3 threads.
+// reference it replaced (serial_curve_raster_reference.h), cold and warm, on 1 to 4 threads.
 #include "dcshape/render/curve_raster.h"
 
 #include <gtest/gtest.h>
@@ -43,7 +43,7 @@ void compare_over_frames(Document doc, int w, int h, int frames) {
   RasterOptions ro;
   ro.width = w;
   ro.height = h;
-  for (int threads : {1, 2, 3}) {
+  for (int threads : {1, 2, 3, 4}) {
     ThreadPool pool(threads);
     CurveRasterizer fast;
     testing::SerialCurveRasterizer reference;

@@ -59,16 +59,17 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
     for (const Pending& pc : chunk[std::size_t(b)]) {
       const auto idx = static_cast<std::int32_t>(band.crossings.size());
       band.crossings.push_back(pc.crossing);
-      auto& best_a = pc.horizontal ? best_xa_ : best_ya_;
-      auto& best_b = pc.horizontal ? best_xb_ : best_yb_;
       const std::size_t link = pc.link;
-      if (best_a[link] < 0 && best_b[link] < 0) {
+      LinkBest& lb = best_[link];
+      std::int32_t& best_a = pc.horizontal ? lb.xa : lb.ya;
+      std::int32_t& best_b = pc.horizontal ? lb.xb : lb.yb;
+      if (best_a < 0 && best_b < 0) {
         (pc.horizontal ? band.touched_x : band.touched_y).push_back(link);
         (pc.horizontal ? sys.wx : sys.wy)[link] = 0.0f;
       }
       const float th = pc.crossing.theta_a;
-      if (best_a[link] < 0 || th < band.crossings[std::size_t(best_a[link])].theta_a) best_a[link] = idx;
-      if (best_b[link] < 0 || th > band.crossings[std::size_t(best_b[link])].theta_a) best_b[link] = idx;
+      if (best_a < 0 || th < band.crossings[std::size_t(best_a)].theta_a) best_a = idx;
+      if (best_b < 0 || th > band.crossings[std::size_t(best_b)].theta_a) best_b = idx;
     }
   }
 }
@@ -81,10 +82,9 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   const std::size_t stride = std::size_t(sys.stride);
   const float min_theta = float(opt.min_theta);
   const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
-  auto crossing = [&](std::size_t link, std::int32_t idx) -> const Crossing& {
-    const int y = int(link / stride) - 1;
-    return bands_[std::size_t(band_of_row(y))].crossings[std::size_t(idx)];
-  };
+  const std::vector<Crossing>& own = band.crossings;
+  const std::vector<Crossing>& above = b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
+  const std::size_t first_row_end = sys.index(0, y0) + stride;  // pixels before it: row y0
   auto impose = [&](std::size_t pixel, std::size_t across, const Crossing& c, bool pixel_is_a) {
     const float theta = std::max(pixel_is_a ? c.theta_a : 1.0f - c.theta_a, min_theta);
     const bool pixel_left = pixel_is_a == c.a_is_left;
@@ -103,13 +103,18 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     }
   };
   // cov.neighbour is −1 exactly on the pixels not yet done (it is set by the first term).
+  // The west, east and south links of a band's pixel are the band's; the north link of its first
+  // row is the band above's.
   auto pixel_done = [&](std::size_t p) {
     if (cov.neighbour[p] >= 0) return;
     band.touched_pixels.push_back(p);
-    if (best_xb_[p - 1] >= 0) impose(p, p - 1, crossing(p - 1, best_xb_[p - 1]), false);
-    if (best_xa_[p] >= 0) impose(p, p + 1, crossing(p, best_xa_[p]), true);
-    if (best_yb_[p - stride] >= 0) impose(p, p - stride, crossing(p - stride, best_yb_[p - stride]), false);
-    if (best_ya_[p] >= 0) impose(p, p + stride, crossing(p, best_ya_[p]), true);
+    const LinkBest& west = best_[p - 1];
+    const LinkBest& here = best_[p];
+    const LinkBest& north = best_[p - stride];
+    if (west.xb >= 0) impose(p, p - 1, own[std::size_t(west.xb)], false);
+    if (here.xa >= 0) impose(p, p + 1, own[std::size_t(here.xa)], true);
+    if (north.yb >= 0) impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
+    if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
   };
   for (std::size_t k : band.touched_x) {
     pixel_done(k);
@@ -124,7 +129,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   if (y0 > 0)
     for (int x = 0; x < sys.width; ++x) {
       const std::size_t p = sys.index(x, y0);
-      if (best_yb_[p - stride] >= 0) pixel_done(p);
+      if (best_[p - stride].yb >= 0) pixel_done(p);
     }
 }
 
@@ -135,10 +140,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||
       cov.distance.size() != n) {
     sys.reset(W, H);
-    assign_big(best_xa_, n, std::int32_t(-1));
-    assign_big(best_xb_, n, std::int32_t(-1));
-    assign_big(best_ya_, n, std::int32_t(-1));
-    assign_big(best_yb_, n, std::int32_t(-1));
+    assign_big(best_, n, LinkBest{});
     assign_big(cov.distance, n, kInf);
     assign_big(cov.other, n, f4{0, 0, 0, 0});
     assign_big(cov.neighbour, n, std::int32_t(-1));
@@ -155,11 +157,11 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     auto undo = [&](Band& band) {
       for (std::size_t k : band.touched_x) {
         sys.wx[k] = 1.0f;
-        best_xa_[k] = best_xb_[k] = -1;
+        best_[k].xa = best_[k].xb = -1;
       }
       for (std::size_t k : band.touched_y) {
         sys.wy[k] = 1.0f;
-        best_ya_[k] = best_yb_[k] = -1;
+        best_[k].ya = best_[k].yb = -1;
       }
       for (std::size_t p : band.touched_pixels) {
         sys.dir[p] = 0.0f;
@@ -258,8 +260,8 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   // Paths are flattened and crossed in parallel, each chunk's crossings sorted into row bands;
   // each band then merges its crossings in chunk (= path) order and assembles its pixels.
   const int threads = pool != nullptr ? pool->size() : 1;
-  const int nbands = std::max(1, std::min(threads, H));
-  band_rows_ = (H + nbands - 1) / nbands;
+  band_rows_ = std::max(1, (H + threads - 1) / threads);
+  const int nbands = std::max(1, (H + band_rows_ - 1) / band_rows_);  // none empty
   if (bands_.size() != std::size_t(nbands)) bands_.resize(std::size_t(nbands));
   const std::size_t np = doc.paths.size();
   const int chunks = (threads > 1 && np >= 64) ? threads : 1;

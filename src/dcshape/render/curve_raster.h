@@ -83,9 +83,14 @@ class CurveRasterizer {
   std::vector<Band> bands_;
   int band_rows_ = 1;
   std::size_t crossing_count_ = 0;
-  // Best crossing per link and side (index into the link's band's crossings, −1 if none),
-  // padded indices.
-  std::vector<std::int32_t> best_xa_, best_xb_, best_ya_, best_yb_;
+  // Per pixel (padded index): the best crossing of each side of its east (x) and south (y)
+  // links, as an index into the link's band's crossings, −1 if none. Side a is the pixel's own
+  // (the nearest crossing to it), b the far pixel's. One record, so that a pixel's links
+  // share cache lines.
+  struct LinkBest {
+    std::int32_t xa = -1, xb = -1, ya = -1, yb = -1;
+  };
+  std::vector<LinkBest> best_;
   std::vector<std::size_t> changed_;
   bool reset_ = true;
   int width_ = 0, height_ = 0;
