@@ -179,10 +179,12 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     done.push_back(row);
   }
-  std::printf("\nWarm frames with blur by stage (medians, ms):\n\n| dataset | raster | operator update | solve | compose + blur |\n|---|---|---|---|---|\n");
+  std::printf(
+      "\nWarm frames with blur by stage (medians, ms):\n\n| dataset | raster | operator update | "
+      "solve | compose + blur |\n|---|---|---|---|---|\n");
   for (const Row& row : done)
-    std::printf("| %s | %.1f | %.1f | %.1f | %.1f |\n", row.name, row.stage_ms[0], row.stage_ms[1], row.stage_ms[2],
-                row.stage_ms[3]);
+    std::printf("| %s | %.1f | %.1f | %.1f | %.1f |\n", row.name, row.stage_ms[0], row.stage_ms[1],
+                row.stage_ms[2], row.stage_ms[3]);
   std::printf("\nTargets (issue 3): warm ≤ 16 ms for poivron at 512², ≤ 33 ms for roses at its size, 2048² export of poivron ≤ 1500 ms.\n");
   return failures ? 1 : 0;
 }

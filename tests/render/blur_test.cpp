@@ -113,7 +113,8 @@ Image reference_variable_blur(const Image& img, const std::vector<float>& sigma)
       for (int y = 0; y < L.height; ++y)
         for (int x = 0; x < L.width; ++x)
           for (int c = 0; c < C; ++c) {
-            const int x1 = std::min(2 * x + 1, prev.width - 1), y1 = std::min(2 * y + 1, prev.height - 1);
+            const int x1 = std::min(2 * x + 1, prev.width - 1),
+                      y1 = std::min(2 * y + 1, prev.height - 1);
             L.pixel(x, y)[c] = 0.25f * (prev.pixel(2 * x, 2 * y)[c] + prev.pixel(x1, 2 * y)[c] +
                                         prev.pixel(2 * x, y1)[c] + prev.pixel(x1, y1)[c]);
           }
@@ -127,7 +128,8 @@ Image reference_variable_blur(const Image& img, const std::vector<float>& sigma)
     const Image& L = level[k];
     if (f[k] == 1) return L.pixel(x, y)[c];
     const float fx = (x + 0.5f) / f[k] - 0.5f, fy = (y + 0.5f) / f[k] - 0.5f;
-    const int x0 = std::clamp(int(std::floor(fx)), 0, L.width - 1), y0 = std::clamp(int(std::floor(fy)), 0, L.height - 1);
+    const int x0 = std::clamp(int(std::floor(fx)), 0, L.width - 1),
+              y0 = std::clamp(int(std::floor(fy)), 0, L.height - 1);
     const int x1 = std::min(x0 + 1, L.width - 1), y1 = std::min(y0 + 1, L.height - 1);
     const float tx = std::clamp(fx - x0, 0.0f, 1.0f), ty = std::clamp(fy - y0, 0.0f, 1.0f);
     const float top = L.pixel(x0, y0)[c] + tx * (L.pixel(x1, y0)[c] - L.pixel(x0, y0)[c]);
@@ -144,7 +146,8 @@ Image reference_variable_blur(const Image& img, const std::vector<float>& sigma)
         if (k + 1 == s.size()) {
           out.pixel(x, y)[c] = sample(k, x, y, c);
         } else {
-          const float t = (sp - s[k]) / (s[k + 1] - s[k]), a = sample(k, x, y, c), b = sample(k + 1, x, y, c);
+          const float t = (sp - s[k]) / (s[k + 1] - s[k]), a = sample(k, x, y, c),
+                      b = sample(k + 1, x, y, c);
           out.pixel(x, y)[c] = a + t * (b - a);
         }
       }
@@ -162,10 +165,11 @@ TEST(Blur, VariableBlurMatchesThePlainBlurStack) {
       std::vector<float> sigma(std::size_t(w) * h);
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-          for (int c = 0; c < 3; ++c) img.pixel(x, y)[c] = float(((x / (5 + c) + y / 7) % 2) ? 1.0 : 0.1 * c);
+          for (int c = 0; c < 3; ++c)
+            img.pixel(x, y)[c] = float(((x / (5 + c) + y / 7) % 2) ? 1.0 : 0.1 * c);
           float v = 11.0f * float(x) / float(w - 1) * (0.5f + 0.5f * std::sin(0.1f * y));
           if (x % 17 == 0) v = float(1 << (y % 4));  // exactly on a level (1, 2, 4, 8)
-          if (x % 23 == 0) v = -1.0f;                 // negative: no blur
+          if (x % 23 == 0) v = -1.0f;                // negative: no blur
           sigma[std::size_t(y) * w + x] = v;
         }
       const Image expect = reference_variable_blur(img, sigma);

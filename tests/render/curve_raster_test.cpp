@@ -15,7 +15,8 @@ namespace dcshape {
 namespace {
 
 // Links and distances are identical; Dirichlet sums only differ by the order of their terms.
-void expect_same(const GridSystem& a, const EdgeCoverage& ca, const GridSystem& b, const EdgeCoverage& cb) {
+void expect_same(const GridSystem& a, const EdgeCoverage& ca, const GridSystem& b,
+                 const EdgeCoverage& cb) {
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   ASSERT_EQ(a.wx, b.wx);
@@ -24,7 +25,8 @@ void expect_same(const GridSystem& a, const EdgeCoverage& ca, const GridSystem& 
   int mismatched_far_sides = 0, edge_pixels = 0;
   for (std::size_t p = 0; p < a.padded_size(); ++p) {
     ASSERT_NEAR(a.dir[p], b.dir[p], 1e-5f * std::max(1.0f, b.dir[p])) << p;
-    for (int c = 0; c < 4; ++c) ASSERT_NEAR(a.rhs[p][c], b.rhs[p][c], 1e-5f * std::max(1.0f, std::fabs(b.rhs[p][c]))) << p;
+    for (int c = 0; c < 4; ++c)
+      ASSERT_NEAR(a.rhs[p][c], b.rhs[p][c], 1e-5f * std::max(1.0f, std::fabs(b.rhs[p][c]))) << p;
     // Two crossings exactly as far from a pixel (paths meeting at a junction): either far side
     // is right, and which comes first differs (west-east-north-south here, merge order there).
     if (ca.neighbour[p] != cb.neighbour[p]) ++mismatched_far_sides;
@@ -73,8 +75,9 @@ void compare_over_frames(Document doc, int w, int h, int frames) {
 
 TEST(CurveRaster, MatchesTheSerialReferenceOnRandomCurves) {
   for (unsigned seed : {1u, 2u, 3u})
-    compare_over_frames(testing::random_document(97, 71, 120, seed), 97, 71, 4);  // ≥ 64 paths: parallel
-  compare_over_frames(testing::random_document(40, 5, 70, 4), 40, 5, 3);           // fewer rows than bands
+    compare_over_frames(testing::random_document(97, 71, 120, seed), 97, 71,
+                        4);                                               // ≥ 64 paths: parallel
+  compare_over_frames(testing::random_document(40, 5, 70, 4), 40, 5, 3);  // fewer rows than bands
 }
 
 TEST(CurveRaster, MatchesTheSerialReferenceOnRoses) {

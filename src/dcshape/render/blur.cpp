@@ -32,7 +32,8 @@ void rows(ThreadPool* pool, int n, Body&& body) {
 
 // out[i] = Σ_t w[t] · src[t][i] for i < n, in the order of t. Blocks of 16 floats stay in
 // registers across the taps (one store per output, not one per tap).
-inline void weighted_sum(const float* const* src, const float* w, int taps, std::size_t n, float* out) {
+inline void weighted_sum(const float* const* src, const float* w, int taps, std::size_t n,
+                         float* out) {
   typedef float f8 __attribute__((vector_size(32)));
   std::size_t i = 0;
   for (; i + 16 <= n; i += 16) {
@@ -85,7 +86,8 @@ void separable_blur(Image& img, double sigma, ThreadPool* pool, Image& tmp, RowD
   rows(pool, H, [&](int y0, int y1) {
     std::vector<const float*> src(static_cast<std::size_t>(taps));
     for (int y = y0; y < y1; ++y) {
-      for (int t = -r; t <= r; ++t) src[std::size_t(t + r)] = tmp.pixel(0, std::clamp(y + t, 0, H - 1));
+      for (int t = -r; t <= r; ++t)
+        src[std::size_t(t + r)] = tmp.pixel(0, std::clamp(y + t, 0, H - 1));
       float* dst = img.pixel(0, y);
       weighted_sum(src.data(), k.data(), taps, rowlen, dst);
       if constexpr (!std::is_same_v<std::decay_t<RowDone>, std::nullptr_t>) row_done(y, dst);
@@ -98,21 +100,23 @@ void downsample(const Image& in, Image& out, ThreadPool* pool) {
   const int W = (in.width + 1) / 2, H = (in.height + 1) / 2, C = in.channels;
   if (out.width != W || out.height != H || out.channels != C) out = Image(W, H, C);
   rows(pool, H, [&](int ya, int yb) {
-  for (int y = ya; y < yb; ++y)
-    for (int x = 0; x < W; ++x) {
-      const int x0 = 2 * x, y0 = 2 * y;
-      const int x1 = std::min(x0 + 1, in.width - 1), y1 = std::min(y0 + 1, in.height - 1);
-      float* d = out.pixel(x, y);
-      const float *a = in.pixel(x0, y0), *b = in.pixel(x1, y0), *c = in.pixel(x0, y1), *e = in.pixel(x1, y1);
-      for (int ch = 0; ch < C; ++ch) d[ch] = 0.25f * (a[ch] + b[ch] + c[ch] + e[ch]);
-    }
+    for (int y = ya; y < yb; ++y)
+      for (int x = 0; x < W; ++x) {
+        const int x0 = 2 * x, y0 = 2 * y;
+        const int x1 = std::min(x0 + 1, in.width - 1), y1 = std::min(y0 + 1, in.height - 1);
+        float* d = out.pixel(x, y);
+        const float *a = in.pixel(x0, y0), *b = in.pixel(x1, y0), *c = in.pixel(x0, y1),
+                    *e = in.pixel(x1, y1);
+        for (int ch = 0; ch < C; ++ch) d[ch] = 0.25f * (a[ch] + b[ch] + c[ch] + e[ch]);
+      }
   });
 }
 
 // Weight of blur level k (σ levels s, increasing) for a pixel of blur σ: the hat function that
 // interpolates linearly between the two levels bracketing σ (1 on the last level beyond it).
 inline float level_weight(const std::vector<float>& s, std::size_t k, float sp) {
-  if (sp <= s[k]) return k == 0 ? 1.0f : (sp > s[k - 1] ? (sp - s[k - 1]) / (s[k] - s[k - 1]) : 0.0f);
+  if (sp <= s[k])
+    return k == 0 ? 1.0f : (sp > s[k - 1] ? (sp - s[k - 1]) / (s[k] - s[k - 1]) : 0.0f);
   if (k + 1 == s.size()) return 1.0f;
   return sp < s[k + 1] ? (s[k + 1] - sp) / (s[k + 1] - s[k]) : 0.0f;
 }
@@ -180,7 +184,8 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
         for (int x = 0; x < W; ++x) {
           const float w = level_weight(s, k, std::clamp(sg[x], 0.0f, top));
           if (w == 0.0f) continue;
-          for (int c = 0; c < C; ++c) out[std::size_t(x) * C + c] += w * row[std::size_t(x) * C + c];
+          for (int c = 0; c < C; ++c)
+            out[std::size_t(x) * C + c] += w * row[std::size_t(x) * C + c];
         }
       };
       if (step > 0.0) {
@@ -247,7 +252,8 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
             const float *a = L.pixel(tx.i0, ty.i0), *b = L.pixel(tx.i1, ty.i0);
             const float *c = L.pixel(tx.i0, ty.i1), *d = L.pixel(tx.i1, ty.i1);
             for (int ch = 0; ch < C; ++ch) {
-              const float top_v = a[ch] + tx.t * (b[ch] - a[ch]), bottom_v = c[ch] + tx.t * (d[ch] - c[ch]);
+              const float top_v = a[ch] + tx.t * (b[ch] - a[ch]),
+                          bottom_v = c[ch] + tx.t * (d[ch] - c[ch]);
               out[std::size_t(x) * C + ch] += w * (top_v + ty.t * (bottom_v - top_v));
             }
           }

@@ -83,7 +83,8 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   const float min_theta = float(opt.min_theta);
   const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
   const std::vector<Crossing>& own = band.crossings;
-  const std::vector<Crossing>& above = b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
+  const std::vector<Crossing>& above =
+      b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
   const std::size_t first_row_end = sys.index(0, y0) + stride;  // pixels before it: row y0
   auto impose = [&](std::size_t pixel, std::size_t across, const Crossing& c, bool pixel_is_a) {
     const float theta = std::max(pixel_is_a ? c.theta_a : 1.0f - c.theta_a, min_theta);
@@ -113,7 +114,8 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     const LinkBest& north = best_[p - stride];
     if (west.xb >= 0) impose(p, p - 1, own[std::size_t(west.xb)], false);
     if (here.xa >= 0) impose(p, p + 1, own[std::size_t(here.xa)], true);
-    if (north.yb >= 0) impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
+    if (north.yb >= 0)
+      impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
     if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
   };
   for (std::size_t k : band.touched_x) {
@@ -153,7 +155,8 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     reset_ = false;
     // Undo the previous frame's cuts only (each band its own links and pixels).
     changed_.clear();
-    for (const Band& band : bands_) changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
+    for (const Band& band : bands_)
+      changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
     auto undo = [&](Band& band) {
       for (std::size_t k : band.touched_x) {
         sys.wx[k] = 1.0f;
@@ -192,69 +195,69 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
 
   // Crossings of paths [p0, p1), in path order, into `out`. Pure: runs on any thread.
   auto collect = [&](std::size_t p0, std::size_t p1, std::vector<std::vector<Pending>>& out) {
-  std::vector<PolyVertex> poly;
-  for (std::size_t pi = p0; pi < p1; ++pi) {
-    const Path& path = doc.paths[pi];
-    if (path.segment_count() == 0) continue;
-    flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
-    const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
-    for (std::size_t e = 0; e + 1 < poly.size(); ++e) {
-      const PolyVertex& a = poly[e];
-      const PolyVertex& b = poly[e + 1];
-      const double dx = b.x - a.x, dy = b.y - a.y;
-      const double len = std::hypot(dx, dy);
-      if (len == 0.0) continue;
-      // Crossings with the vertical lines x = i + 0.5 cut the vertical links (i, j)–(i, j+1).
-      // A line counts when a and b lie strictly on different sides of it (half-open rule).
-      if (dx != 0.0) {
-        const double lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
-        const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-        const int i1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5)));
-        for (int i = i0; i <= i1; ++i) {
-          const double X = i + 0.5;
-          if ((a.x < X) == (b.x < X)) continue;
-          const double t = (X - a.x) / dx;
-          const double Y = a.y + t * dy;
-          const int j = static_cast<int>(std::floor(Y - 0.5));
-          if (j < 0 || j + 1 >= H) continue;
-          Crossing c;
-          c.theta_a = float(Y - (j + 0.5));
-          c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
-          c.a_is_left = dx > 0.0;                  // the upper pixel is on the left going right
-          c.has_left = has_left;
-          c.has_right = has_right;
-          const float tf = float(t);
-          c.left = a.left + tf * (b.left - a.left);
-          c.right = a.right + tf * (b.right - a.right);
-          out[std::size_t(band_of_row(j))].push_back({false, index(i, j), c});
+    std::vector<PolyVertex> poly;
+    for (std::size_t pi = p0; pi < p1; ++pi) {
+      const Path& path = doc.paths[pi];
+      if (path.segment_count() == 0) continue;
+      flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
+      const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
+      for (std::size_t e = 0; e + 1 < poly.size(); ++e) {
+        const PolyVertex& a = poly[e];
+        const PolyVertex& b = poly[e + 1];
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        const double len = std::hypot(dx, dy);
+        if (len == 0.0) continue;
+        // Crossings with the vertical lines x = i + 0.5 cut the vertical links (i, j)–(i, j+1).
+        // A line counts when a and b lie strictly on different sides of it (half-open rule).
+        if (dx != 0.0) {
+          const double lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
+          const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
+          const int i1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5)));
+          for (int i = i0; i <= i1; ++i) {
+            const double X = i + 0.5;
+            if ((a.x < X) == (b.x < X)) continue;
+            const double t = (X - a.x) / dx;
+            const double Y = a.y + t * dy;
+            const int j = static_cast<int>(std::floor(Y - 0.5));
+            if (j < 0 || j + 1 >= H) continue;
+            Crossing c;
+            c.theta_a = float(Y - (j + 0.5));
+            c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
+            c.a_is_left = dx > 0.0;                 // the upper pixel is on the left going right
+            c.has_left = has_left;
+            c.has_right = has_right;
+            const float tf = float(t);
+            c.left = a.left + tf * (b.left - a.left);
+            c.right = a.right + tf * (b.right - a.right);
+            out[std::size_t(band_of_row(j))].push_back({false, index(i, j), c});
+          }
         }
-      }
-      // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
-      if (dy != 0.0) {
-        const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-        const int j0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-        const int j1 = std::min(H - 1, static_cast<int>(std::floor(hi - 0.5)));
-        for (int j = j0; j <= j1; ++j) {
-          const double Y = j + 0.5;
-          if ((a.y < Y) == (b.y < Y)) continue;
-          const double t = (Y - a.y) / dy;
-          const double X = a.x + t * dx;
-          const int i = static_cast<int>(std::floor(X - 0.5));
-          if (i < 0 || i + 1 >= W) continue;
-          Crossing c;
-          c.theta_a = float(X - (i + 0.5));
-          c.normal = float(std::fabs(dy) / len);
-          c.a_is_left = dy < 0.0;  // the left pixel is on the left going up the screen
-          c.has_left = has_left;
-          c.has_right = has_right;
-          const float tf = float(t);
-          c.left = a.left + tf * (b.left - a.left);
-          c.right = a.right + tf * (b.right - a.right);
-          out[std::size_t(band_of_row(j))].push_back({true, index(i, j), c});
+        // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
+        if (dy != 0.0) {
+          const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+          const int j0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
+          const int j1 = std::min(H - 1, static_cast<int>(std::floor(hi - 0.5)));
+          for (int j = j0; j <= j1; ++j) {
+            const double Y = j + 0.5;
+            if ((a.y < Y) == (b.y < Y)) continue;
+            const double t = (Y - a.y) / dy;
+            const double X = a.x + t * dx;
+            const int i = static_cast<int>(std::floor(X - 0.5));
+            if (i < 0 || i + 1 >= W) continue;
+            Crossing c;
+            c.theta_a = float(X - (i + 0.5));
+            c.normal = float(std::fabs(dy) / len);
+            c.a_is_left = dy < 0.0;  // the left pixel is on the left going up the screen
+            c.has_left = has_left;
+            c.has_right = has_right;
+            const float tf = float(t);
+            c.left = a.left + tf * (b.left - a.left);
+            c.right = a.right + tf * (b.right - a.right);
+            out[std::size_t(band_of_row(j))].push_back({true, index(i, j), c});
+          }
         }
       }
     }
-  }
   };
 
   // Paths are flattened and crossed in parallel, each chunk's crossings sorted into row bands;
@@ -291,7 +294,8 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   crossing_count_ = 0;
   for (const Band& band : bands_) {
     crossing_count_ += band.crossings.size();
-    if (!reset_) changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
+    if (!reset_)
+      changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
   }
 }
 

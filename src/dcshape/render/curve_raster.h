@@ -77,9 +77,11 @@ class CurveRasterizer {
   };
   int band_of_row(int y) const { return y / band_rows_; }
   void merge_band(Band& band, int b, GridSystem& sys);
-  void assemble_band(Band& band, int b, const RasterOptions& options, GridSystem& sys, EdgeCoverage& cov);
+  void assemble_band(Band& band, int b, const RasterOptions& options, GridSystem& sys,
+                     EdgeCoverage& cov);
 
-  std::vector<std::vector<std::vector<Pending>>> pending_;  // [path chunk][band], kept between calls
+  std::vector<std::vector<std::vector<Pending>>>
+      pending_;  // [path chunk][band], kept between calls
   std::vector<Band> bands_;
   int band_rows_ = 1;
   std::size_t crossing_count_ = 0;

@@ -130,7 +130,8 @@ void Renderer::relax_changed_pixels(int sweeps) {
   for (int s = 0; s < sweeps; ++s)
     for (std::size_t i = 0; i < relax_band_.size(); ++i) {
       const std::size_t k = relax_band_[i];
-      u[k] = (S.rhs[k] + S.wx[k - 1] * u[k - 1] + S.wx[k] * u[k + 1] + S.wy[k - st] * u[k - st] + S.wy[k] * u[k + st]) *
+      u[k] = (S.rhs[k] + S.wx[k - 1] * u[k - 1] + S.wx[k] * u[k + 1] + S.wy[k - st] * u[k - st] +
+              S.wy[k] * u[k + st]) *
              relax_inv_[i];
     }
 }
@@ -203,26 +204,29 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
   if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3);
   if (blur && sigma.size() != std::size_t(W) * H) assign_big(sigma, std::size_t(W) * H, 0.0f);
   auto compose_rows = [&](std::int64_t y0, std::int64_t y1) {
-  for (int y = int(y0); y < int(y1); ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t p = sys.index(x, y);
-      f4 v = u[p];
-      if (cov != nullptr && cov->distance[p] < 0.5f) {
-        // The curve passes through this pixel's square: the part beyond it (≈ 0.5 − distance of
-        // the pixel area for a straight edge) takes the colour on the far side.
-        const float c = 0.5f - cov->distance[p];
-        const f4 far = cov->other[p][3] < 0.0f ? u[std::size_t(cov->neighbour[p])] : cov->other[p];
-        v = v + c * (far - v);
+    for (int y = int(y0); y < int(y1); ++y)
+      for (int x = 0; x < W; ++x) {
+        const std::size_t p = sys.index(x, y);
+        f4 v = u[p];
+        if (cov != nullptr && cov->distance[p] < 0.5f) {
+          // The curve passes through this pixel's square: the part beyond it (≈ 0.5 − distance of
+          // the pixel area for a straight edge) takes the colour on the far side.
+          const float c = 0.5f - cov->distance[p];
+          const f4 far =
+              cov->other[p][3] < 0.0f ? u[std::size_t(cov->neighbour[p])] : cov->other[p];
+          v = v + c * (far - v);
+        }
+        float* d = img.pixel(x, y);
+        d[0] = v[0];
+        d[1] = v[1];
+        d[2] = v[2];
+        if (blur) sigma[std::size_t(y) * W + x] = std::max(0.0f, u[p][3]);
       }
-      float* d = img.pixel(x, y);
-      d[0] = v[0];
-      d[1] = v[1];
-      d[2] = v[2];
-      if (blur) sigma[std::size_t(y) * W + x] = std::max(0.0f, u[p][3]);
-    }
   };
-  if (pool != nullptr && std::int64_t(W) * H >= 16384) pool->parallel_for(H, compose_rows);
-  else compose_rows(0, H);
+  if (pool != nullptr && std::int64_t(W) * H >= 16384)
+    pool->parallel_for(H, compose_rows);
+  else
+    compose_rows(0, H);
   if (blur) blurrer->apply(img, sigma, pool);
 }
 
