@@ -59,16 +59,17 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
     for (const Pending& pc : chunk[std::size_t(b)]) {
       const auto idx = static_cast<std::int32_t>(band.crossings.size());
       band.crossings.push_back(pc.crossing);
-      auto& best_a = pc.horizontal ? best_xa_ : best_ya_;
-      auto& best_b = pc.horizontal ? best_xb_ : best_yb_;
       const std::size_t link = pc.link;
-      if (best_a[link] < 0 && best_b[link] < 0) {
+      LinkBest& lb = best_[link];
+      std::int32_t& best_a = pc.horizontal ? lb.xa : lb.ya;
+      std::int32_t& best_b = pc.horizontal ? lb.xb : lb.yb;
+      if (best_a < 0 && best_b < 0) {
         (pc.horizontal ? band.touched_x : band.touched_y).push_back(link);
         (pc.horizontal ? sys.wx : sys.wy)[link] = 0.0f;
       }
       const float th = pc.crossing.theta_a;
-      if (best_a[link] < 0 || th < band.crossings[std::size_t(best_a[link])].theta_a) best_a[link] = idx;
-      if (best_b[link] < 0 || th > band.crossings[std::size_t(best_b[link])].theta_a) best_b[link] = idx;
+      if (best_a < 0 || th < band.crossings[std::size_t(best_a)].theta_a) best_a = idx;
+      if (best_b < 0 || th > band.crossings[std::size_t(best_b)].theta_a) best_b = idx;
     }
   }
 }
@@ -81,10 +82,10 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   const std::size_t stride = std::size_t(sys.stride);
   const float min_theta = float(opt.min_theta);
   const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
-  auto crossing = [&](std::size_t link, std::int32_t idx) -> const Crossing& {
-    const int y = int(link / stride) - 1;
-    return bands_[std::size_t(band_of_row(y))].crossings[std::size_t(idx)];
-  };
+  const std::vector<Crossing>& own = band.crossings;
+  const std::vector<Crossing>& above =
+      b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
+  const std::size_t first_row_end = sys.index(0, y0) + stride;  // pixels before it: row y0
   auto impose = [&](std::size_t pixel, std::size_t across, const Crossing& c, bool pixel_is_a) {
     const float theta = std::max(pixel_is_a ? c.theta_a : 1.0f - c.theta_a, min_theta);
     const bool pixel_left = pixel_is_a == c.a_is_left;
@@ -103,13 +104,19 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     }
   };
   // cov.neighbour is −1 exactly on the pixels not yet done (it is set by the first term).
+  // The west, east and south links of a band's pixel are the band's; the north link of its first
+  // row is the band above's.
   auto pixel_done = [&](std::size_t p) {
     if (cov.neighbour[p] >= 0) return;
     band.touched_pixels.push_back(p);
-    if (best_xb_[p - 1] >= 0) impose(p, p - 1, crossing(p - 1, best_xb_[p - 1]), false);
-    if (best_xa_[p] >= 0) impose(p, p + 1, crossing(p, best_xa_[p]), true);
-    if (best_yb_[p - stride] >= 0) impose(p, p - stride, crossing(p - stride, best_yb_[p - stride]), false);
-    if (best_ya_[p] >= 0) impose(p, p + stride, crossing(p, best_ya_[p]), true);
+    const LinkBest& west = best_[p - 1];
+    const LinkBest& here = best_[p];
+    const LinkBest& north = best_[p - stride];
+    if (west.xb >= 0) impose(p, p - 1, own[std::size_t(west.xb)], false);
+    if (here.xa >= 0) impose(p, p + 1, own[std::size_t(here.xa)], true);
+    if (north.yb >= 0)
+      impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
+    if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
   };
   for (std::size_t k : band.touched_x) {
     pixel_done(k);
@@ -124,7 +131,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   if (y0 > 0)
     for (int x = 0; x < sys.width; ++x) {
       const std::size_t p = sys.index(x, y0);
-      if (best_yb_[p - stride] >= 0) pixel_done(p);
+      if (best_[p - stride].yb >= 0) pixel_done(p);
     }
 }
 
@@ -135,10 +142,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||
       cov.distance.size() != n) {
     sys.reset(W, H);
-    assign_big(best_xa_, n, std::int32_t(-1));
-    assign_big(best_xb_, n, std::int32_t(-1));
-    assign_big(best_ya_, n, std::int32_t(-1));
-    assign_big(best_yb_, n, std::int32_t(-1));
+    assign_big(best_, n, LinkBest{});
     assign_big(cov.distance, n, kInf);
     assign_big(cov.other, n, f4{0, 0, 0, 0});
     assign_big(cov.neighbour, n, std::int32_t(-1));
@@ -151,15 +155,16 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     reset_ = false;
     // Undo the previous frame's cuts only (each band its own links and pixels).
     changed_.clear();
-    for (const Band& band : bands_) changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
+    for (const Band& band : bands_)
+      changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
     auto undo = [&](Band& band) {
       for (std::size_t k : band.touched_x) {
         sys.wx[k] = 1.0f;
-        best_xa_[k] = best_xb_[k] = -1;
+        best_[k].xa = best_[k].xb = -1;
       }
       for (std::size_t k : band.touched_y) {
         sys.wy[k] = 1.0f;
-        best_ya_[k] = best_yb_[k] = -1;
+        best_[k].ya = best_[k].yb = -1;
       }
       for (std::size_t p : band.touched_pixels) {
         sys.dir[p] = 0.0f;
@@ -190,76 +195,76 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
 
   // Crossings of paths [p0, p1), in path order, into `out`. Pure: runs on any thread.
   auto collect = [&](std::size_t p0, std::size_t p1, std::vector<std::vector<Pending>>& out) {
-  std::vector<PolyVertex> poly;
-  for (std::size_t pi = p0; pi < p1; ++pi) {
-    const Path& path = doc.paths[pi];
-    if (path.segment_count() == 0) continue;
-    flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
-    const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
-    for (std::size_t e = 0; e + 1 < poly.size(); ++e) {
-      const PolyVertex& a = poly[e];
-      const PolyVertex& b = poly[e + 1];
-      const double dx = b.x - a.x, dy = b.y - a.y;
-      const double len = std::hypot(dx, dy);
-      if (len == 0.0) continue;
-      // Crossings with the vertical lines x = i + 0.5 cut the vertical links (i, j)–(i, j+1).
-      // A line counts when a and b lie strictly on different sides of it (half-open rule).
-      if (dx != 0.0) {
-        const double lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
-        const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-        const int i1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5)));
-        for (int i = i0; i <= i1; ++i) {
-          const double X = i + 0.5;
-          if ((a.x < X) == (b.x < X)) continue;
-          const double t = (X - a.x) / dx;
-          const double Y = a.y + t * dy;
-          const int j = static_cast<int>(std::floor(Y - 0.5));
-          if (j < 0 || j + 1 >= H) continue;
-          Crossing c;
-          c.theta_a = float(Y - (j + 0.5));
-          c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
-          c.a_is_left = dx > 0.0;                  // the upper pixel is on the left going right
-          c.has_left = has_left;
-          c.has_right = has_right;
-          const float tf = float(t);
-          c.left = a.left + tf * (b.left - a.left);
-          c.right = a.right + tf * (b.right - a.right);
-          out[std::size_t(band_of_row(j))].push_back({false, index(i, j), c});
+    std::vector<PolyVertex> poly;
+    for (std::size_t pi = p0; pi < p1; ++pi) {
+      const Path& path = doc.paths[pi];
+      if (path.segment_count() == 0) continue;
+      flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
+      const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
+      for (std::size_t e = 0; e + 1 < poly.size(); ++e) {
+        const PolyVertex& a = poly[e];
+        const PolyVertex& b = poly[e + 1];
+        const double dx = b.x - a.x, dy = b.y - a.y;
+        const double len = std::hypot(dx, dy);
+        if (len == 0.0) continue;
+        // Crossings with the vertical lines x = i + 0.5 cut the vertical links (i, j)–(i, j+1).
+        // A line counts when a and b lie strictly on different sides of it (half-open rule).
+        if (dx != 0.0) {
+          const double lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
+          const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
+          const int i1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5)));
+          for (int i = i0; i <= i1; ++i) {
+            const double X = i + 0.5;
+            if ((a.x < X) == (b.x < X)) continue;
+            const double t = (X - a.x) / dx;
+            const double Y = a.y + t * dy;
+            const int j = static_cast<int>(std::floor(Y - 0.5));
+            if (j < 0 || j + 1 >= H) continue;
+            Crossing c;
+            c.theta_a = float(Y - (j + 0.5));
+            c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
+            c.a_is_left = dx > 0.0;                 // the upper pixel is on the left going right
+            c.has_left = has_left;
+            c.has_right = has_right;
+            const float tf = float(t);
+            c.left = a.left + tf * (b.left - a.left);
+            c.right = a.right + tf * (b.right - a.right);
+            out[std::size_t(band_of_row(j))].push_back({false, index(i, j), c});
+          }
         }
-      }
-      // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
-      if (dy != 0.0) {
-        const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-        const int j0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-        const int j1 = std::min(H - 1, static_cast<int>(std::floor(hi - 0.5)));
-        for (int j = j0; j <= j1; ++j) {
-          const double Y = j + 0.5;
-          if ((a.y < Y) == (b.y < Y)) continue;
-          const double t = (Y - a.y) / dy;
-          const double X = a.x + t * dx;
-          const int i = static_cast<int>(std::floor(X - 0.5));
-          if (i < 0 || i + 1 >= W) continue;
-          Crossing c;
-          c.theta_a = float(X - (i + 0.5));
-          c.normal = float(std::fabs(dy) / len);
-          c.a_is_left = dy < 0.0;  // the left pixel is on the left going up the screen
-          c.has_left = has_left;
-          c.has_right = has_right;
-          const float tf = float(t);
-          c.left = a.left + tf * (b.left - a.left);
-          c.right = a.right + tf * (b.right - a.right);
-          out[std::size_t(band_of_row(j))].push_back({true, index(i, j), c});
+        // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
+        if (dy != 0.0) {
+          const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+          const int j0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
+          const int j1 = std::min(H - 1, static_cast<int>(std::floor(hi - 0.5)));
+          for (int j = j0; j <= j1; ++j) {
+            const double Y = j + 0.5;
+            if ((a.y < Y) == (b.y < Y)) continue;
+            const double t = (Y - a.y) / dy;
+            const double X = a.x + t * dx;
+            const int i = static_cast<int>(std::floor(X - 0.5));
+            if (i < 0 || i + 1 >= W) continue;
+            Crossing c;
+            c.theta_a = float(X - (i + 0.5));
+            c.normal = float(std::fabs(dy) / len);
+            c.a_is_left = dy < 0.0;  // the left pixel is on the left going up the screen
+            c.has_left = has_left;
+            c.has_right = has_right;
+            const float tf = float(t);
+            c.left = a.left + tf * (b.left - a.left);
+            c.right = a.right + tf * (b.right - a.right);
+            out[std::size_t(band_of_row(j))].push_back({true, index(i, j), c});
+          }
         }
       }
     }
-  }
   };
 
   // Paths are flattened and crossed in parallel, each chunk's crossings sorted into row bands;
   // each band then merges its crossings in chunk (= path) order and assembles its pixels.
   const int threads = pool != nullptr ? pool->size() : 1;
-  const int nbands = std::max(1, std::min(threads, H));
-  band_rows_ = (H + nbands - 1) / nbands;
+  band_rows_ = std::max(1, (H + threads - 1) / threads);
+  const int nbands = std::max(1, (H + band_rows_ - 1) / band_rows_);  // none empty
   if (bands_.size() != std::size_t(nbands)) bands_.resize(std::size_t(nbands));
   const std::size_t np = doc.paths.size();
   const int chunks = (threads > 1 && np >= 64) ? threads : 1;
@@ -289,7 +294,8 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   crossing_count_ = 0;
   for (const Band& band : bands_) {
     crossing_count_ += band.crossings.size();
-    if (!reset_) changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
+    if (!reset_)
+      changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
   }
 }
 

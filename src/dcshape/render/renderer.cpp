@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "dcshape/render/blur.h"
@@ -90,6 +91,51 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
 }
 Renderer::~Renderer() = default;
 
+void Renderer::relax_changed_pixels(int sweeps) {
+  const GridSystem& S = system_;
+  const std::size_t n = S.padded_size(), st = std::size_t(S.stride);
+  if (relax_mark_.size() != n || relax_generation_ == UINT32_MAX) {
+    relax_mark_.assign(n, 0);
+    relax_generation_ = 0;
+  }
+  const std::uint32_t gen = ++relax_generation_;
+  // Mark the changed pixels and their 8 neighbours, then list the marked pixels red first, then
+  // black (checkerboard colours, each row by row): a scan of the rows they span, so the order
+  // does not depend on the order of the changed list, and pixels of one colour do not depend on
+  // each other (red-black Gauss–Seidel, as the solver's smoother).
+  int ymin = S.height, ymax = -1;
+  for (std::size_t q : rasterizer_.changed_pixels()) {
+    const int x = int(q % st) - 1, y = int(q / st) - 1;
+    ymin = std::min(ymin, std::max(0, y - 1));
+    ymax = std::max(ymax, std::min(S.height - 1, y + 1));
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx >= 0 && yy >= 0 && xx < S.width && yy < S.height) relax_mark_[S.index(xx, yy)] = gen;
+      }
+  }
+  relax_band_.clear();
+  relax_inv_.clear();
+  for (int colour : {0, 1})
+    for (int y = ymin; y <= ymax; ++y)
+      for (int x = (y + colour) & 1; x < S.width; x += 2) {
+        const std::size_t k = S.index(x, y);
+        if (relax_mark_[k] != gen) continue;
+        const float d = S.dir[k] + S.wx[k - 1] + S.wx[k] + S.wy[k - st] + S.wy[k];
+        if (d <= 0.0f) continue;  // an isolated pixel: nothing to relax toward
+        relax_band_.push_back(k);
+        relax_inv_.push_back(1.0f / d);
+      }
+  f4* u = solution_.data();
+  for (int s = 0; s < sweeps; ++s)
+    for (std::size_t i = 0; i < relax_band_.size(); ++i) {
+      const std::size_t k = relax_band_[i];
+      u[k] = (S.rhs[k] + S.wx[k - 1] * u[k - 1] + S.wx[k] * u[k + 1] + S.wy[k - st] * u[k - st] +
+              S.wy[k] * u[k + st]) *
+             relax_inv_[i];
+    }
+}
+
 Result<Image> Renderer::render(const Document& doc, const RenderOptions& options) {
   Image out;
   if (Status s = render_into(doc, options, out); !s) return s.error();
@@ -133,6 +179,9 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   if (solution_.empty() && options.cascade_above_pixels > 0 &&
       static_cast<long long>(W) * H > options.cascade_above_pixels)
     cascade_initial_guess(doc, options);
+  if (options.warm_relax_sweeps > 0 && !many_changed && !rasterizer_.was_reset() &&
+      solution_.size() == system_.padded_size())
+    relax_changed_pixels(options.warm_relax_sweeps);
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
   stats_.solve_ms = ms_since(t2);
   if (!stats_.solve.converged)
@@ -155,26 +204,29 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
   if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3);
   if (blur && sigma.size() != std::size_t(W) * H) assign_big(sigma, std::size_t(W) * H, 0.0f);
   auto compose_rows = [&](std::int64_t y0, std::int64_t y1) {
-  for (int y = int(y0); y < int(y1); ++y)
-    for (int x = 0; x < W; ++x) {
-      const std::size_t p = sys.index(x, y);
-      f4 v = u[p];
-      if (cov != nullptr && cov->distance[p] < 0.5f) {
-        // The curve passes through this pixel's square: the part beyond it (≈ 0.5 − distance of
-        // the pixel area for a straight edge) takes the colour on the far side.
-        const float c = 0.5f - cov->distance[p];
-        const f4 far = cov->other[p][3] < 0.0f ? u[std::size_t(cov->neighbour[p])] : cov->other[p];
-        v = v + c * (far - v);
+    for (int y = int(y0); y < int(y1); ++y)
+      for (int x = 0; x < W; ++x) {
+        const std::size_t p = sys.index(x, y);
+        f4 v = u[p];
+        if (cov != nullptr && cov->distance[p] < 0.5f) {
+          // The curve passes through this pixel's square: the part beyond it (≈ 0.5 − distance of
+          // the pixel area for a straight edge) takes the colour on the far side.
+          const float c = 0.5f - cov->distance[p];
+          const f4 far =
+              cov->other[p][3] < 0.0f ? u[std::size_t(cov->neighbour[p])] : cov->other[p];
+          v = v + c * (far - v);
+        }
+        float* d = img.pixel(x, y);
+        d[0] = v[0];
+        d[1] = v[1];
+        d[2] = v[2];
+        if (blur) sigma[std::size_t(y) * W + x] = std::max(0.0f, u[p][3]);
       }
-      float* d = img.pixel(x, y);
-      d[0] = v[0];
-      d[1] = v[1];
-      d[2] = v[2];
-      if (blur) sigma[std::size_t(y) * W + x] = std::max(0.0f, u[p][3]);
-    }
   };
-  if (pool != nullptr && std::int64_t(W) * H >= 16384) pool->parallel_for(H, compose_rows);
-  else compose_rows(0, H);
+  if (pool != nullptr && std::int64_t(W) * H >= 16384)
+    pool->parallel_for(H, compose_rows);
+  else
+    compose_rows(0, H);
   if (blur) blurrer->apply(img, sigma, pool);
 }
 
