@@ -337,6 +337,11 @@ void EditorApp::draw_menu() {
   }
   if (ImGui::BeginMenu("Tools")) {
     if (ImGui::MenuItem("Local edit", "L", tool_ == Tool::kLocal)) tool_ = Tool::kLocal;
+    const bool paper = session_->local_mode() == EditMode::kPaper;
+    if (ImGui::MenuItem("  follow mode: the point under the cursor follows it", "M", !paper))
+      session_->set_local_mode(EditMode::kFollow);
+    if (ImGui::MenuItem("  paper mode: move the control point behind t = 1/3 or 2/3", "M", paper))
+      session_->set_local_mode(EditMode::kPaper);
     if (ImGui::MenuItem("Point handles", "H", tool_ == Tool::kHandles)) tool_ = Tool::kHandles;
     if (ImGui::MenuItem("Cage", "G", tool_ == Tool::kCage)) tool_ = Tool::kCage;
     if (ImGui::MenuItem("Cage around all paths", "A")) default_cage();
@@ -400,6 +405,11 @@ void EditorApp::handle_shortcuts() {
   if (pressed(GLFW_KEY_H)) tool_ = Tool::kHandles;
   if (pressed(GLFW_KEY_G)) tool_ = Tool::kCage;
   if (pressed(GLFW_KEY_A)) default_cage();
+  if (pressed(GLFW_KEY_M)) {
+    const bool paper = session_->local_mode() == EditMode::kPaper;
+    session_->set_local_mode(paper ? EditMode::kFollow : EditMode::kPaper);
+    message_ = paper ? "local edits: follow mode" : "local edits: paper mode (simulation points t = 1/3, 2/3)";
+  }
   if (pressed(GLFW_KEY_T)) show_mesh_ = !show_mesh_;
   if (pressed(GLFW_KEY_W)) show_weights_ = !show_weights_;
   if (tool_ == Tool::kCage && !draft_.empty()) {
@@ -485,17 +495,7 @@ void EditorApp::handle_canvas_input() {
       const Pick p = session_->begin_local_drag(cm);
       message_ = p.found() ? "dragging path " + std::to_string(p.path) : "nothing to grab here";
     }
-    if (session_->dragging_local()) {
-      if (io.MouseDown[0]) {
-        if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
-          session_->move_local_drag(cm);
-          image_dirty_ = true;
-        }
-      } else {
-        session_->end_local_drag();
-        image_dirty_ = true;
-      }
-    }
+    follow_drag(cm);
     return;
   }
 
@@ -518,17 +518,23 @@ void EditorApp::handle_canvas_input() {
       selected_handle_ = -1;
     }
   }
-  if (session_->dragging_handle()) {
-    if (io.MouseDown[0]) {
-      if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
-        session_->move_handle_drag(cm);
-        image_dirty_ = true;
-      }
-    } else {
-      session_->end_handle_drag();
-      image_dirty_ = true;
-    }
+  follow_drag(cm);
+}
+
+void EditorApp::follow_drag(Vec2 cm) {
+  // The drag in progress (handle, cage vertex or curve) follows the mouse; releasing ends it.
+  const ImGuiIO& io = ImGui::GetIO();
+  if (!session_->dragging_handle() && !session_->dragging_local()) return;
+  if (io.MouseDown[0]) {
+    if (io.MouseDelta.x == 0 && io.MouseDelta.y == 0) return;
+    if (session_->dragging_handle()) session_->move_handle_drag(cm);
+    else session_->move_local_drag(cm);
+  } else if (session_->dragging_handle()) {
+    session_->end_handle_drag();
+  } else {
+    session_->end_local_drag();
   }
+  image_dirty_ = true;
 }
 
 void EditorApp::default_cage() {
@@ -570,17 +576,7 @@ void EditorApp::cage_tool_input(Vec2 cm, double pick_radius) {
       else if (!draft_.empty()) message_ = "cage: " + std::to_string(draft_.polygon().size()) + " vertices; click the first to close (or Enter)";
     }
   }
-  if (session_->dragging_handle()) {
-    if (io.MouseDown[0]) {
-      if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) {
-        session_->move_handle_drag(cm);
-        image_dirty_ = true;
-      }
-    } else {
-      session_->end_handle_drag();
-      image_dirty_ = true;
-    }
-  }
+  follow_drag(cm);
 }
 
 int EditorApp::selected_function() const {
@@ -799,7 +795,8 @@ void EditorApp::draw_status(int window_w, int window_h) {
   const Vec2 cm = view_.to_canvas({io.MousePos.x, io.MousePos.y});
   const BindState bs = session_->bind_state();
   static const char* tools[] = {"local edit", "handles", "cage"};
-  ImGui::Text("%s | (%.1f, %.1f) | %d handles%s, %s", tools[int(tool_)], cm.x, cm.y, int(session_->handles().size()),
+  const bool paper_mode = tool_ == Tool::kLocal && session_->local_mode() == EditMode::kPaper;
+  ImGui::Text("%s%s | (%.1f, %.1f) | %d handles%s, %s", tools[int(tool_)], paper_mode ? " (paper)" : "", cm.x, cm.y, int(session_->handles().size()),
               session_->has_cage() ? (" + " + std::to_string(session_->cage().rest.size()) + "-vertex cage").c_str() : "",
               state_name(bs));
   ImGui::SameLine();
@@ -829,6 +826,7 @@ void EditorApp::draw_help() {
   ImGui::Begin("Help (F1)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize);
   static const char* rows[][2] = {
       {"L", "local edit tool: drag near a curve or a junction"},
+      {"M", "local edits: follow mode (default) / paper mode (simulation points)"},
       {"H", "point-handle tool: click to add, drag to move, right-click or Delete to remove"},
       {"Alt + wheel", "turn the handle under the cursor by 5 degrees"},
       {"Shift + wheel", "scale the handle under the cursor by 5 %"},

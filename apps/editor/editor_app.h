@@ -74,6 +74,7 @@ class EditorApp {
   void update_weights_texture();
   void cage_tool_input(Vec2 cm, double pick_radius);
   void default_cage();
+  void follow_drag(Vec2 cm);
   void close_draft();
   /// The weight function shown by the weights overlay (cage vertices first), or −1.
   int selected_function() const;

@@ -64,6 +64,17 @@ class EditorReplay : public ::testing::Test {
     const int st = std::system(editor_command(replay, shot, file).c_str());
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   }
+  // What `dcshape deform` makes of poivron with the three handles and the drag of
+  // handles_drag_save.json: the path of its output (dir_/cli.xml); empty if it failed.
+  std::string deform_like_handles_replay() const {
+    std::ofstream(dir_ / "rig.json") << R"({"version": 1, "handles": [{"rest": [150, 150]}, {"rest": [360, 370]},)"
+                                        R"( {"rest": [360, 150], "translate": [40, -20]}]})";
+    const std::string cli = (dir_ / "cli.xml").string();
+    const testing::CliRun r = testing::run_cli("deform '" + std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml' --rig '" +
+                                               (dir_ / "rig.json").string() + "' -o '" + cli + "' --no-cache --repeat 1");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.status == 0 ? cli : "";
+  }
   fs::path dir_;
 };
 
@@ -71,16 +82,11 @@ TEST_F(EditorReplay, HandlesBindDragSaveMatchTheCommandLine) {
   const std::string shot = (dir_ / "shot.png").string();
   ASSERT_EQ(run_editor("handles_drag_save.json", shot), 0) << slurp((dir_ / "err.txt").string());
   // The same three handles and drag through `dcshape deform`.
-  std::ofstream(dir_ / "rig.json")
-      << R"({"version": 1, "handles": [{"rest": [150, 150]}, {"rest": [360, 370]}, {"rest": [360, 150], "translate": [40, -20]}]})";
-  const std::string cli = (dir_ / "cli.xml").string();
-  testing::CliRun r = testing::run_cli("deform '" + std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml' --rig '" +
-                                       (dir_ / "rig.json").string() + "' -o '" + cli + "' --no-cache --repeat 1");
-  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string cli = deform_like_handles_replay();
   EXPECT_EQ(slurp((dir_ / "p.xml").string()), slurp(cli)) << "the editor's save differs from dcshape deform";
 
   // The screenshot at 100 %, overlays off: the canvas is the command-line render.
-  r = testing::run_cli("render '" + cli + "' -o '" + (dir_ / "cli.png").string() + "'");
+  testing::CliRun r = testing::run_cli("render '" + cli + "' -o '" + (dir_ / "cli.png").string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   Result<Image8> s = read_png(shot), c = read_png((dir_ / "cli.png").string());
   ASSERT_TRUE(s.ok() && c.ok());
@@ -154,8 +160,12 @@ TEST_F(EditorReplay, AutosaveSurvivesAKillAndIsRecoveredAtTheNextStart) {
     Result<std::optional<Recovered>> rec = store.find((dir_ / "p.xml").string());
     dragged = rec.ok() && rec->has_value() && !((*rec)->document == original->document) && (*rec)->rig.handles.size() == 3;
   }
-  const std::string kill = "pkill -KILL -f 'dcshape-editor .*" + dir_.string() + "/p.xml'";
+#ifdef DCSHAPE_EDITOR_PATH
+  // The editor alone (not timeout or xvfb-run, whose command lines name it too): xvfb-run then
+  // stops its X server as after any exit.
+  const std::string kill = "pkill -KILL -f '^" + std::string(DCSHAPE_EDITOR_PATH) + " " + dir_.string() + "/p.xml'";
   std::system(kill.c_str());
+#endif
   ASSERT_TRUE(dragged) << "no autosave of the drag appeared in " << store.dir() << ": " << slurp((dir_ / "err.txt").string());
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   // The file itself was never written.
@@ -163,12 +173,7 @@ TEST_F(EditorReplay, AutosaveSurvivesAKillAndIsRecoveredAtTheNextStart) {
 
   // Run 2: the editor offers the recovery; R takes it, Ctrl+S saves it.
   ASSERT_EQ(run_editor("recover_save.json", ""), 0) << slurp((dir_ / "err.txt").string());
-  std::ofstream(dir_ / "rig.json")
-      << R"({"version": 1, "handles": [{"rest": [150, 150]}, {"rest": [360, 370]}, {"rest": [360, 150], "translate": [40, -20]}]})";
-  const std::string cli = (dir_ / "cli.xml").string();
-  testing::CliRun r = testing::run_cli("deform '" + std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml' --rig '" +
-                                       (dir_ / "rig.json").string() + "' -o '" + cli + "' --no-cache --repeat 1");
-  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string cli = deform_like_handles_replay();
   EXPECT_EQ(slurp((dir_ / "p.xml").string()), slurp(cli)) << "the recovered, saved file differs from the drag's result";
   // Saved: the recovery is gone.
   EXPECT_FALSE(store.find((dir_ / "p.xml").string())->has_value());

@@ -270,5 +270,36 @@ TEST(EditorSession, CageAndPointHandlesTogetherAndBadCagesRefused) {
   EXPECT_EQ(s.handles().size(), 2u);
 }
 
+TEST(EditorSession, PaperModeDragsAsTheLocalEditorInPaperMode) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  EXPECT_EQ(s.local_mode(), EditMode::kFollow);
+  s.set_local_mode(EditMode::kPaper);
+  EXPECT_EQ(s.local_mode(), EditMode::kPaper);
+  // Mid-segment, away from the ends: the modes move different control points.
+  const Vec2 q = original.paths[2].segment(1).eval(0.45), to = q + Vec2{6, -8};
+  const Pick p = s.begin_local_drag(q);
+  ASSERT_TRUE(p.found());
+  EXPECT_EQ(p.path, 2);
+  s.move_local_drag(to);
+  ASSERT_TRUE(s.end_local_drag());
+  // The same drag through a LocalEditor of its own in paper mode.
+  Document doc = original;
+  History h;
+  LocalEditor::Options o;
+  o.pick.mode = EditMode::kPaper;
+  LocalEditor ed(doc, h, o);
+  ASSERT_TRUE(ed.begin_drag(q).found());
+  ed.move_drag(to);
+  ed.end_drag();
+  EXPECT_EQ(s.document(), doc);
+  // Follow mode gives another shape for the same drag.
+  EditorSession f(original, quick());
+  ASSERT_TRUE(f.begin_local_drag(q).found());
+  f.move_local_drag(to);
+  f.end_local_drag();
+  EXPECT_FALSE(f.document() == s.document());
+}
+
 }  // namespace
 }  // namespace dcshape

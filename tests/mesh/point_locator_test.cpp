@@ -6,26 +6,16 @@
 
 #include <random>
 
-#include "dcshape/mesh/bind_mesh.h"
+#include "mesh/mesh_test_util.h"
 
 namespace dcshape {
 namespace {
 
 TEST(PointLocator, FindsTheContainingTriangle) {
-  Document d;
-  d.width = 200;
-  d.height = 120;
-  Path p;
-  p.points = {{20, 60}, {60, 10}, {140, 110}, {180, 60}};
-  d.paths = {p};
-  Rig rig;
-  rig.handles = {PointHandle{{50, 50}, {}, 0, 1}, PointHandle{{150, 70}, {}, 0, 1}};
-  MeshOptions o;
-  o.samples_per_segment = 40;
-  Result<MeshResult> m = build_bind_mesh(d, rig, o);
-  ASSERT_TRUE(m.ok()) << m.error().message;
-  const auto& V = m->mesh.V;
-  const auto& F = m->mesh.F;
+  const MeshResult m = testing::small_test_mesh();
+  const auto& V = m.mesh.V;
+  const auto& F = m.mesh.F;
+  ASSERT_GT(F.rows(), 0);
   const PointLocator loc(V, F);
   std::mt19937 rng(5);
   Box2 box;

@@ -8,27 +8,13 @@
 #include <cmath>
 #include <random>
 
-#include "dcshape/mesh/bind_mesh.h"
+#include "mesh/mesh_test_util.h"
 #include "dcshape/mesh/point_locator.h"
 
 namespace dcshape {
 namespace {
 
-MeshResult test_mesh() {
-  Document d;
-  d.width = 200;
-  d.height = 120;
-  Path p;
-  p.points = {{20, 60}, {60, 10}, {140, 110}, {180, 60}};
-  d.paths = {p};
-  Rig rig;
-  rig.handles = {PointHandle{{50, 50}, {}, 0, 1}, PointHandle{{150, 70}, {}, 0, 1}};
-  MeshOptions o;
-  o.samples_per_segment = 40;
-  Result<MeshResult> m = build_bind_mesh(d, rig, o);
-  EXPECT_TRUE(m.ok());
-  return *m;
-}
+MeshResult test_mesh() { return testing::small_test_mesh(); }
 
 TEST(RasterizeScalar, ReproducesALinearFunctionAndLeavesTheOutsideNaN) {
   const MeshResult m = test_mesh();

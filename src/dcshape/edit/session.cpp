@@ -385,6 +385,14 @@ bool EditorSession::end_local_drag() {
 
 void EditorSession::cancel_local_drag() { local_->cancel_drag(); }
 
+void EditorSession::set_local_mode(EditMode mode) {
+  if (local_->dragging()) local_->cancel_drag();
+  LocalEditor::Options o = local_->options();
+  o.pick.mode = mode;
+  local_->set_options(o);
+  options_.local = o;
+}
+
 bool EditorSession::deformation_reproduces_document() const {
   const std::size_t nc = cage_.rest.size();
   if (!deformer_ || nc + handles_.size() != std::size_t(deformer_->handle_count())) return false;

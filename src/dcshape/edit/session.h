@@ -135,6 +135,9 @@ class EditorSession {
   void cancel_local_drag();
   bool dragging_local() const { return local_ && local_->dragging(); }
   Pick pick(Vec2 q) const { return local_->pick(q); }
+  /// Follow (default) or paper mode for local drags (edit/picking.h EditMode); not a step.
+  void set_local_mode(EditMode mode);
+  EditMode local_mode() const { return local_->options().pick.mode; }
 
   // --- History.
   bool can_undo() const { return !undo_.empty(); }
