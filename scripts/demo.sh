@@ -22,7 +22,7 @@ if [ -x build/release/dcshape-editor ]; then
     ./build/release/dcshape-editor out/poivron_edit.xml
   else
     xvfb-run -a -s "-screen 0 1280x1024x24" ./build/release/dcshape-editor data/examples/poivron.xml \
-      --replay data/examples/replays/editor_demo.json --screenshot out/editor.png
+      --replay data/examples/replays/editor_demo.json --screenshot out/editor.png --autosave-interval 0
     echo "demo: no display; replayed an editing session headless: out/editor.png"
   fi
 fi

@@ -289,8 +289,8 @@ void EditorApp::frame(int window_w, int window_h) {
   if (show_weights_) {
     update_weights_texture();
     if (weights_function_ >= 0)
-      bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(weights_texture_)), iv(view_.to_window({0, 0})),
-                   iv(view_.to_window({double(d.width), double(d.height)})));
+      bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(weights_texture_)),
+                   iv(view_.to_window(weights_box_.first)), iv(view_.to_window(weights_box_.second)));
   }
   draw_overlays();
   draw_status(window_w, window_h);
@@ -602,12 +602,20 @@ void EditorApp::update_weights_texture() {
     return;
   }
   if (!weights_dirty_ && fn == weights_function_) return;
-  // Half the canvas resolution: the texture is filtered, the weights are smooth.
-  const Document& d = session_->document();
-  const double scale = 0.5;
-  const int w = std::max(1, int(d.width * scale)), h = std::max(1, int(d.height * scale));
+  // Over the whole mesh (a cage reaches beyond the canvas), at most 1024 texels a side and half
+  // the canvas resolution: the texture is filtered, the weights are smooth.
+  const Eigen::MatrixX2d& V = deformed_mesh(*def);
+  Box2 box;
+  for (Eigen::Index v = 0; v < V.rows(); ++v) box.add(Vec2{V(v, 0), V(v, 1)});
+  const double bw = std::max(1.0, box.max.x - box.min.x), bh = std::max(1.0, box.max.y - box.min.y);
+  const double scale = std::min(0.5, 1024.0 / std::max(bw, bh));
+  const int w = std::max(1, int(std::ceil(bw * scale))), h = std::max(1, int(std::ceil(bh * scale)));
+  Eigen::MatrixX2d shifted = V;
+  shifted.col(0).array() -= box.min.x;
+  shifted.col(1).array() -= box.min.y;
+  weights_box_ = {box.min, box.min + Vec2{w / scale, h / scale}};
   const Eigen::VectorXd f = def->binding().vertex_weights.col(fn);
-  const std::vector<float> r = rasterize_scalar(deformed_mesh(*def), def->binding().mesh.F, f, w, h, scale);
+  const std::vector<float> r = rasterize_scalar(shifted, def->binding().mesh.F, f, w, h, scale);
   std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4, 0);
   for (std::size_t i = 0; i < r.size(); ++i)
     if (!std::isnan(r[i])) weight_colour(r[i], &rgba[4 * i]);

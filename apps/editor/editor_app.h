@@ -125,6 +125,7 @@ class EditorApp {
   unsigned weights_texture_ = 0;
   int weights_function_ = -1;  // drawn in weights_texture_, −1: none
   bool weights_dirty_ = true;
+  std::pair<Vec2, Vec2> weights_box_;  // canvas pixels the texture covers (top left, bottom right)
   bool quit_ = false;
   std::string message_;
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
