@@ -1,4 +1,4 @@
-# libFuzzer targets for the readers of untrusted files: CurveSetXML, SceneXML, rig JSON.
+# libFuzzer targets for the readers of untrusted files: CurveSetXML, SceneXML, rig JSON, replay JSON.
 #
 # Configured on its own (the top-level CMakeLists returns after this file when DCSHAPE_FUZZ is
 # ON): `cmake --preset fuzz`, or scripts/fuzz.sh, which also runs them. Only the sources the
@@ -30,13 +30,15 @@ add_library(dcshape_fuzz_core STATIC
   "${_src}/formats/curveset_xml.cpp"
   "${_src}/formats/document_io.cpp"
   "${_src}/formats/scene_xml.cpp"
-  "${_src}/deform/rig.cpp")
+  "${_src}/formats/json_depth.cpp"
+  "${_src}/deform/rig.cpp"
+  "${_src}/edit/replay.cpp")
 target_include_directories(dcshape_fuzz_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(dcshape_fuzz_core PUBLIC pugixml::pugixml nlohmann_json::nlohmann_json
                                                Threads::Threads)
 target_compile_options(dcshape_fuzz_core PRIVATE ${DCSHAPE_FUZZ_FLAGS} -Wall -Wextra)
 
-foreach(target curveset_xml scene_xml rig)
+foreach(target curveset_xml scene_xml rig replay)
   add_executable(fuzz_${target} "${target}_fuzz.cpp")
   target_link_libraries(fuzz_${target} PRIVATE dcshape_fuzz_core)
   target_include_directories(fuzz_${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -17,7 +17,7 @@ cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan
 
-# A short libFuzzer run of each reader (CurveSetXML, SceneXML, rig JSON) from its committed seeds;
-# about 3 minutes with the build. Longer runs: bash scripts/fuzz.sh 600.
-echo "== fuzzing (45 s per target)"
-bash scripts/fuzz.sh 45
+# A short libFuzzer run of each reader (CurveSetXML, SceneXML, rig JSON, replay JSON) from its committed seeds;
+# about 4 minutes with the build. Longer runs: bash scripts/fuzz.sh 600.
+echo "== fuzzing (40 s per target)"
+bash scripts/fuzz.sh 40

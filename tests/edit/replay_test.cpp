@@ -83,5 +83,18 @@ TEST(Replay, CanvasPositionsRoundTripAndBadFilesNameThePlace) {
   EXPECT_NE(bad.error().message.find("c.json: events[0].type"), std::string::npos) << bad.error().message;
 }
 
+TEST(Replay, DeeplyNestedFileIsRefusedBeforeParsing) {
+  // Found by reasoning from the rig reader's fuzzing: nlohmann::json prints and copies
+  // recursively, so 10^5 nested arrays in an unknown field would overflow the stack later.
+  std::string deep = R"({"version": 1, "events": [], "x": )";
+  for (int i = 0; i < 100000; ++i) deep += "[";
+  for (int i = 0; i < 100000; ++i) deep += "]";
+  deep += "}";
+  Result<Replay> r = parse_replay(deep, "deep.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("deep.json: arrays and objects nested deeper than 64"), std::string::npos)
+      << r.error().message;
+}
+
 }  // namespace
 }  // namespace dcshape

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/json_depth.h"
 
 namespace dcshape {
 
@@ -55,43 +56,11 @@ Result<std::vector<Vec2>> point_list(const json& j, const std::string& name, con
 
 json to_json(Vec2 p) { return json::array({p.x, p.y}); }
 
-// How deep arrays and objects may nest in a rig file. A rig itself needs 4 levels (the file's
-// object, "cage", "rest", a point); unknown fields may nest further, up to this. nlohmann::json
-// parses without recursion but copies, compares and prints recursively, so a file nested 10^5
-// deep crashed write_rig, and the error message of a bad "version", with a stack overflow
-// (found with fuzz/rig_fuzz.cpp).
-constexpr int kMaxDepth = 64;
-
-// Byte offset at which `text` first nests deeper than kMaxDepth arrays and objects (brackets
-// inside strings do not count), or npos. For text that is not JSON at all the answer means
-// little; the parser refuses such text anyway.
-std::size_t too_deep_at(const std::string& text) {
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') {
-        ++i;  // the escaped character, which may be a quote
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxDepth) return i;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return std::string::npos;
-}
-
 }  // namespace
 
 Result<Rig> parse_rig(const std::string& text, const std::string& name) {
-  if (const std::size_t at = too_deep_at(text); at != std::string::npos) {
-    return Error{name + ": arrays and objects nested deeper than " + std::to_string(kMaxDepth) +
+  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos) {
+    return Error{name + ": arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) +
                  " levels (at byte " + std::to_string(at) + "); a rig needs 4"};
   }
   json root;

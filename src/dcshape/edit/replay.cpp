@@ -5,11 +5,15 @@
 #include <nlohmann/json.hpp>
 
 #include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/json_depth.h"
 
 namespace dcshape {
 
 Result<Replay> parse_replay(const std::string& text, const std::string& name) {
   using nlohmann::json;
+  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos)
+    return Error{name + ": arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) +
+                 " levels (at byte " + std::to_string(at) + "); a replay needs 4"};
   json j;
   try {
     j = json::parse(text);
