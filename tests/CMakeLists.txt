@@ -16,7 +16,8 @@ foreach(part ${DCSHAPE_TEST_PARTS})
         DCSHAPE_SHARED_DATASETS="${DCSHAPE_SHARED_DATASETS}"
         DCSHAPE_CLI_PATH="$<TARGET_FILE:dcshape>")
       add_dependencies(${target} dcshape)
-      target_compile_definitions(${target} PRIVATE DCSHAPE_TEST_REPLAYS="${CMAKE_CURRENT_SOURCE_DIR}/editor_replays")
+      target_compile_definitions(${target} PRIVATE DCSHAPE_TEST_REPLAYS="${CMAKE_CURRENT_SOURCE_DIR}/editor_replays"
+        DCSHAPE_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
       if(TARGET dcshape-editor)
         target_compile_definitions(${target} PRIVATE DCSHAPE_EDITOR_PATH="$<TARGET_FILE:dcshape-editor>")
         add_dependencies(${target} dcshape-editor)

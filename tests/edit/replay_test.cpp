@@ -96,5 +96,18 @@ TEST(Replay, DeeplyNestedFileIsRefusedBeforeParsing) {
       << r.error().message;
 }
 
+TEST(Replay, FuzzRegressions) {
+  // A "type" that is an array (fuzz/replay_fuzz.cpp found it: json::value threw out of the reader).
+  Result<Replay> r = read_replay(std::string(DCSHAPE_TEST_SOURCE_DIR) + "/edit/fuzz_regressions/replay_type_not_a_string.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find(".type: expected mouse_move"), std::string::npos) << r.error().message;
+  // Window sides beyond int: refused, not wrapped into range.
+  r = parse_replay(R"({"version": 1, "window": [4294967360, 700], "events": []})", "w.json");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("w.json: window"), std::string::npos) << r.error().message;
+  r = parse_replay(R"({"version": 4294967297, "events": []})", "v.json");
+  EXPECT_FALSE(r.ok());
+}
+
 }  // namespace
 }  // namespace dcshape

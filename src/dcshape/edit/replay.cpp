@@ -22,17 +22,17 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
   }
   auto bad = [&](const std::string& where, const std::string& what) { return Error{name + ": " + where + ": " + what}; };
   if (!j.is_object()) return bad("top level", "expected an object");
-  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<long long>() != 1)
     return bad("version", "expected 1");
   Replay r;
   if (j.contains("window")) {
     const json& w = j["window"];
     if (!w.is_array() || w.size() != 2 || !w[0].is_number_integer() || !w[1].is_number_integer())
       return bad("window", "expected [width, height] integers");
-    r.width = w[0].get<int>();
-    r.height = w[1].get<int>();
-    if (r.width < 64 || r.height < 64 || r.width > 8192 || r.height > 8192)
-      return bad("window", "each side must be in 64..8192 pixels");
+    const long long ww = w[0].get<long long>(), wh = w[1].get<long long>();
+    if (ww < 64 || wh < 64 || ww > 8192 || wh > 8192) return bad("window", "each side must be in 64..8192 pixels");
+    r.width = int(ww);
+    r.height = int(wh);
   }
   if (!j.contains("events") || !j["events"].is_array()) return bad("events", "expected an array");
   if (j["events"].size() > 1000000) return bad("events", "more than 10^6 events");
@@ -45,7 +45,8 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
         e["frame"].get<long long>() > 10000000)
       return bad(where + ".frame", "expected an integer in 0..10^7");
     ev.frame = e["frame"].get<int>();
-    const std::string type = e.value("type", std::string());
+    // (A "type" that is not a string threw out of json::value; found by fuzz/replay_fuzz.cpp.)
+    const std::string type = e.contains("type") && e["type"].is_string() ? e["type"].get<std::string>() : std::string();
     if (type == "mouse_move") ev.type = ReplayEvent::Type::kMouseMove;
     else if (type == "mouse_down") ev.type = ReplayEvent::Type::kMouseDown;
     else if (type == "mouse_up") ev.type = ReplayEvent::Type::kMouseUp;
