@@ -57,6 +57,46 @@ INSTANTIATE_TEST_SUITE_P(SmallCanvases, MultigridOracle,
                          ::testing::Values(Case{17, 13, 6, 1}, Case{40, 30, 12, 2}, Case{64, 64, 25, 3},
                                            Case{33, 65, 10, 4}, Case{100, 7, 8, 5}, Case{128, 96, 60, 6}));
 
+// The fused passes split the rows into bands, one per thread, and finish the rows around each
+// band boundary afterwards: every level in parallel (no size threshold), odd and even sizes,
+// one to three threads (two boundaries), and other (symmetric) smoothing counts, against the
+// direct solve.
+struct BandCase {
+  int w, h, threads, pre, post;
+};
+
+class MultigridBands : public ::testing::TestWithParam<BandCase> {};
+
+TEST_P(MultigridBands, MatchesDirectSolve) {
+  const BandCase c = GetParam();
+  const Document doc = testing::random_document(c.w, c.h, 30, unsigned(c.w * 31 + c.h));
+  GridSystem sys;
+  EdgeCoverage cov;
+  CurveRasterizer raster;
+  raster.rasterize(doc, RasterOptions{c.w, c.h}, sys, cov);
+  MultigridOptions mo;
+  mo.tolerance = f4{1e-7f, 1e-7f, 1e-7f, 1e-7f};
+  mo.max_iterations = 500;
+  mo.parallel_min_pixels = 0;
+  mo.pre_smooth = c.pre;
+  mo.post_smooth = c.post;
+  MultigridSolver mg(mo);
+  ThreadPool pool(c.threads);
+  mg.set_operator(sys, &pool);
+  std::vector<f4> u;
+  const SolveStats st = mg.solve(sys, u, &pool);
+  EXPECT_TRUE(st.converged) << st.iterations;
+  Result<std::vector<f4>> direct = solve_direct(sys, 0.0);
+  ASSERT_TRUE(direct.ok()) << direct.error().message;
+  EXPECT_LT(max_abs_difference(sys, u, *direct), 1e-4) << "iterations " << st.iterations;
+}
+
+INSTANTIATE_TEST_SUITE_P(Bands, MultigridBands,
+                         ::testing::Values(BandCase{120, 97, 2, 1, 1}, BandCase{97, 120, 3, 1, 1},
+                                           BandCase{81, 64, 2, 2, 2}, BandCase{64, 81, 3, 1, 1},
+                                           BandCase{75, 29, 2, 1, 1}, BandCase{150, 33, 1, 1, 1},
+                                           BandCase{90, 70, 3, 2, 2}));
+
 TEST(Multigrid, SameResultOnOneAndTwoThreads) {
   const Document doc = testing::random_document(200, 180, 40, 9);
   GridSystem sys;

@@ -6,6 +6,11 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstring>
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #include "dcshape/util/big_buffer.h"
 
@@ -14,9 +19,57 @@ namespace dcshape {
 namespace {
 
 inline f4 splat(float v) { return f4{v, v, v, v}; }
-inline f4 abs4(f4 v) { return f4{std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2]), std::fabs(v[3])}; }
-inline f4 max4(f4 a, f4 b) {
-  return f4{std::max(a[0], b[0]), std::max(a[1], b[1]), std::max(a[2], b[2]), std::max(a[3], b[3])};
+// Lane-wise |v| and max (vector selects, no scalar code); for f4 and f8.
+template <class V>
+inline V absv(V v) {
+  return v < 0 ? -v : v;
+}
+template <class V>
+inline V maxv(V a, V b) {
+  return a > b ? a : b;
+}
+inline f4 abs4(f4 v) { return absv(v); }
+inline f4 max4(f4 a, f4 b) { return maxv(a, b); }
+
+// Two neighbouring pixels' four channels in one 8-lane vector (one AVX2 register): the
+// full-stencil passes (A x, residuals, prolongation) do two pixels per instruction.
+typedef float f8 __attribute__((vector_size(32)));
+
+inline f8 load2(const f4* p) {
+  f8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(f4* p, f8 v) { std::memcpy(p, &v, sizeof v); }
+inline f4 low(f8 v) { return __builtin_shufflevector(v, v, 0, 1, 2, 3); }
+inline f4 high(f8 v) { return __builtin_shufflevector(v, v, 4, 5, 6, 7); }
+inline f8 twice(f4 v) { return __builtin_shufflevector(v, v, 0, 1, 2, 3, 0, 1, 2, 3); }
+
+// {w[0] four times, w[1] four times}: the scalar weights of two neighbouring pixels.
+inline f8 splat_pair(const float* w) {
+#if defined(__AVX2__)
+  const __m128 two = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(w));
+  return f8(_mm256_permutevar8x32_ps(_mm256_castps128_ps256(two), _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1)));
+#else
+  return f8{w[0], w[0], w[0], w[0], w[1], w[1], w[1], w[1]};
+#endif
+}
+
+// (A x) at the padded indices p and p + 1.
+inline f8 apply_pair(const float* wx, const float* wy, const float* dir, const f4* x, std::size_t p,
+                     std::size_t stride) {
+  const f8 wW = splat_pair(wx + p - 1), wE = splat_pair(wx + p), wN = splat_pair(wy + p - stride),
+           wS = splat_pair(wy + p), d = splat_pair(dir + p);
+  return (d + wW + wE + wN + wS) * load2(x + p) - wW * load2(x + p - 1) - wE * load2(x + p + 1) -
+         wN * load2(x + p - stride) - wS * load2(x + p + stride);
+}
+
+// (A x) at the padded index p.
+inline f4 apply_one(const float* wx, const float* wy, const float* dir, const f4* x, std::size_t p,
+                    std::size_t stride) {
+  const float wW = wx[p - 1], wE = wx[p], wN = wy[p - stride], wS = wy[p];
+  return (dir[p] + wW + wE + wN + wS) * x[p] - wW * x[p - 1] - wE * x[p + 1] - wN * x[p - stride] -
+         wS * x[p + stride];
 }
 
 // Runs body(y0, y1) over the rows [0, ny), in parallel when the level is large enough.
@@ -133,12 +186,12 @@ struct LevelOps {
       for (int I = 0; I < cnx; ++I) out[I] = f4{0, 0, 0, 0};
       for (int j = 2 * J; j < std::min(2 * J + 2, ny); ++j) {
         std::size_t p = std::size_t(j + 1) * stride + 1;
-        for (int i = 0; i < nx; ++i, ++p) {
-          const float wW = wx[p - 1], wE = wx[p], wN = wy[p - stride], wS = wy[p];
-          const f4 ax = (dir[p] + wW + wE + wN + wS) * x[p] - wW * x[p - 1] - wE * x[p + 1] -
-                        wN * x[p - stride] - wS * x[p + stride];
-          out[i >> 1] += b[p] - ax;
+        int i = 0;
+        for (; i + 1 < nx; i += 2, p += 2) {
+          const f8 r = load2(b + p) - apply_pair(wx, wy, dir, x, p, std::size_t(stride));
+          out[i >> 1] += low(r) + high(r);
         }
+        if (i < nx) out[i >> 1] += b[p] - apply_one(wx, wy, dir, x, p, std::size_t(stride));
       }
     }
   }
@@ -148,12 +201,10 @@ struct LevelOps {
                        f4* r, int nx, int stride, int j0, int j1) {
     for (int j = j0; j < j1; ++j) {
       std::size_t p = std::size_t(j + 1) * stride + 1;
-      for (int i = 0; i < nx; ++i, ++p) {
-        const float wW = wx[p - 1], wE = wx[p], wN = wy[p - stride], wS = wy[p];
-        const f4 ax = (dir[p] + wW + wE + wN + wS) * x[p] - wW * x[p - 1] - wE * x[p + 1] -
-                      wN * x[p - stride] - wS * x[p + stride];
-        r[p] = b[p] - ax;
-      }
+      int i = 0;
+      for (; i + 1 < nx; i += 2, p += 2)
+        store2(r + p, load2(b + p) - apply_pair(wx, wy, dir, x, p, std::size_t(stride)));
+      if (i < nx) r[p] = b[p] - apply_one(wx, wy, dir, x, p, std::size_t(stride));
     }
   }
 };
@@ -347,8 +398,12 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
   for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
     for (int j = j0; j < j1; ++j) {
       std::size_t p = L.index(0, j);
-      const std::size_t crow = C.index(0, j / 2);
-      for (int i = 0; i < L.nx; ++i, ++p) L.x[p] += alpha * C.x[crow + i / 2];
+      const f4* c = C.x.data() + C.index(0, j / 2);
+      f4* x = L.x.data();
+      const f8 alpha2 = twice(alpha);
+      int i = 0;
+      for (; i + 1 < L.nx; i += 2, p += 2) store2(x + p, load2(x + p) + alpha2 * twice(c[i / 2]));
+      if (i < L.nx) x[p] += alpha * c[i / 2];
     }
   });
   for (int s = 0; s < options_.post_smooth; ++s) {
@@ -477,13 +532,21 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
     Partial pq = reduce([&](int j0, int j1, Partial& acc) {
       for (int j = j0; j < j1; ++j) {
         std::size_t k = L0.index(0, j);
-        f4 row = splat(0);
-        for (int i = 0; i < nx; ++i, ++k) {
-          const float wW = L0.wx[k - 1], wE = L0.wx[k], wN = L0.wy[k - stride], wS = L0.wy[k];
-          const f4 a = (L0.dir[k] + wW + wE + wN + wS) * p[k] - wW * p[k - 1] - wE * p[k + 1] -
-                       wN * p[k - stride] - wS * p[k + stride];
-          q[k] = a;
-          row += p[k] * a;
+        const float *wx = L0.wx.data(), *wy = L0.wy.data(), *dir = L0.dir.data();
+        f4* qq = q.data();
+        const f4* pp = p.data();
+        f8 row2 = {0, 0, 0, 0, 0, 0, 0, 0};
+        int i = 0;
+        for (; i + 1 < nx; i += 2, k += 2) {
+          const f8 a = apply_pair(wx, wy, dir, pp, k, std::size_t(stride));
+          store2(qq + k, a);
+          row2 += load2(pp + k) * a;
+        }
+        f4 row = low(row2) + high(row2);
+        if (i < nx) {
+          const f4 a = apply_one(wx, wy, dir, pp, k, std::size_t(stride));
+          qq[k] = a;
+          row += pp[k] * a;
         }
         for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
       }
@@ -498,10 +561,22 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
       f4 m = splat(0);
       for (int j = j0; j < j1; ++j) {
         std::size_t k = L0.index(0, j);
-        for (int i = 0; i < nx; ++i, ++k) {
-          const f4 du = alpha * p[k];
-          u[k] += du;
-          r[k] -= alpha * q[k];
+        f4 *uu = u.data(), *rr = r.data();
+        const f4 *pp = p.data(), *qq = q.data();
+        const f8 alpha2 = twice(alpha);
+        f8 m2 = {0, 0, 0, 0, 0, 0, 0, 0};
+        int i = 0;
+        for (; i + 1 < nx; i += 2, k += 2) {
+          const f8 du = alpha2 * load2(pp + k);
+          store2(uu + k, load2(uu + k) + du);
+          store2(rr + k, load2(rr + k) - alpha2 * load2(qq + k));
+          m2 = maxv(m2, absv(du));
+        }
+        m = max4(m, max4(low(m2), high(m2)));
+        if (i < nx) {
+          const f4 du = alpha * pp[k];
+          uu[k] += du;
+          rr[k] -= alpha * qq[k];
           m = max4(m, abs4(du));
         }
       }
@@ -536,7 +611,12 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
     for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
       for (int j = j0; j < j1; ++j) {
         std::size_t k = L0.index(0, j);
-        for (int i = 0; i < nx; ++i, ++k) p[k] = z[k] + beta * p[k];
+        f4* pp = p.data();
+        const f4* zz = z.data();
+        const f8 beta2 = twice(beta);
+        int i = 0;
+        for (; i + 1 < nx; i += 2, k += 2) store2(pp + k, load2(zz + k) + beta2 * load2(pp + k));
+        if (i < nx) pp[k] = zz[k] + beta * pp[k];
       }
     });
   }
