@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 
@@ -112,13 +113,53 @@ void downsample(const Image& in, Image& out, ThreadPool* pool) {
   });
 }
 
-// Weight of blur level k (σ levels s, increasing) for a pixel of blur σ: the hat function that
-// interpolates linearly between the two levels bracketing σ (1 on the last level beyond it).
-inline float level_weight(const std::vector<float>& s, std::size_t k, float sp) {
-  if (sp <= s[k])
-    return k == 0 ? 1.0f : (sp > s[k - 1] ? (sp - s[k - 1]) / (s[k] - s[k - 1]) : 0.0f);
-  if (k + 1 == s.size()) return 1.0f;
-  return sp < s[k + 1] ? (s[k + 1] - sp) / (s[k + 1] - s[k]) : 0.0f;
+// Where a pixel's σ falls among the levels s (increasing, s[0] = 0): the two levels that
+// bracket it, k and k + 1, and its position t in between, so that the pixel's result is
+// (1 − t)·level k + t·level k + 1 (σ ≤ 0: level 0 alone; σ at or past the last level: the
+// last level alone, as k = last − 1, t = 1).
+inline void bracket_of(const std::vector<float>& s, float sp, std::uint8_t& k_out, float& t_out) {
+  if (!(sp > 0.0f)) {
+    k_out = 0;
+    t_out = 0.0f;
+    return;
+  }
+  std::size_t k = 0;
+  while (k + 2 < s.size() && s[k + 1] < sp) ++k;
+  k_out = static_cast<std::uint8_t>(k);
+  t_out = std::min(1.0f, (sp - s[k]) / (s[k + 1] - s[k]));
+}
+
+// The weight of level `level` for a pixel bracketed by (k, t) (branch-free).
+inline float weight_of(int k, float t, int level) {
+  return k == level ? 1.0f - t : (k + 1 == level ? t : 0.0f);
+}
+
+// out[x·C + c] (+)= weight_of(k[x], t[x], level) · row[x·C + c] for x < W; kAdd: add, else set.
+// The channel count is a template argument for the common case (RGB), so that the channel
+// loop unrolls.
+template <bool kAdd, int kC>
+void weighted_row_fixed(float* out, const float* row, const std::uint8_t* k, const float* t, int level, int W) {
+  for (int x = 0; x < W; ++x) {
+    const float w = weight_of(k[x], t[x], level);
+    for (int c = 0; c < kC; ++c) {
+      const float v = w * row[std::size_t(x) * kC + c];
+      if constexpr (kAdd) out[std::size_t(x) * kC + c] += v;
+      else out[std::size_t(x) * kC + c] = v;
+    }
+  }
+}
+
+template <bool kAdd>
+void weighted_row(float* out, const float* row, const std::uint8_t* k, const float* t, int level, int W, int C) {
+  if (C == 3) return weighted_row_fixed<kAdd, 3>(out, row, k, t, level, W);
+  for (int x = 0; x < W; ++x) {
+    const float w = weight_of(k[x], t[x], level);
+    for (int c = 0; c < C; ++c) {
+      const float v = w * row[std::size_t(x) * C + c];
+      if constexpr (kAdd) out[std::size_t(x) * C + c] += v;
+      else out[std::size_t(x) * C + c] = v;
+    }
+  }
 }
 
 }  // namespace
@@ -149,7 +190,6 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   while (s.back() < smax) s.push_back(s.back() * 2.0f);
   std::vector<int> f(s.size(), 1);
   for (std::size_t k = 1; k < s.size(); ++k) f[k] = s[k] >= 4.0f ? f[k - 1] * 2 : 1;
-  const float top = s.back();
 
   // levels_[k] holds reduced-resolution level k (level_tmp_[k] its scratch); full-resolution
   // levels live in `img` itself, one after the other.
@@ -160,16 +200,36 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   Image& tmp = tmp_;
   Image& result = result_;
   if (result.width != W || result.height != H || result.channels != C) result = Image(W, H, C);
+  // Every pixel's bracket once, and per row the range of levels it uses, so that a level's
+  // pass skips the rows that take nothing from it.
+  if (bracket_k_.size() != n) {
+    bracket_k_.assign(n, 0);
+    bracket_t_.assign(n, 0.0f);
+  }
+  row_levels_.assign(std::size_t(H), {0, 0});
+  rows(pool, H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t row = std::size_t(y) * W;
+      int lo = int(s.size()), hi = 0;
+      for (int x = 0; x < W; ++x) {
+        std::uint8_t& k = bracket_k_[row + x];
+        float& t = bracket_t_[row + x];
+        bracket_of(s, sigma[row + x], k, t);
+        lo = std::min(lo, int(k) + (t == 1.0f ? 1 : 0));
+        hi = std::max(hi, int(k) + (t > 0.0f ? 1 : 0));
+      }
+      row_levels_[std::size_t(y)] = {lo, hi};
+    }
+  });
+  auto row_uses = [&](int y, int level) {
+    return row_levels_[std::size_t(y)].first <= level && level <= row_levels_[std::size_t(y)].second;
+  };
   // Level 0 (the sharp image) starts the result.
   rows(pool, H, [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       const float* src = img.pixel(0, y);
       float* out = result.pixel(0, y);
-      const float* sg = &sigma[std::size_t(y) * W];
-      for (int x = 0; x < W; ++x) {
-        const float w = level_weight(s, 0, std::clamp(sg[x], 0.0f, top));
-        for (int c = 0; c < C; ++c) out[std::size_t(x) * C + c] = w * src[std::size_t(x) * C + c];
-      }
+      weighted_row<false>(out, src, &bracket_k_[std::size_t(y) * W], &bracket_t_[std::size_t(y) * W], 0, W, C);
     }
   });
 
@@ -179,14 +239,9 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
       // Full resolution: blur the previous level in place and add this one as its rows are done.
       const double step = double(s[k]) * s[k] - variance;
       auto add_row = [&](int y, const float* row) {
+        if (!row_uses(y, int(k))) return;
         float* out = result.pixel(0, y);
-        const float* sg = &sigma[std::size_t(y) * W];
-        for (int x = 0; x < W; ++x) {
-          const float w = level_weight(s, k, std::clamp(sg[x], 0.0f, top));
-          if (w == 0.0f) continue;
-          for (int c = 0; c < C; ++c)
-            out[std::size_t(x) * C + c] += w * row[std::size_t(x) * C + c];
-        }
+        weighted_row<true>(out, row, &bracket_k_[std::size_t(y) * W], &bracket_t_[std::size_t(y) * W], int(k), W, C);
       };
       if (step > 0.0) {
         separable_blur(img, std::sqrt(step), pool, tmp, add_row);
@@ -213,7 +268,6 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   std::size_t first_reduced = 1;
   while (first_reduced < s.size() && f[first_reduced] == 1) ++first_reduced;
   if (first_reduced < s.size()) {
-    const float from = s[first_reduced - 1];
     // Bilinear taps of every reduced level stored at 1/f of full resolution, per full-resolution
     // column and row (pixel centres aligned, edges clamped).
     struct Tap {
@@ -236,16 +290,16 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
     }
     rows(pool, H, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
+        if (row_levels_[std::size_t(y)].second < int(first_reduced)) continue;
         float* out = result.pixel(0, y);
-        const float* sg = &sigma[std::size_t(y) * W];
+        const std::uint8_t* bk = &bracket_k_[std::size_t(y) * W];
+        const float* bt = &bracket_t_[std::size_t(y) * W];
         for (int x = 0; x < W; ++x) {
-          const float sp = std::clamp(sg[x], 0.0f, top);
-          if (!(sp > from)) continue;
-          std::size_t k = first_reduced - 1;  // s[k] < sp ≤ s[k + 1]
-          while (k + 1 < s.size() && s[k + 1] < sp) ++k;
+          const std::size_t k = bk[x];
+          if (k + 1 < first_reduced) continue;
           for (std::size_t j : {k, k + 1}) {
-            if (j < first_reduced || j >= s.size()) continue;
-            const float w = level_weight(s, j, sp);
+            if (j < first_reduced) continue;
+            const float w = weight_of(bk[x], bt[x], int(j));
             if (w == 0.0f) continue;
             const Image& L = levels_[j];
             const Tap tx = xtaps[j][std::size_t(x)], ty = ytaps[j][std::size_t(y)];

@@ -2,6 +2,8 @@
 // 2008, Sec. 4): every pixel is blurred with its own σ, the diffused blur value.
 #pragma once
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "dcshape/render/image.h"
@@ -29,6 +31,11 @@ class VariableBlur {
   // scratch, the full-resolution passes' scratch and the result.
   std::vector<Image> levels_, level_tmp_;
   Image tmp_, result_;
+  // Per pixel: the lower of the two levels that bracket its σ and the position between them;
+  // per row: the lowest and highest level any of its pixels takes a weight from.
+  std::vector<std::uint8_t> bracket_k_;
+  std::vector<float> bracket_t_;
+  std::vector<std::pair<int, int>> row_levels_;
 };
 
 /// One-shot form of VariableBlur::apply.
