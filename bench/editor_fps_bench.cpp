@@ -20,6 +20,7 @@
 #include "bench_common.h"
 #include "dcshape/deform/rig.h"
 #include "dcshape/deform/rig_presets.h"
+#include "dcshape/edit/view.h"
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
 
@@ -159,7 +160,7 @@ int main(int argc, char** argv) {
     }
     const std::string what = rig.has_cage() ? std::to_string(rig.cage.rest.size()) + "-vertex cage"
                                             : std::to_string(rig.handles.size()) + " points";
-    const double ps = std::min(0.5, std::sqrt(65536.0 / (double(d->document.width) * d->document.height)));
+    const double ps = drag_preview_scale(d->document.width, d->document.height);
     char size[32];
     std::snprintf(size, sizeof size, "%dx%d", int(d->document.width * ps), int(d->document.height * ps));
     std::printf("%-10s %9d %17s | %9s %8.1f %5.0f | %13.1f %10.0f | %.1f (frames %.2fx faster than full)\n", c.name.c_str(),

@@ -192,11 +192,10 @@ Status EditorApp::stop_recording(const std::string& path) {
 void EditorApp::autosave() {
   if (autosave_seconds_ <= 0 || !session_->modified()) return;
   const double t = now_s();
-  const bool stepped = session_->generation() != autosaved_generation_ && !session_->dragging_handle() &&
-                       !session_->dragging_local();
-  const bool due = session_->dragging_handle() || session_->dragging_local()
-                       ? t - last_autosave_ >= autosave_seconds_
-                       : false;
+  const bool dragging = session_->dragging_handle() || session_->dragging_local();
+  // After every completed step, and every autosave_seconds_ during a long drag.
+  const bool stepped = !dragging && session_->generation() != autosaved_generation_;
+  const bool due = dragging && t - last_autosave_ >= autosave_seconds_;
   if (!stepped && !due) return;
   const EditorSession::Snapshot snap = session_->snapshot();
   if (Status s = recovery_.save(path_, snap.document, snap.rig); !s) {
@@ -707,8 +706,7 @@ void EditorApp::update_image() {
   mesh_dirty_ = weights_dirty_ = true;  // and so do the mesh and weights overlays
   RenderOptions ro;
   // The preview: about 256² pixels (half size for poivron's 512²), unless set.
-  const double auto_scale = std::min(0.5, std::sqrt(65536.0 / (double(d.width) * d.height)));
-  ro.scale = dragging ? (preview_scale_ > 0 ? preview_scale_ : auto_scale) : 1.0;
+  ro.scale = dragging ? (preview_scale_ > 0 ? preview_scale_ : drag_preview_scale(d.width, d.height)) : 1.0;
   const double t0 = now_s();
   Status s = renderer_.render_into(d, ro, image_);
   render_ms_ = (now_s() - t0) * 1000.0;

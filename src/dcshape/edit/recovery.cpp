@@ -25,12 +25,23 @@ std::string default_recovery_dir() {
 
 RecoveryStore::RecoveryStore(std::string dir) : dir_(std::move(dir)) {}
 
-std::string RecoveryStore::stem(const std::string& document_path) const {
-  if (document_path.empty()) return (fs::path(dir_) / "untitled").string();
+namespace {
+
+// The document's absolute, normal path (the key of its recovery files); empty for none.
+fs::path absolute_document_path(const std::string& document_path) {
+  if (document_path.empty()) return {};
   std::error_code ec;
   fs::path abs = fs::absolute(document_path, ec);
   if (ec) abs = document_path;
-  const std::string key = abs.lexically_normal().string();
+  return abs.lexically_normal();
+}
+
+}  // namespace
+
+std::string RecoveryStore::stem(const std::string& document_path) const {
+  if (document_path.empty()) return (fs::path(dir_) / "untitled").string();
+  const fs::path abs = absolute_document_path(document_path);
+  const std::string key = abs.string();
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
   for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
   char hex[17];
@@ -50,8 +61,8 @@ Status RecoveryStore::save(const std::string& document_path, const Document& doc
   std::tm tm{};
   gmtime_r(&now, &tm);
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  fs::path abs = document_path.empty() ? fs::path() : fs::absolute(document_path, ec);
-  nlohmann::json meta = {{"version", 1}, {"document", abs.string()}, {"saved_at", when}};
+  nlohmann::json meta = {
+      {"version", 1}, {"document", absolute_document_path(document_path).string()}, {"saved_at", when}};
   return write_file_atomically(s + ".json", meta.dump(2) + "\n");
 }
 

@@ -130,14 +130,7 @@ void EditorSession::remove_handle(int i) {
 }
 
 Status EditorSession::set_cage(const std::vector<Vec2>& polygon) {
-  if (polygon.size() < 3)
-    return Error{"cage: needs at least 3 vertices, got " + std::to_string(polygon.size())};
-  for (std::size_t v = 0; v < polygon.size(); ++v)
-    if (!is_finite(polygon[v])) return Error{"cage: vertex " + std::to_string(v) + " is not a finite point"};
-  int ea = -1, eb = -1;
-  if (!is_simple(polygon, &ea, &eb))
-    return Error{"cage: edges " + std::to_string(ea) + " and " + std::to_string(eb) + " cross (a cage must not cross itself)"};
-  if (std::abs(signed_area(polygon)) < 1e-9) return Error{"cage: the polygon has zero area"};
+  if (Status ok = check_cage(polygon, "cage"); !ok) return ok;
   cancel_handle_drag();
   SessionStep s = begin_step(has_cage() ? "replace cage" : "add cage");
   cage_.rest = polygon;
@@ -176,8 +169,8 @@ Status EditorSession::set_rig(const Rig& rig) {
   std::vector<Vec2> polygon;
   if (rig.has_cage()) {
     polygon = rig.cage.target.empty() ? rig.cage.rest : rig.cage.target;
-    if (polygon.size() < 3 || std::abs(signed_area(polygon)) < 1e-9 || !is_simple(polygon))
-      return Error{"cage: the rig's cage has fewer than 3 vertices, zero area or crossing edges"};
+    if (Status ok = check_cage(polygon, rig.cage.target.empty() ? "rig: cage.rest" : "rig: cage.target"); !ok)
+      return ok;
   }
   cancel_handle_drag();
   SessionStep s = begin_step("load rig");
@@ -279,24 +272,24 @@ void EditorSession::wait_for_bind() {
   poll();
 }
 
-bool EditorSession::begin_handle_drag(int i) {
-  if (bind_state() != BindState::kReady || i < 0 || i >= int(handles_.size()) || dragging_local() || dragging_handle())
+bool EditorSession::start_rig_drag(int index, int count) {
+  if (bind_state() != BindState::kReady || index < 0 || index >= count || dragging_local() || dragging_handle())
     return false;
-  drag_handle_ = i;
   drag_start_doc_ = doc_;
   drag_start_handles_ = handles_;
   drag_start_cage_ = cage_;
   return true;
 }
 
+bool EditorSession::begin_handle_drag(int i) {
+  if (!start_rig_drag(i, int(handles_.size()))) return false;
+  drag_handle_ = i;
+  return true;
+}
+
 bool EditorSession::begin_cage_drag(int v) {
-  if (bind_state() != BindState::kReady || v < 0 || v >= int(cage_.target.size()) || dragging_local() ||
-      dragging_handle())
-    return false;
+  if (!start_rig_drag(v, int(cage_.target.size()))) return false;
   drag_cage_ = v;
-  drag_start_doc_ = doc_;
-  drag_start_handles_ = handles_;
-  drag_start_cage_ = cage_;
   return true;
 }
 

@@ -181,6 +181,9 @@ class EditorSession {
   SessionStep begin_step(const char* label) const;  // handles and cage before
   void commit_step(SessionStep s);                   // handles and cage after; binding stale
   void update_document();                            // deforms doc_ by the current transforms
+  // Checks that a drag of rig element `index` (of `count`) may start and takes the snapshot
+  // that the drag's undo step restores; the caller then sets which element is dragged.
+  bool start_rig_drag(int index, int count);
   void apply_step(const SessionStep& s, bool forward);
   bool deformation_reproduces_document() const;
 

@@ -1,6 +1,7 @@
 #include "dcshape/edit/view.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dcshape {
 
@@ -29,6 +30,11 @@ void View::fit_box(const Box2& box, double ww, double wh, double margin) {
 void View::actual_size(double w, double h, double ww, double wh) {
   zoom = 1.0;
   offset = Vec2{(ww - w) / 2, (wh - h) / 2};
+}
+
+double drag_preview_scale(int canvas_width, int canvas_height) {
+  const double pixels = std::max(1.0, double(canvas_width) * double(canvas_height));
+  return std::min(0.5, std::sqrt(65536.0 / pixels));
 }
 
 }  // namespace dcshape

@@ -31,4 +31,8 @@ struct View {
   static constexpr double kMaxZoom = 256.0;
 };
 
+/// The scale at which the editor renders while something is dragged: about 256² pixels
+/// (min(0.5, √(65536 / (width · height)))), half size for a 512² canvas. Canvas size in pixels.
+double drag_preview_scale(int canvas_width, int canvas_height);
+
 }  // namespace dcshape

@@ -104,6 +104,29 @@ double distance_to_boundary(const std::vector<Vec2>& poly, Vec2 p) {
   return distance(closest_on_boundary(poly, p).point, p);
 }
 
+Status check_cage(const std::vector<Vec2>& c, const std::string& where) {
+  if (c.size() < 3)
+    return Error{where + ": a cage needs at least 3 vertices, found " + std::to_string(c.size())};
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (!is_finite(c[i])) return Error{where + "[" + std::to_string(i) + "]: not finite"};
+  Box2 box;
+  for (Vec2 p : c) box.add(p);
+  const double scale = std::max(box.width(), box.height());
+  // Zero area: every vertex on one line (a crossing polygon whose lobes cancel, a bow tie, has
+  // a zero signed area too, but is named for its crossing below).
+  double fan = 0.0;
+  for (std::size_t i = 1; i + 1 < c.size(); ++i) fan += std::abs(cross(c[i] - c[0], c[i + 1] - c[0]));
+  if (!(0.5 * fan > 1e-9 * scale * scale)) return Error{where + ": the cage has zero area"};
+  int ea = 0, eb = 0;
+  if (!is_simple(c, &ea, &eb))
+    return Error{where + ": the cage is not simple: edge " + std::to_string(ea) + " (vertex " +
+                 std::to_string(ea) + " to " + std::to_string((ea + 1) % int(c.size())) + ") meets edge " +
+                 std::to_string(eb) + " (vertex " + std::to_string(eb) + " to " +
+                 std::to_string((eb + 1) % int(c.size())) + "); a cage must not cross itself"};
+  if (!(std::abs(signed_area(c)) > 1e-9 * scale * scale)) return Error{where + ": the cage has zero area"};
+  return Status::success();
+}
+
 Result<Domain> make_domain(const Document& doc, const Rig& rig, const DomainOptions& options,
                            const std::string& name) {
   if (rig.handle_count() < 1)
@@ -111,24 +134,7 @@ Result<Domain> make_domain(const Document& doc, const Rig& rig, const DomainOpti
   Domain dom;
   if (rig.has_cage()) {
     const std::vector<Vec2>& c = rig.cage.rest;
-    if (c.size() < 3)
-      return Error{name + ": cage.rest: a cage needs at least 3 vertices, found " + std::to_string(c.size())};
-    for (std::size_t i = 0; i < c.size(); ++i)
-      if (!is_finite(c[i])) return Error{name + ": cage.rest[" + std::to_string(i) + "]: not finite"};
-    const Box2 box = [&] {
-      Box2 b;
-      for (Vec2 p : c) b.add(p);
-      return b;
-    }();
-    const double scale = std::max(box.width(), box.height());
-    if (!(std::abs(signed_area(c)) > 1e-9 * scale * scale))
-      return Error{name + ": cage.rest: the cage has zero area"};
-    int ea = 0, eb = 0;
-    if (!is_simple(c, &ea, &eb))
-      return Error{name + ": cage.rest: the cage is not simple: edge " + std::to_string(ea) + " (vertex " +
-                   std::to_string(ea) + " to " + std::to_string((ea + 1) % int(c.size())) + ") meets edge " +
-                   std::to_string(eb) + " (vertex " + std::to_string(eb) + " to " +
-                   std::to_string((eb + 1) % int(c.size())) + ")"};
+    if (Status ok = check_cage(c, name + ": cage.rest"); !ok) return ok.error();
     dom.boundary = c;
     dom.is_cage = true;
   } else {

@@ -36,6 +36,12 @@ struct Domain {
 Result<Domain> make_domain(const Document& doc, const Rig& rig, const DomainOptions& options = {},
                            const std::string& name = "rig");
 
+/// A cage polygon (#V vertices, pixels, either orientation) usable as a domain: at least 3
+/// vertices, all finite, non-zero area (relative to its size), and simple (no two edges
+/// cross). Errors start with `where` ("rig: cage.rest", "cage") and name the crossing edges.
+/// The one check behind make_domain, the editor's cage tool and rigs loaded into the editor.
+Status check_cage(const std::vector<Vec2>& polygon, const std::string& where);
+
 /// Twice-signed area / 2 of a polygon, pixels²: positive when counter-clockwise in numbers.
 double signed_area(const std::vector<Vec2>& polygon);
 /// True when no two non-adjacent edges meet and no adjacent edges overlap (O(n²)). On false,
