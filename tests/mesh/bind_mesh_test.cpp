@@ -1,6 +1,8 @@
 // Domain checks, meshing, and the sample map.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dcshape/formats/document_io.h"
 #include "dcshape/mesh/bind_mesh.h"
 #include "dcshape/mesh/mesh_io.h"
@@ -57,6 +59,28 @@ TEST(Domain, BadRigsAreRefusedWithAReason) {
   EXPECT_EQ(err(cage), "ok");
   cage.handles.push_back(PointHandle{{300, 50}, {}, 0, 1});
   EXPECT_NE(err(cage).find("outside"), std::string::npos);
+}
+
+// check_cage: the one validation of a cage polygon (make_domain, the editor's cage tool and
+// rigs loaded into the editor), each refusal with its reason and the place.
+TEST(Domain, CheckCageNamesTheProblem) {
+  auto message = [](const std::vector<Vec2>& c) {
+    const Status s = check_cage(c, "here");
+    return s ? std::string() : s.error().message;
+  };
+  EXPECT_EQ(message({{0, 0}, {100, 0}, {100, 100}, {0, 100}}), "");
+  EXPECT_EQ(message({{0, 0}, {0, 100}, {100, 100}, {100, 0}}), "");  // the other orientation
+  EXPECT_NE(message({{0, 0}, {100, 0}}).find("here: a cage needs at least 3 vertices, found 2"), std::string::npos);
+  EXPECT_NE(message({{0, 0}, {100, 0}, {std::nan(""), 5}}).find("here[2]: not finite"), std::string::npos);
+  EXPECT_NE(message({{0, 0}, {100, 0}, {300, 0}}).find("zero area"), std::string::npos);  // collinear
+  // A symmetric bow tie has zero signed area, but its problem is the crossing, named by edges.
+  const std::string bowtie = message({{0, 0}, {500, 500}, {500, 0}, {0, 500}});
+  EXPECT_NE(bowtie.find("not simple: edge 0 (vertex 0 to 1) meets edge 2 (vertex 2 to 3)"), std::string::npos)
+      << bowtie;
+  EXPECT_NE(bowtie.find("must not cross itself"), std::string::npos);
+  // Tiny and huge cages are judged relative to their size.
+  EXPECT_EQ(message({{0, 0}, {1e-4, 0}, {1e-4, 1e-4}}), "");
+  EXPECT_EQ(message({{0, 0}, {1e7, 0}, {1e7, 1e7}}), "");
 }
 
 TEST(Domain, PolygonPredicates) {
