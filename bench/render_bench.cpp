@@ -29,7 +29,9 @@ struct Row {
   int cold_iterations;
   double warm_ms, warm_noblur_ms, warm_iterations;
   double direct_ms, max_error_255;
-  double export_ms;  // 2048² export, < 0 if not run
+  double warm_error_255;  // last warm frame against its direct solve
+  double export_ms;        // 2048² export, median of 3, < 0 if not run
+  double export_first_ms;  // the first of them
   double stage_ms[4];  // warm frames with blur, medians: raster, setup, solve, finish
   double peak_mb;
   int ok;
@@ -103,6 +105,21 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
     stages[2].push_back(r.stats().solve_ms);
     stages[3].push_back(r.stats().finish_ms);
   }
+  // The last warm frame against the direct solve of its own system: the error of a drag's
+  // frames (each converged to RenderOptions::warm_tolerance from the one before).
+  {
+    Result<std::vector<f4>> direct = solve_direct(r.system(), 1e-9, nullptr);
+    row.warm_error_255 = -1;
+    if (direct) {
+      const GridSystem& s = r.system();
+      double m = 0;
+      for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x)
+          for (int c = 0; c < 3; ++c)
+            m = std::max(m, double(std::fabs((*direct)[s.index(x, y)][c] - r.solution()[s.index(x, y)][c])));
+      row.warm_error_255 = m * 255.0;
+    }
+  }
   RenderOptions nb = o;
   nb.blur = false;
   for (int f = 0; f < frames; ++f) {
@@ -113,21 +130,29 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
   }
   row.warm_ms = median(warm);
   row.warm_noblur_ms = median(warm_nb);
-  row.warm_iterations = median(iters);
+  row.warm_iterations = 0;
+  for (double v : iters) row.warm_iterations += v / double(iters.size());
   for (int k = 0; k < 4; ++k) row.stage_ms[k] = median(stages[k]);
 
   if (export_2048) {
-    Renderer big(threads);
-    RenderOptions e;
-    e.width = 2048;
-    e.height = 2048;
-    t = now_ms();
-    Result<Image> img = big.render(loaded->document, e);
-    if (img) {
-      Result<std::string> png = encode_png(to_rgb8(*img));
-      (void)png;
+    // Render and PNG encoding, three times with a new renderer each: the first is what a new
+    // process pays (fresh memory), the median what a running editor pays.
+    std::vector<double> ex;
+    for (int k = 0; k < 3; ++k) {
+      Renderer big(threads);
+      RenderOptions e;
+      e.width = 2048;
+      e.height = 2048;
+      t = now_ms();
+      Result<Image> img = big.render(loaded->document, e);
+      if (img) {
+        Result<std::string> png = encode_png(to_rgb8(*img));
+        (void)png;
+      }
+      ex.push_back(now_ms() - t);
     }
-    row.export_ms = now_ms() - t;
+    row.export_first_ms = ex[0];
+    row.export_ms = median(ex);
   }
   row.peak_mb = peak_rss_mb();
   row.ok = 1;
@@ -155,8 +180,8 @@ int main(int argc, char** argv) {
 
   std::printf("# Rendering benchmark\n\nmachine: %s; build: %s; threads: %d; warm frames: %d\n\n",
               machine_name().c_str(), kBuildType, threads, frames);
-  std::printf("| dataset | size | segments | cold ms (iter) | warm ms | warm ms, no blur | warm iter | direct solve ms | direct / cold | max diff vs direct (1/255) | 2048² export ms | peak MiB |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| dataset | size | segments | cold ms (iter) | warm ms | warm ms, no blur | warm iter (mean) | direct solve ms | direct / cold | max diff vs direct (1/255) | last warm frame vs direct (1/255) | 2048² export ms (first, median of 3) | peak MiB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   int failures = 0;
   std::vector<Row> done;
@@ -170,12 +195,12 @@ int main(int argc, char** argv) {
       ++failures;
       continue;
     }
-    char exp[32] = "–";
-    if (row.export_ms >= 0) std::snprintf(exp, sizeof exp, "%.0f", row.export_ms);
-    std::printf("| %s | %d×%d | %d | %.1f (%d) | %.1f | %.1f | %.0f | %.0f | %.1f× | %.2f | %s | %.0f |\n", row.name,
+    char exp[48] = "–";
+    if (row.export_ms >= 0) std::snprintf(exp, sizeof exp, "%.0f, %.0f", row.export_first_ms, row.export_ms);
+    std::printf("| %s | %d×%d | %d | %.1f (%d) | %.1f | %.1f | %.1f | %.0f | %.1f× | %.2f | %.2f | %s | %.0f |\n", row.name,
                 row.width, row.height, row.segments, row.cold_ms, row.cold_iterations, row.warm_ms,
                 row.warm_noblur_ms, row.warm_iterations, row.direct_ms, row.direct_ms / row.cold_ms,
-                row.max_error_255, exp, row.peak_mb);
+                row.max_error_255, row.warm_error_255, exp, row.peak_mb);
     std::fflush(stdout);
     done.push_back(row);
   }
@@ -185,6 +210,9 @@ int main(int argc, char** argv) {
   for (const Row& row : done)
     std::printf("| %s | %.1f | %.1f | %.1f | %.1f |\n", row.name, row.stage_ms[0], row.stage_ms[1],
                 row.stage_ms[2], row.stage_ms[3]);
+  std::printf(
+      "\nCold renders converge to 0.5/255 per pixel (MultigridOptions::tolerance), warm frames to\n"
+      "1/255 (RenderOptions::warm_tolerance), each from the frame before.\n");
   std::printf("\nTargets (issue 3): warm ≤ 16 ms for poivron at 512², ≤ 33 ms for roses at its size, 2048² export of poivron ≤ 1500 ms.\n");
   return failures ? 1 : 0;
 }

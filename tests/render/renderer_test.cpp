@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "common/shapes.h"
+#include "dcshape/render/direct_solver.h"
 
 namespace dcshape {
 namespace {
@@ -150,6 +152,39 @@ TEST(Renderer, WarmRenderEqualsColdRender) {
     worst = std::max(worst, double(std::fabs(warm->data[i] - cold->data[i])));
   EXPECT_LT(worst, 3.0 / 255.0);
   EXPECT_LE(warm_iterations, r.stats().solve.iterations);
+}
+
+// A drag: 24 warm frames, each converged to warm_tolerance (1/255 change per iteration) from
+// the frame before. The error against the exact solution of each frame's system stays about
+// the tolerance (0.50/255 here; render_bench prints 0.4–1.2/255 for the bundled files): it does
+// not add up over the frames. Both relaxations run: few touched pixels (a small step of one
+// path) and many (every control point jiggled).
+TEST(Renderer, WarmFramesOfADragStayWithinTheirTolerance) {
+  Document doc = testing::random_document(120, 96, 20, 21);
+  Renderer r(2);
+  RenderOptions o;
+  o.blur = false;
+  ASSERT_TRUE(r.render(doc, o).ok());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> step(-1.0, 1.0);
+  double worst = 0.0;
+  for (int frame = 0; frame < 24; ++frame) {
+    const bool all = frame % 2 == 1;
+    for (std::size_t i = 0; i < doc.paths.size(); ++i)
+      for (Vec2& q : doc.paths[i].points)
+        if (all || i == 0) q += Vec2{step(rng), step(rng)};
+    Image out;
+    ASSERT_TRUE(r.render_into(doc, o, out).ok());
+    EXPECT_TRUE(r.stats().warm);
+    Result<std::vector<f4>> exact = solve_direct(r.system(), 0.0);
+    ASSERT_TRUE(exact.ok());
+    const GridSystem& s = r.system();
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x)
+        for (int c = 0; c < 3; ++c)
+          worst = std::max(worst, double(std::fabs(r.solution()[s.index(x, y)][c] - (*exact)[s.index(x, y)][c])));
+  }
+  EXPECT_LT(worst, 1.5 / 255.0);
 }
 
 // A few curves moved on a large canvas (few touched pixels): the warm start relaxes the old

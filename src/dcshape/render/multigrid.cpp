@@ -437,6 +437,17 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
   }
 }
 
+void MultigridSolver::smooth(const GridSystem& sys, std::vector<f4>& u, int sweeps, ThreadPool* pool) {
+  const Level& L = *levels_[0];
+  assert(L.nx == sys.width && L.ny == sys.height && u.size() == L.size());
+  for (int s = 0; s < sweeps; ++s)
+    for (int colour : {0, 1})
+      for_rows(pool, L.nx, L.ny, options_.parallel_min_pixels, [&](int j0, int j1) {
+        LevelOps::sweep(L.wx.data(), L.wy.data(), L.inv_diag.data(), sys.rhs.data(), u.data(), L.nx,
+                        L.stride, colour, j0, j1);
+      });
+}
+
 void MultigridSolver::apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z,
                                            ThreadPool* pool) {
   std::vector<f4> rr = r;

@@ -64,6 +64,11 @@ class MultigridSolver {
   /// size does not match) and the solution on return; padded layout as in GridSystem.
   SolveStats solve(const GridSystem& system, std::vector<f4>& u, ThreadPool* pool = nullptr);
 
+  /// `sweeps` red-black Gauss–Seidel sweeps of u toward A u = system.rhs on the finest grid
+  /// (padded layout; the operator of the last set/update_operator), in parallel: a cheap
+  /// relaxation of a warm start before solve().
+  void smooth(const GridSystem& system, std::vector<f4>& u, int sweeps, ThreadPool* pool = nullptr);
+
   /// u ← M⁻¹ r: one V-cycle from a zero guess (exposed for tests of the preconditioner).
   void apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool);
 

@@ -176,12 +176,20 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
 
   const auto t2 = std::chrono::steady_clock::now();
   if (!options.warm_start || !same_size) solution_.clear();
+  stats_.warm = solution_.size() == system_.padded_size();  // before the cascade's guess
   if (solution_.empty() && options.cascade_above_pixels > 0 &&
       static_cast<long long>(W) * H > options.cascade_above_pixels)
     cascade_initial_guess(doc, options);
-  if (options.warm_relax_sweeps > 0 && !many_changed && !rasterizer_.was_reset() &&
-      solution_.size() == system_.padded_size())
-    relax_changed_pixels(options.warm_relax_sweeps);
+  if (stats_.warm) {
+    // Few touched pixels: relax just them (serial, cheap); many (dense files): sweep the whole
+    // grid in parallel (roses: 5.7 → 4.6 iterations).
+    if (options.warm_relax_sweeps > 0 && !many_changed && !rasterizer_.was_reset())
+      relax_changed_pixels(options.warm_relax_sweeps);
+    else if (options.warm_relax_sweeps > 0)
+      solver_.smooth(system_, solution_, options.warm_relax_sweeps, pool_.get());
+    for (int ch = 0; ch < 4; ++ch)
+      solver_.options().tolerance[ch] = std::max(options.solver.tolerance[ch], options.warm_tolerance[ch]);
+  }
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
   stats_.solve_ms = ms_since(t2);
   if (!stats_.solve.converged)

@@ -30,12 +30,18 @@ struct RenderOptions {
   /// and starts from that solution, upsampled: nested iteration, about halving the work of a
   /// large export. 0 disables it.
   long long cascade_above_pixels = 1'000'000;
-  /// Warm start: when the curves touched few pixels (under 1/8 of the image), the previous
-  /// frame's solution is first relaxed by this many Gauss–Seidel sweeps over the touched pixels
-  /// and their 8 neighbours, where it is most wrong (a pixel the curve swept now belongs to the
-  /// other side), so that the solver needs fewer iterations. 0 disables it. The solver's
-  /// convergence test is unchanged.
+  /// Warm start: the previous frame's solution is first relaxed by this many Gauss–Seidel
+  /// sweeps, so that the solver needs fewer iterations: over the touched pixels and their 8
+  /// neighbours, where it is most wrong (a pixel the curve swept now belongs to the other side),
+  /// when the curves touched few pixels (under 1/8 of the image); over the whole grid, in
+  /// parallel, when they touched many. 0 disables it. The solver's convergence test is unchanged.
   int warm_relax_sweeps = 4;
+  /// Convergence test of a warm-started solve (R, G, B in colour units [0, 1], σ in output
+  /// pixels): no pixel changes by more than this in one iteration. The default is the issue's
+  /// definition of converged, 1/255 per pixel (σ: 0.05 px); a cold solve (an export, the first
+  /// frame, any size change) meets the stricter solver.tolerance. While an image is dragged each
+  /// frame starts from the last, so its error does not add up (render_bench prints it).
+  f4 warm_tolerance = {1.0f / 255, 1.0f / 255, 1.0f / 255, 0.05f};
   long long max_pixels = 64LL * 1024 * 1024;  ///< refuse larger outputs (memory guard)
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height here are ignored (taken from above)
@@ -46,6 +52,7 @@ struct RenderStats {
   double raster_ms = 0, setup_ms = 0, solve_ms = 0, finish_ms = 0, total_ms = 0;
   std::size_t crossings = 0;  ///< cut links found
   SolveStats solve;
+  bool warm = false;  ///< the solve started from the previous frame (warm_tolerance applied)
 };
 
 /// Control points farther out than this (pixels) are refused by the renderer: beyond it float
