@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "common/shapes.h"
 #include "dcshape/render/curve_raster.h"
 #include "dcshape/render/direct_solver.h"
@@ -112,6 +114,34 @@ TEST(Multigrid, SameResultOnOneAndTwoThreads) {
   a.solve(sys, ua, &one);
   b.solve(sys, ub, &two);
   EXPECT_LT(max_abs_difference(sys, ua, ub), 1e-5);
+}
+
+// The incremental hierarchy update (only the pixels the curves touched, the finest level read
+// in place from the system) builds the same levels as a full set_operator: the V-cycles agree
+// bit for bit, over several frames.
+TEST(Multigrid, UpdateOperatorEqualsSetOperator) {
+  Document doc = testing::random_document(150, 110, 20, 13);
+  GridSystem sys;
+  EdgeCoverage cov;
+  CurveRasterizer raster;
+  const RasterOptions ro{150, 110};
+  raster.rasterize(doc, ro, sys, cov);
+  MultigridSolver incremental;
+  incremental.set_operator(sys);
+  for (int frame = 0; frame < 4; ++frame) {
+    for (std::size_t i = 0; i < doc.paths.size(); i += 3)
+      for (Vec2& q : doc.paths[i].points) q += Vec2{0.8, -1.3};
+    raster.rasterize(doc, ro, sys, cov);
+    ASSERT_FALSE(raster.was_reset());
+    ASSERT_TRUE(incremental.update_operator(sys, raster.changed_pixels()));
+    MultigridSolver full;
+    full.set_operator(sys);
+    std::vector<f4> za, zb;
+    incremental.apply_preconditioner(sys.rhs, za, nullptr);
+    full.apply_preconditioner(sys.rhs, zb, nullptr);
+    ASSERT_EQ(za.size(), zb.size());
+    EXPECT_EQ(0, std::memcmp(za.data(), zb.data(), za.size() * sizeof(f4))) << "frame " << frame;
+  }
 }
 
 TEST(Multigrid, WarmStartFromTheSolutionStopsAtOnce) {

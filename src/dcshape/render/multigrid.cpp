@@ -84,10 +84,14 @@ void for_rows(ThreadPool* pool, int nx, int ny, int min_pixels, Body&& body) {
 
 }  // namespace
 
-// One grid: the operator (links, diagonal) and the work vectors of the V-cycle.
+// One grid: the operator (links, diagonal) and the work vectors of the V-cycle. Level 0 reads
+// the links and Dirichlet terms of the caller's GridSystem in place (no copy); coarser levels
+// own theirs.
 struct MultigridSolver::Level {
   int nx = 0, ny = 0, stride = 0;
-  std::vector<float> wx, wy, dir, inv_diag;
+  const float *wx = nullptr, *wy = nullptr, *dir = nullptr;  // the operator, read access
+  std::vector<float> own_wx, own_wy, own_dir;                 // storage of coarse levels
+  std::vector<float> inv_diag;
   std::vector<f4> x, b;
   std::vector<std::uint32_t> stamp;  // marks aggregates already recomputed in update_operator
   std::uint32_t stamp_generation = 0;
@@ -100,9 +104,14 @@ struct MultigridSolver::Level {
     nx = w;
     ny = h;
     stride = w + 2;
-    assign_big(wx, size(), 0.0f);
-    assign_big(wy, size(), 0.0f);
-    assign_big(dir, size(), 0.0f);
+    if (with_vectors) {
+      assign_big(own_wx, size(), 0.0f);
+      assign_big(own_wy, size(), 0.0f);
+      assign_big(own_dir, size(), 0.0f);
+      wx = own_wx.data();
+      wy = own_wy.data();
+      dir = own_dir.data();
+    }
     assign_big(inv_diag, size(), 0.0f);
     x.clear();
     b.clear();
@@ -227,10 +236,10 @@ void MultigridSolver::aggregate(const Level& F, Level& C, int I, int J) {
   if (has_x1) d += F.dir[f10];
   if (has_y1) d += F.dir[f01];
   if (has_x1 && has_y1) d += F.dir[f11];
-  C.dir[q] = d;
+  C.own_dir[q] = d;
   // Links leaving the aggregate to the east and to the south.
-  C.wx[q] = I + 1 < C.nx ? F.wx[f10] + (has_y1 ? F.wx[f11] : 0.0f) : 0.0f;
-  C.wy[q] = J + 1 < C.ny ? F.wy[f01] + (has_x1 ? F.wy[f11] : 0.0f) : 0.0f;
+  C.own_wx[q] = I + 1 < C.nx ? F.wx[f10] + (has_y1 ? F.wx[f11] : 0.0f) : 0.0f;
+  C.own_wy[q] = J + 1 < C.ny ? F.wy[f01] + (has_x1 ? F.wy[f11] : 0.0f) : 0.0f;
 }
 
 void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
@@ -238,9 +247,9 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
   if (levels_.empty()) levels_.push_back(std::make_unique<Level>());
   Level& L0 = *levels_[0];
   if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height, false);
-  L0.wx = sys.wx;
-  L0.wy = sys.wy;
-  L0.dir = sys.dir;
+  L0.wx = sys.wx.data();
+  L0.wy = sys.wy.data();
+  L0.dir = sys.dir.data();
   L0.finish_diagonal();
 
   // Coarsen by 2×2 aggregation until the grid is small enough for a dense factorization.
@@ -265,17 +274,11 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
 
 bool MultigridSolver::update_operator(const GridSystem& sys, const std::vector<std::size_t>& changed) {
   if (levels_.empty() || levels_[0]->nx != sys.width || levels_[0]->ny != sys.height) return false;
-  // Level 0: copy the changed pixels' Dirichlet terms and links (each link is stored at its
-  // upper-left pixel; both of a changed link's pixels are in the list), then their diagonals.
+  // Level 0 reads the system in place: only the changed pixels' diagonals are recomputed.
   Level& L0 = *levels_[0];
-  const std::size_t st = std::size_t(L0.stride);
-  for (std::size_t p : changed) {
-    L0.dir[p] = sys.dir[p];
-    L0.wx[p] = sys.wx[p];
-    L0.wx[p - 1] = sys.wx[p - 1];
-    L0.wy[p] = sys.wy[p];
-    L0.wy[p - st] = sys.wy[p - st];
-  }
+  L0.wx = sys.wx.data();
+  L0.wy = sys.wy.data();
+  L0.dir = sys.dir.data();
   for (std::size_t p : changed) L0.update_diagonal(p);
 
   // Coarser levels: recompute the aggregates that hold a changed pixel; a coarse diagonal also
@@ -370,7 +373,7 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
       if (from_zero) {
         LevelOps::sweep_from_zero(L.inv_diag.data(), L.b.data(), L.x.data(), L.nx, L.stride, j0, j1);
       } else {
-        LevelOps::sweep(L.wx.data(), L.wy.data(), L.inv_diag.data(), L.b.data(), L.x.data(), L.nx,
+        LevelOps::sweep(L.wx, L.wy, L.inv_diag.data(), L.b.data(), L.x.data(), L.nx,
                         L.stride, colour, j0, j1);
       }
     });
@@ -390,7 +393,7 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
   // Residual of the smoothed guess, summed straight into the coarse right-hand side.
   Level& C = *levels_[static_cast<std::size_t>(l) + 1];
   for_rows(pool, C.nx, C.ny, minpx, [&](int j0, int j1) {
-    LevelOps::restricted_residual(L.wx.data(), L.wy.data(), L.dir.data(), L.b.data(), L.x.data(),
+    LevelOps::restricted_residual(L.wx, L.wy, L.dir, L.b.data(), L.x.data(),
                                   L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
   });
   vcycle(l + 1, pool);
@@ -415,7 +418,7 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
       std::vector<std::array<double, 4>> part(static_cast<std::size_t>(chunks), {0, 0, 0, 0});
       for (int colour : {1, 0}) {
         auto body = [&](int j0, int j1, std::array<double, 4>& acc) {
-          LevelOps::sweep_dot(L.wx.data(), L.wy.data(), L.inv_diag.data(), L.b.data(), L.x.data(),
+          LevelOps::sweep_dot(L.wx, L.wy, L.inv_diag.data(), L.b.data(), L.x.data(),
                               L.nx, L.stride, colour, j0, j1, acc);
         };
         if (pool == nullptr || pool->size() == 1 || std::int64_t(L.nx) * L.ny < minpx) {
@@ -443,7 +446,7 @@ void MultigridSolver::smooth(const GridSystem& sys, std::vector<f4>& u, int swee
   for (int s = 0; s < sweeps; ++s)
     for (int colour : {0, 1})
       for_rows(pool, L.nx, L.ny, options_.parallel_min_pixels, [&](int j0, int j1) {
-        LevelOps::sweep(L.wx.data(), L.wy.data(), L.inv_diag.data(), sys.rhs.data(), u.data(), L.nx,
+        LevelOps::sweep(L.wx, L.wy, L.inv_diag.data(), sys.rhs.data(), u.data(), L.nx,
                         L.stride, colour, j0, j1);
       });
 }
@@ -475,7 +478,8 @@ void apply_operator(const GridSystem& s, const std::vector<f4>& x, std::vector<f
 }
 
 SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, ThreadPool* pool) {
-  assert(!levels_.empty() && levels_[0]->nx == sys.width && levels_[0]->ny == sys.height);
+  assert(!levels_.empty() && levels_[0]->nx == sys.width && levels_[0]->ny == sys.height &&
+         levels_[0]->wx == sys.wx.data());
   Level& L0 = *levels_[0];
   const std::size_t n = L0.size();
   const int nx = L0.nx, ny = L0.ny, stride = L0.stride;
@@ -518,7 +522,7 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
   };
 
   for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
-    LevelOps::residual(L0.wx.data(), L0.wy.data(), L0.dir.data(), sys.rhs.data(), u.data(),
+    LevelOps::residual(L0.wx, L0.wy, L0.dir, sys.rhs.data(), u.data(),
                        r.data(), nx, stride, j0, j1);
   });
   precondition_in_place(r, p, pool);  // p = z0
@@ -543,7 +547,7 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
     Partial pq = reduce([&](int j0, int j1, Partial& acc) {
       for (int j = j0; j < j1; ++j) {
         std::size_t k = L0.index(0, j);
-        const float *wx = L0.wx.data(), *wy = L0.wy.data(), *dir = L0.dir.data();
+        const float *wx = L0.wx, *wy = L0.wy, *dir = L0.dir;
         f4* qq = q.data();
         const f4* pp = p.data();
         f8 row2 = {0, 0, 0, 0, 0, 0, 0, 0};

@@ -51,7 +51,9 @@ class MultigridSolver {
   MultigridSolver& operator=(MultigridSolver&&) noexcept;
 
   /// Builds the level hierarchy for the links and Dirichlet terms of `system` (not its rhs).
-  /// Cost O(width · height); call again whenever the curves move.
+  /// Cost O(width · height); call again whenever the curves move. The finest level reads
+  /// `system`'s links and Dirichlet terms in place (no copy): keep it alive, and pass the same
+  /// system to update_operator and solve.
   void set_operator(const GridSystem& system, ThreadPool* pool = nullptr);
 
   /// Incremental set_operator: only the pixels in `changed` (padded indices: every pixel whose

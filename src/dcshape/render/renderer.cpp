@@ -65,13 +65,15 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   half.antialias = false;
   half.warm_start = false;
   half.solver.on_iteration = nullptr;
-  if (!coarse_) coarse_ = std::make_unique<Renderer>(pool_);
+  // The half-size renderer lives only for this guess: its memory (a quarter of this one's, and
+  // its own cascade's) is free again before the fine solve allocates its work vectors.
+  std::unique_ptr<Renderer> coarse = std::make_unique<Renderer>(pool_);
   Image scratch;
-  if (!coarse_->render_into(doc, half, scratch)) return;  // no guess: the fine solve starts cold
+  if (!coarse->render_into(doc, half, scratch)) return;  // no guess: the fine solve starts cold
   // Bilinear upsampling of the half-size solution (padded layouts); σ is in output pixels, so
   // it doubles with the size.
-  const GridSystem& cs = coarse_->system_;
-  const std::vector<f4>& cu = coarse_->solution_;
+  const GridSystem& cs = coarse->system_;
+  const std::vector<f4>& cu = coarse->solution_;
   const float sx = float(cs.width) / W, sy = float(cs.height) / H;
   const f4 scale{1.0f, 1.0f, 1.0f, 1.0f / std::sqrt(sx * sy)};
   assign_big(solution_, system_.padded_size(), f4{0, 0, 0, 0});

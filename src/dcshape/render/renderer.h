@@ -97,7 +97,6 @@ class Renderer {
   void cascade_initial_guess(const Document& doc, const RenderOptions& options);
 
   std::shared_ptr<ThreadPool> pool_;
-  std::unique_ptr<Renderer> coarse_;  // the half-size renderer of the cascade, made on demand
   CurveRasterizer rasterizer_;
   GridSystem system_;
   EdgeCoverage coverage_;
