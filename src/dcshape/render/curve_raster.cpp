@@ -205,7 +205,10 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
         const PolyVertex& a = poly[e];
         const PolyVertex& b = poly[e + 1];
         const double dx = b.x - a.x, dy = b.y - a.y;
-        const double len = std::hypot(dx, dy);
+        // The plain root (std::hypot, which guards against overflow, costs 3× as much); hypot
+        // only where the squares overflow (coordinates beyond 1e154, never from the readers).
+        double len = std::sqrt(dx * dx + dy * dy);
+        if (!std::isfinite(len)) len = std::hypot(dx, dy);
         if (len == 0.0) continue;
         // Crossings with the vertical lines x = i + 0.5 cut the vertical links (i, j)–(i, j+1).
         // A line counts when a and b lie strictly on different sides of it (half-open rule).
