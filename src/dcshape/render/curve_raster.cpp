@@ -103,11 +103,9 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
       cov.neighbour[pixel] = static_cast<std::int32_t>(across);
     }
   };
-  // cov.neighbour is −1 exactly on the pixels not yet done (it is set by the first term).
   // The west, east and south links of a band's pixel are the band's; the north link of its first
   // row is the band above's.
   auto pixel_done = [&](std::size_t p) {
-    if (cov.neighbour[p] >= 0) return;
     band.touched_pixels.push_back(p);
     const LinkBest& west = best_[p - 1];
     const LinkBest& here = best_[p];
@@ -118,21 +116,38 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
       impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
     if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
   };
+  // The pixels next to a cut link are marked in a bitmap of the band's rows first and then done
+  // in index order (once each, and walking the grid's arrays forward instead of in path order).
+  const std::size_t base = std::size_t(y0 + 1) * stride;
+  band.mark.resize((std::size_t(y1 - y0) * stride + 63) / 64, 0);  // all zero between calls
+  auto mark = [&](std::size_t p) {
+    const std::size_t bit = p - base;
+    band.mark[bit >> 6] |= std::uint64_t(1) << (bit & 63);
+  };
   for (std::size_t k : band.touched_x) {
-    pixel_done(k);
-    pixel_done(k + 1);
+    mark(k);
+    mark(k + 1);
   }
   const std::size_t last_row_begin = sys.index(0, y1 - 1);
   for (std::size_t k : band.touched_y) {
-    pixel_done(k);
-    if (k < last_row_begin) pixel_done(k + stride);  // else the pixel below is the next band's
+    mark(k);
+    if (k < last_row_begin) mark(k + stride);  // else the pixel below is the next band's
   }
   // Lower pixels of the band above's cut links on its last row.
   if (y0 > 0)
     for (int x = 0; x < sys.width; ++x) {
       const std::size_t p = sys.index(x, y0);
-      if (best_[p - stride].yb >= 0) pixel_done(p);
+      if (best_[p - stride].yb >= 0) mark(p);
     }
+  for (std::size_t w = 0; w < band.mark.size(); ++w) {
+    std::uint64_t bits = band.mark[w];
+    if (bits == 0) continue;
+    band.mark[w] = 0;
+    while (bits != 0) {
+      pixel_done(base + w * 64 + std::size_t(__builtin_ctzll(bits)));
+      bits &= bits - 1;
+    }
+  }
 }
 
 void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, GridSystem& sys,

@@ -74,6 +74,7 @@ class CurveRasterizer {
   struct Band {
     std::vector<Crossing> crossings;  // of its links, in path order per link
     std::vector<std::size_t> touched_x, touched_y, touched_pixels;
+    std::vector<std::uint64_t> mark;  // assembly's bitmap of the band's pixels, zero between calls
   };
   int band_of_row(int y) const { return y / band_rows_; }
   void merge_band(Band& band, int b, GridSystem& sys);
