@@ -184,11 +184,12 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
     cascade_initial_guess(doc, options);
   if (stats_.warm) {
     // Few touched pixels: relax just them (serial, cheap); many (dense files): sweep the whole
-    // grid in parallel (roses: 5.7 → 4.6 iterations).
-    if (options.warm_relax_sweeps > 0 && !many_changed && !rasterizer_.was_reset())
-      relax_changed_pixels(options.warm_relax_sweeps);
-    else if (options.warm_relax_sweeps > 0)
-      solver_.smooth(system_, solution_, options.warm_relax_sweeps, pool_.get());
+    // grid in parallel.
+    if (!many_changed && !rasterizer_.was_reset()) {
+      if (options.warm_relax_sweeps > 0) relax_changed_pixels(options.warm_relax_sweeps);
+    } else if (options.warm_smooth_sweeps > 0) {
+      solver_.smooth(system_, solution_, options.warm_smooth_sweeps, pool_.get());
+    }
     for (int ch = 0; ch < 4; ++ch)
       solver_.options().tolerance[ch] = std::max(options.solver.tolerance[ch], options.warm_tolerance[ch]);
   }

@@ -30,12 +30,15 @@ struct RenderOptions {
   /// and starts from that solution, upsampled: nested iteration, about halving the work of a
   /// large export. 0 disables it.
   long long cascade_above_pixels = 1'000'000;
-  /// Warm start: the previous frame's solution is first relaxed by this many Gauss–Seidel
-  /// sweeps, so that the solver needs fewer iterations: over the touched pixels and their 8
-  /// neighbours, where it is most wrong (a pixel the curve swept now belongs to the other side),
-  /// when the curves touched few pixels (under 1/8 of the image); over the whole grid, in
-  /// parallel, when they touched many. 0 disables it. The solver's convergence test is unchanged.
-  int warm_relax_sweeps = 4;
+  /// Warm start: the previous frame's solution is first relaxed by Gauss–Seidel sweeps, so that
+  /// the solver needs fewer iterations. When the curves touched few pixels (under 1/8 of the
+  /// image): this many sweeps over the touched pixels and their 8 neighbours, where it is most
+  /// wrong (a pixel the curve swept now belongs to the other side); poivron: 4.7 → 4.5
+  /// iterations from 4 to 8 sweeps. 0 disables it. The solver's convergence test is unchanged.
+  int warm_relax_sweeps = 8;
+  /// Warm start when the curves touched many pixels (dense files): this many sweeps over the
+  /// whole grid, in parallel (roses: 5.7 → 4.6 iterations). 0 disables it.
+  int warm_smooth_sweeps = 4;
   /// Convergence test of a warm-started solve (R, G, B in colour units [0, 1], σ in output
   /// pixels): no pixel changes by more than this in one iteration. The default is the issue's
   /// definition of converged, 1/255 per pixel (σ: 0.05 px); a cold solve (an export, the first
