@@ -33,7 +33,7 @@ struct RenderOptions {
   /// Warm start: the previous frame's solution is first relaxed by Gauss–Seidel sweeps, so that
   /// the solver needs fewer iterations. When the curves touched few pixels (under 1/8 of the
   /// image): this many sweeps over the touched pixels and their 8 neighbours, where it is most
-  /// wrong (a pixel the curve swept now belongs to the other side); poivron: 4.7 → 4.5
+  /// wrong (a pixel the curve swept now belongs to the other side); poivron: 4.7 → 4.4
   /// iterations from 4 to 8 sweeps. 0 disables it. The solver's convergence test is unchanged.
   int warm_relax_sweeps = 8;
   /// Warm start when the curves touched many pixels (dense files): this many sweeps over the
