@@ -38,6 +38,23 @@ struct Row {
   char error[256];
 };
 
+// The largest difference (R, G, B, in 1/255) between the renderer's last solution and a direct
+// CHOLMOD solve of the same system; −1 if the direct solve failed. *solve_ms (if given): the time
+// of the direct solve alone.
+double difference_from_direct_255(const Renderer& r, double* solve_ms = nullptr) {
+  const double t = now_ms();
+  Result<std::vector<f4>> direct = solve_direct(r.system(), 1e-9, nullptr);
+  if (solve_ms != nullptr) *solve_ms = now_ms() - t;
+  if (!direct) return -1;
+  const GridSystem& s = r.system();
+  double m = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        m = std::max(m, double(std::fabs((*direct)[s.index(x, y)][c] - r.solution()[s.index(x, y)][c])));
+  return m * 255.0;
+}
+
 Row run(const std::string& path, int frames, int threads, bool export_2048) {
   Row row{};
   std::snprintf(row.name, sizeof row.name, "%s", path.substr(path.find_last_of('/') + 1).c_str());
@@ -64,22 +81,7 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
   }
 
   // Baseline: the same discrete system by a sparse Cholesky factorization (CHOLMOD).
-  {
-    DirectSolveStats ds;
-    t = now_ms();
-    Result<std::vector<f4>> direct = solve_direct(r.system(), 1e-9, &ds);
-    row.direct_ms = now_ms() - t;
-    row.max_error_255 = -1;
-    if (direct) {
-      const GridSystem& s = r.system();
-      double m = 0;
-      for (int y = 0; y < s.height; ++y)
-        for (int x = 0; x < s.width; ++x)
-          for (int c = 0; c < 3; ++c)
-            m = std::max(m, double(std::fabs((*direct)[s.index(x, y)][c] - r.solution()[s.index(x, y)][c])));
-      row.max_error_255 = m * 255.0;
-    }
-  }
+  row.max_error_255 = difference_from_direct_255(r, &row.direct_ms);
 
   // Warm frames: every control point takes a random step of up to 2 px per frame, the renderer
   // starts from the previous frame. With and without the blur pass (the editor's drag preview).
@@ -107,19 +109,7 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
   }
   // The last warm frame against the direct solve of its own system: the error of a drag's
   // frames (each converged to RenderOptions::warm_tolerance from the one before).
-  {
-    Result<std::vector<f4>> direct = solve_direct(r.system(), 1e-9, nullptr);
-    row.warm_error_255 = -1;
-    if (direct) {
-      const GridSystem& s = r.system();
-      double m = 0;
-      for (int y = 0; y < s.height; ++y)
-        for (int x = 0; x < s.width; ++x)
-          for (int c = 0; c < 3; ++c)
-            m = std::max(m, double(std::fabs((*direct)[s.index(x, y)][c] - r.solution()[s.index(x, y)][c])));
-      row.warm_error_255 = m * 255.0;
-    }
-  }
+  row.warm_error_255 = difference_from_direct_255(r);
   RenderOptions nb = o;
   nb.blur = false;
   for (int f = 0; f < frames; ++f) {

@@ -125,7 +125,7 @@ void EditorApp::run_pending() {
 // Cancel (or a new export) drops the result and nothing is written.
 struct EditorApp::ExportJob {
   std::thread worker;
-  std::atomic<bool> done{false}, cancelled{false};
+  std::atomic<bool> done{false};
   std::string path, error;
   Image image;
   ~ExportJob() {
@@ -155,15 +155,13 @@ void EditorApp::start_export(const std::string& path) {
 
 void EditorApp::cancel_export() {
   if (!export_) return;
-  export_->cancelled.store(true);
   export_.reset();  // joins: the render finishes, its image is dropped
   message_ = "export cancelled; nothing written";
 }
 
 void EditorApp::poll_export() {
   if (!export_ || !export_->done.load()) return;
-  std::shared_ptr<ExportJob> job = std::move(export_);
-  export_.reset();
+  const std::shared_ptr<ExportJob> job = std::move(export_);
   if (!job->error.empty()) {
     message_ = job->error;
     return;

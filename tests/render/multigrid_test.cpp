@@ -27,27 +27,21 @@ struct Case {
 
 class MultigridOracle : public ::testing::TestWithParam<Case> {};
 
-TEST_P(MultigridOracle, MatchesDirectSolve) {
-  const Case c = GetParam();
-  const Document doc = testing::random_document(c.w, c.h, c.curves, c.seed);
+// Rasterizes a random document, solves it to 1e-7 with `mo` on `threads` threads and checks the
+// result against the direct solve of the same system within 1e-4.
+void expect_matches_direct_solve(const Document& doc, int w, int h, MultigridOptions mo, int threads) {
   GridSystem sys;
   EdgeCoverage cov;
   CurveRasterizer raster;
-  RasterOptions ro;
-  ro.width = c.w;
-  ro.height = c.h;
-  raster.rasterize(doc, ro, sys, cov);
-
-  MultigridOptions mo;
+  raster.rasterize(doc, RasterOptions{w, h}, sys, cov);
   mo.tolerance = f4{1e-7f, 1e-7f, 1e-7f, 1e-7f};
   mo.max_iterations = 500;
   MultigridSolver mg(mo);
-  ThreadPool pool(2);
+  ThreadPool pool(threads);
   mg.set_operator(sys, &pool);
   std::vector<f4> u;
   const SolveStats st = mg.solve(sys, u, &pool);
   EXPECT_TRUE(st.converged) << st.iterations;
-
   // Regions that touch no curve are singular in the direct solve; a tiny shift picks 0 there
   // as the multigrid's coarsest solve does. Random curves over the whole canvas leave none.
   Result<std::vector<f4>> direct = solve_direct(sys, 0.0);
@@ -55,14 +49,18 @@ TEST_P(MultigridOracle, MatchesDirectSolve) {
   EXPECT_LT(max_abs_difference(sys, u, *direct), 1e-4) << "iterations " << st.iterations;
 }
 
+TEST_P(MultigridOracle, MatchesDirectSolve) {
+  const Case c = GetParam();
+  expect_matches_direct_solve(testing::random_document(c.w, c.h, c.curves, c.seed), c.w, c.h, {}, 2);
+}
+
 INSTANTIATE_TEST_SUITE_P(SmallCanvases, MultigridOracle,
                          ::testing::Values(Case{17, 13, 6, 1}, Case{40, 30, 12, 2}, Case{64, 64, 25, 3},
                                            Case{33, 65, 10, 4}, Case{100, 7, 8, 5}, Case{128, 96, 60, 6}));
 
-// The fused passes split the rows into bands, one per thread, and finish the rows around each
-// band boundary afterwards: every level in parallel (no size threshold), odd and even sizes,
-// one to three threads (two boundaries), and other (symmetric) smoothing counts, against the
-// direct solve.
+// Every level in parallel (no size threshold, so that even coarse levels split their rows
+// between threads), odd and even sizes, one to three threads, and other (symmetric) smoothing
+// counts, against the direct solve.
 struct BandCase {
   int w, h, threads, pre, post;
 };
@@ -71,26 +69,12 @@ class MultigridBands : public ::testing::TestWithParam<BandCase> {};
 
 TEST_P(MultigridBands, MatchesDirectSolve) {
   const BandCase c = GetParam();
-  const Document doc = testing::random_document(c.w, c.h, 30, unsigned(c.w * 31 + c.h));
-  GridSystem sys;
-  EdgeCoverage cov;
-  CurveRasterizer raster;
-  raster.rasterize(doc, RasterOptions{c.w, c.h}, sys, cov);
   MultigridOptions mo;
-  mo.tolerance = f4{1e-7f, 1e-7f, 1e-7f, 1e-7f};
-  mo.max_iterations = 500;
   mo.parallel_min_pixels = 0;
   mo.pre_smooth = c.pre;
   mo.post_smooth = c.post;
-  MultigridSolver mg(mo);
-  ThreadPool pool(c.threads);
-  mg.set_operator(sys, &pool);
-  std::vector<f4> u;
-  const SolveStats st = mg.solve(sys, u, &pool);
-  EXPECT_TRUE(st.converged) << st.iterations;
-  Result<std::vector<f4>> direct = solve_direct(sys, 0.0);
-  ASSERT_TRUE(direct.ok()) << direct.error().message;
-  EXPECT_LT(max_abs_difference(sys, u, *direct), 1e-4) << "iterations " << st.iterations;
+  expect_matches_direct_solve(testing::random_document(c.w, c.h, 30, unsigned(c.w * 31 + c.h)), c.w, c.h, mo,
+                              c.threads);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bands, MultigridBands,

@@ -24,6 +24,21 @@ bool same(const std::vector<PointHandle>& a, const std::vector<PointHandle>& b) 
 
 bool same(const Cage& a, const Cage& b) { return a.rest == b.rest && a.target == b.target; }
 
+// The index i < n whose position_of(i) is nearest p within radius (canvas pixels), or −1.
+template <class PositionOf>
+int nearest_within(int n, PositionOf&& position_of, Vec2 p, double radius) {
+  int best = -1;
+  double best_d = radius;
+  for (int i = 0; i < n; ++i) {
+    const double d = distance(position_of(i), p);
+    if (d <= best_d) {
+      best = i;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
 Rig rig_of(const std::vector<PointHandle>& handles, const Cage& cage) {
   Rig r;
   r.handles = handles;
@@ -62,31 +77,13 @@ Vec2 EditorSession::handle_position(int i) const {
 }
 
 int EditorSession::handle_at(Vec2 p, double radius) const {
-  int best = -1;
-  double best_d = radius;
-  for (int i = 0; i < int(handles_.size()); ++i) {
-    const double d = distance(handle_position(i), p);
-    if (d <= best_d) {
-      best = i;
-      best_d = d;
-    }
-  }
-  return best;
+  return nearest_within(int(handles_.size()), [&](int i) { return handle_position(i); }, p, radius);
 }
 
 Vec2 EditorSession::cage_vertex(int v) const { return cage_.target[std::size_t(v)]; }
 
 int EditorSession::cage_vertex_at(Vec2 p, double radius) const {
-  int best = -1;
-  double best_d = radius;
-  for (int v = 0; v < int(cage_.target.size()); ++v) {
-    const double d = distance(cage_.target[std::size_t(v)], p);
-    if (d <= best_d) {
-      best = v;
-      best_d = d;
-    }
-  }
-  return best;
+  return nearest_within(int(cage_.target.size()), [&](int v) { return cage_vertex(v); }, p, radius);
 }
 
 void EditorSession::push(SessionStep step) {

@@ -135,29 +135,19 @@ inline float weight_of(int k, float t, int level) {
 }
 
 // out[x·C + c] (+)= weight_of(k[x], t[x], level) · row[x·C + c] for x < W; kAdd: add, else set.
-// The channel count is a template argument for the common case (RGB), so that the channel
-// loop unrolls.
-template <bool kAdd, int kC>
-void weighted_row_fixed(float* out, const float* row, const std::uint8_t* k, const float* t, int level, int W) {
-  for (int x = 0; x < W; ++x) {
-    const float w = weight_of(k[x], t[x], level);
-    for (int c = 0; c < kC; ++c) {
-      const float v = w * row[std::size_t(x) * kC + c];
-      if constexpr (kAdd) out[std::size_t(x) * kC + c] += v;
-      else out[std::size_t(x) * kC + c] = v;
-    }
-  }
-}
-
-template <bool kAdd>
+// kC > 0 fixes the channel count at compile time (RGB, so that the channel loop unrolls);
+// kC = 0 takes it from C.
+template <bool kAdd, int kC = 0>
 void weighted_row(float* out, const float* row, const std::uint8_t* k, const float* t, int level, int W, int C) {
-  if (C == 3) return weighted_row_fixed<kAdd, 3>(out, row, k, t, level, W);
+  if constexpr (kC == 0)
+    if (C == 3) return weighted_row<kAdd, 3>(out, row, k, t, level, W, C);
+  const int channels = kC > 0 ? kC : C;
   for (int x = 0; x < W; ++x) {
     const float w = weight_of(k[x], t[x], level);
-    for (int c = 0; c < C; ++c) {
-      const float v = w * row[std::size_t(x) * C + c];
-      if constexpr (kAdd) out[std::size_t(x) * C + c] += v;
-      else out[std::size_t(x) * C + c] = v;
+    for (int c = 0; c < channels; ++c) {
+      const float v = w * row[std::size_t(x) * channels + c];
+      if constexpr (kAdd) out[std::size_t(x) * channels + c] += v;
+      else out[std::size_t(x) * channels + c] = v;
     }
   }
 }
