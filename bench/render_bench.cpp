@@ -133,10 +133,11 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
       RenderOptions e;
       e.width = 2048;
       e.height = 2048;
+      e.keep_work_memory = false;  // as `dcshape render` and the editor's export
       t = now_ms();
       Result<Image> img = big.render(loaded->document, e);
       if (img) {
-        Result<std::string> png = encode_png(to_rgb8(*img));
+        Result<std::string> png = encode_png(to_rgb8(*img, &big.pool()), &big.pool());
         (void)png;
       }
       ex.push_back(now_ms() - t);

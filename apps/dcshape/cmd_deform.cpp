@@ -92,11 +92,12 @@ Runner add_deform_command(CLI::App& app) {
       Renderer renderer(args->options.solver.threads);
       RenderOptions ro;
       ro.scale = args->png_scale;
+      ro.keep_work_memory = false;
       const auto t = std::chrono::steady_clock::now();
       Result<Image> img = renderer.render(*out, ro);
       if (!img) return fail(args->output + ": " + img.error().message);
       render_ms = ms_since(t);
-      if (Status s = write_png(to_rgb8(*img), args->png); !s) return fail(s.error());
+      if (Status s = write_png(to_rgb8(*img, &renderer.pool()), args->png, &renderer.pool()); !s) return fail(s.error());
     }
 
     rusage u{};

@@ -134,9 +134,11 @@ Runner add_edit_command(CLI::App& app) {
     if (Status st = save_document(doc, args->out); !st) return fail(st.error());
     if (!args->png.empty()) {
       Renderer renderer;
-      Result<Image> img = renderer.render(doc);
+      RenderOptions ro;
+      ro.keep_work_memory = false;  // one image
+      Result<Image> img = renderer.render(doc, ro);
       if (!img) return fail(args->out + ": " + img.error().message);
-      if (Status st = write_png(to_rgb8(*img), args->png); !st) return fail(st.error());
+      if (Status st = write_png(to_rgb8(*img, &renderer.pool()), args->png, &renderer.pool()); !st) return fail(st.error());
     }
     if (args->json) {
       print_json({{"file", args->file},

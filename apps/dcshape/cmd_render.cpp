@@ -43,6 +43,7 @@ Runner add_render_command(CLI::App& app) {
     ro.blur = !args->no_blur;
     ro.antialias = !args->no_aa;
     ro.max_pixels = args->max_pixels;
+    ro.keep_work_memory = false;  // one image: scratch is freed as soon as it is done with
     // A progress line on stderr once a render has taken more than a second.
     const auto start = std::chrono::steady_clock::now();
     bool progress_shown = false;
@@ -58,7 +59,7 @@ Runner add_render_command(CLI::App& app) {
     Result<Image> img = renderer.render(loaded->document, ro);
     if (progress_shown) std::fprintf(stderr, "\n");
     if (!img) return fail(args->file + ": " + img.error().message);
-    if (Status st = write_png(to_rgb8(*img), args->out); !st) return fail(st.error());
+    if (Status st = write_png(to_rgb8(*img, &renderer.pool()), args->out, &renderer.pool()); !st) return fail(st.error());
     const RenderStats& rs = renderer.stats();
     if (args->json) {
       print_json({{"file", args->file},

@@ -127,7 +127,8 @@ struct EditorApp::ExportJob {
   std::thread worker;
   std::atomic<bool> done{false};
   std::string path, error;
-  Image image;
+  int width = 0, height = 0;
+  std::string png;  // the encoded file, written by the UI thread unless cancelled
   ~ExportJob() {
     if (worker.joinable()) worker.join();
   }
@@ -139,14 +140,20 @@ void EditorApp::start_export(const std::string& path) {
   job->path = path;
   RenderOptions ro;
   ro.scale = export_scale_;
+  ro.keep_work_memory = false;  // one image: free the scratch as soon as it is done with
   ExportJob* j = job.get();
   job->worker = std::thread([j, doc = session_->document(), ro] {
     Renderer r(2);
     Result<Image> img = r.render(doc, ro);
-    if (img)
-      j->image = std::move(*img);
-    else
-      j->error = img.error().message;
+    Result<std::string> png = img ? encode_png(to_rgb8(*img, &r.pool()), &r.pool())
+                                  : Result<std::string>(img.error());
+    if (png) {
+      j->width = img->width;
+      j->height = img->height;
+      j->png = std::move(*png);
+    } else {
+      j->error = png.error().message;
+    }
     j->done.store(true);
   });
   export_ = job;
@@ -166,9 +173,9 @@ void EditorApp::poll_export() {
     message_ = job->error;
     return;
   }
-  const Status s = write_png(to_rgb8(job->image), job->path);
-  message_ = s ? "exported " + job->path + " (" + std::to_string(job->image.width) + " x " +
-                     std::to_string(job->image.height) + ")"
+  const Status s = write_file_atomically(job->path, job->png);
+  message_ = s ? "exported " + job->path + " (" + std::to_string(job->width) + " x " +
+                     std::to_string(job->height) + ")"
                : s.error().message;
 }
 

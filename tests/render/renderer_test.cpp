@@ -154,6 +154,36 @@ TEST(Renderer, WarmRenderEqualsColdRender) {
   EXPECT_LE(warm_iterations, r.stats().solve.iterations);
 }
 
+// keep_work_memory = false frees scratch mid-render: the image is bit-identical to a render
+// that keeps it (also through the cascade of a large render), and the renderer stays usable:
+// its next frames (one keeping, one not) equal a new renderer's.
+TEST(Renderer, OneShotRenderFreesScratchAndChangesNothing) {
+  Document doc = testing::random_document(160, 120, 25, 9);
+  RenderOptions keep;
+  keep.cascade_above_pixels = 10'000;  // 160 × 120 cascades once
+  RenderOptions once = keep;
+  once.keep_work_memory = false;
+  Renderer a(2), b(2);
+  Result<Image> ka = a.render(doc, keep), ob = b.render(doc, once);
+  ASSERT_TRUE(ka.ok() && ob.ok());
+  EXPECT_EQ(ka->data, ob->data);
+  for (int frame = 0; frame < 3; ++frame) {
+    for (Path& p : doc.paths)
+      for (Vec2& q : p.points) q += Vec2{0.8, 0.4};
+    const RenderOptions& o = frame == 1 ? once : keep;
+    Result<Image> next_a = a.render(doc, o), next_b = b.render(doc, o);
+    ASSERT_TRUE(next_a.ok() && next_b.ok());
+    EXPECT_EQ(next_a->data, next_b->data) << "frame " << frame;
+    Renderer fresh(2);
+    Result<Image> c = fresh.render(doc, keep);
+    ASSERT_TRUE(c.ok());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < c->data.size(); ++i)
+      worst = std::max(worst, double(std::fabs(next_b->data[i] - c->data[i])));
+    EXPECT_LT(worst, 3.0 / 255.0) << "frame " << frame;
+  }
+}
+
 // A drag: 24 warm frames, each converged to warm_tolerance (1/255 change per iteration) from
 // the frame before. The error against the exact solution of each frame's system stays about
 // the tolerance (0.50/255 here; render_bench prints 0.4–1.2/255 for the bundled files): it does

@@ -66,7 +66,7 @@ void separable_blur(Image& img, double sigma, ThreadPool* pool, Image& tmp, RowD
   const int r = static_cast<int>(k.size() / 2), taps = 2 * r + 1;
   const int W = img.width, H = img.height, C = img.channels;
   const std::size_t rowlen = std::size_t(W) * C;
-  if (tmp.width != W || tmp.height != H || tmp.channels != C) tmp = Image(W, H, C);
+  if (tmp.width != W || tmp.height != H || tmp.channels != C) tmp = Image(W, H, C, pool);
   // Horizontal: a row padded by r clamped pixels on each side.
   rows(pool, H, [&](int y0, int y1) {
     std::vector<float> pad(std::size_t(W + 2 * r) * C);
@@ -99,7 +99,7 @@ void separable_blur(Image& img, double sigma, ThreadPool* pool, Image& tmp, RowD
 // out = 2 × 2 averages of in (the last row/column repeats when a size is odd).
 void downsample(const Image& in, Image& out, ThreadPool* pool) {
   const int W = (in.width + 1) / 2, H = (in.height + 1) / 2, C = in.channels;
-  if (out.width != W || out.height != H || out.channels != C) out = Image(W, H, C);
+  if (out.width != W || out.height != H || out.channels != C) out = Image(W, H, C, pool);
   rows(pool, H, [&](int ya, int yb) {
     for (int y = ya; y < yb; ++y)
       for (int x = 0; x < W; ++x) {
@@ -189,12 +189,12 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   }
   Image& tmp = tmp_;
   Image& result = result_;
-  if (result.width != W || result.height != H || result.channels != C) result = Image(W, H, C);
+  if (result.width != W || result.height != H || result.channels != C) result = Image(W, H, C, pool);
   // Every pixel's bracket once, and per row the range of levels it uses, so that a level's
   // pass skips the rows that take nothing from it.
   if (bracket_k_.size() != n) {
-    bracket_k_.assign(n, 0);
-    bracket_t_.assign(n, 0.0f);
+    assign_big(bracket_k_, n, std::uint8_t(0), pool);
+    assign_big(bracket_t_, n, 0.0f, pool);
   }
   row_levels_.assign(std::size_t(H), {0, 0});
   rows(pool, H, [&](int y0, int y1) {

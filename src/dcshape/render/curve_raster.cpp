@@ -150,17 +150,25 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   }
 }
 
+void CurveRasterizer::release_memory() {
+  std::vector<LinkBest>().swap(best_);
+  std::vector<Band>().swap(bands_);
+  decltype(pending_)().swap(pending_);
+  std::vector<std::size_t>().swap(changed_);
+  width_ = height_ = 0;  // the next call starts over
+}
+
 void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, GridSystem& sys,
                                 EdgeCoverage& cov, ThreadPool* pool) {
   const int W = opt.width, H = opt.height;
   const std::size_t n = std::size_t(W + 2) * (H + 2);
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||
       cov.distance.size() != n) {
-    sys.reset(W, H);
-    assign_big(best_, n, LinkBest{});
-    assign_big(cov.distance, n, kInf);
-    assign_big(cov.other, n, f4{0, 0, 0, 0});
-    assign_big(cov.neighbour, n, std::int32_t(-1));
+    sys.reset(W, H, pool);
+    assign_big(best_, n, LinkBest{}, pool);
+    assign_big(cov.distance, n, kInf, pool);
+    assign_big(cov.other, n, f4{0, 0, 0, 0}, pool);
+    assign_big(cov.neighbour, n, std::int32_t(-1), pool);
     bands_.clear();
     changed_.clear();
     width_ = W;

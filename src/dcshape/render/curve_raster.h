@@ -54,6 +54,9 @@ class CurveRasterizer {
   const std::vector<std::size_t>& changed_pixels() const { return changed_; }
   /// True when the last call rebuilt the whole system (first call, or a new output size).
   bool was_reset() const { return reset_; }
+  /// Frees the per-link table and the bands kept for the next call's incremental update (16
+  /// bytes per pixel and more); the next call then rebuilds the system and coverage.
+  void release_memory();
 
  private:
   struct Crossing {

@@ -18,6 +18,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "dcshape/util/thread_pool.h"
+
 namespace dcshape {
 
 /// Four floats: the channels R, G, B, blur of one pixel (GCC/Clang vector extension: SIMD).
@@ -35,8 +37,9 @@ struct GridSystem {
   std::size_t padded_size() const { return std::size_t(stride) * (height + 2); }
   std::size_t index(int x, int y) const { return std::size_t(y + 1) * stride + (x + 1); }
 
-  /// Resizes to w × h with every inner link 1 (no curves), ghosts 0, no Dirichlet terms.
-  void reset(int w, int h);
+  /// Resizes to w × h with every inner link 1 (no curves), ghosts 0, no Dirichlet terms. New
+  /// storage is first touched by `pool`'s threads (big_buffer.h).
+  void reset(int w, int h, ThreadPool* pool = nullptr);
 };
 
 }  // namespace dcshape

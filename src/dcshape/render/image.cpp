@@ -13,29 +13,28 @@
 
 namespace dcshape {
 
-Image8 to_rgb8(const Image& image) {
+Image8 to_rgb8(const Image& image, ThreadPool* pool) {
   Image8 out;
   out.width = image.width;
   out.height = image.height;
   out.channels = 3;
-  out.data.resize(std::size_t(image.width) * image.height * 3);
-  const std::size_t n = std::size_t(image.width) * image.height;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const float v = std::clamp(image.data[i * image.channels + c], 0.0f, 1.0f);
-      out.data[i * 3 + c] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
-    }
-  }
+  assign_big(out.data, std::size_t(image.width) * image.height * 3, std::uint8_t(0), pool);
+  const int C = image.channels;
+  auto rows = [&](std::int64_t y0, std::int64_t y1) {
+    for (std::size_t i = std::size_t(y0) * image.width; i < std::size_t(y1) * image.width; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const float v = std::clamp(image.data[i * C + c], 0.0f, 1.0f);
+        out.data[i * 3 + c] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);  // round half up
+      }
+  };
+  if (pool != nullptr)
+    pool->parallel_for(image.height, rows, 64);
+  else
+    rows(0, image.height);
   return out;
 }
 
 namespace {
-
-void png_append(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
-  out->append(reinterpret_cast<const char*>(data), length);
-}
-void png_no_flush(png_structp) {}
 
 struct PngReadState {
   const std::string* bytes;
@@ -51,40 +50,8 @@ void png_read_from(png_structp png, png_bytep data, png_size_t length) {
 
 }  // namespace
 
-Result<std::string> encode_png(const Image8& image) {
-  if (image.width <= 0 || image.height <= 0 || (image.channels != 3 && image.channels != 4))
-    return Error{"cannot encode an empty image as PNG"};
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (!png || !info) {
-    png_destroy_write_struct(&png, &info);
-    return Error{"libpng could not be initialized"};
-  }
-  std::string out;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return Error{"libpng failed while encoding"};
-  }
-  png_set_write_fn(png, &out, png_append, png_no_flush);
-  png_set_IHDR(png, info, image.width, image.height, 8,
-               image.channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Diffusion curve images are smooth: the "up" filter alone compresses them within 2 % of
-  // libpng's adaptive choice of all five filters, in about half the time (poivron at 2048²:
-  // 96 ms against 174 ms, 857 KB against 840 KB).
-  png_set_compression_level(png, 3);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-  png_write_info(png, info);
-  const std::size_t stride = std::size_t(image.width) * image.channels;
-  for (int y = 0; y < image.height; ++y)
-    png_write_row(png, const_cast<png_bytep>(image.data.data() + stride * y));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return out;
-}
-
-Status write_png(const Image8& image, const std::string& path) {
-  Result<std::string> bytes = encode_png(image);
+Status write_png(const Image8& image, const std::string& path, ThreadPool* pool) {
+  Result<std::string> bytes = encode_png(image, pool);
   if (!bytes) return Error{path + ": " + bytes.error().message};
   return write_file_atomically(path, *bytes);
 }

@@ -7,6 +7,7 @@
 
 #include "dcshape/util/big_buffer.h"
 #include "dcshape/util/result.h"
+#include "dcshape/util/thread_pool.h"
 
 namespace dcshape {
 
@@ -19,8 +20,9 @@ struct Image {
   std::vector<float> data;  ///< width·height·channels
 
   Image() = default;
-  Image(int w, int h, int c) : width(w), height(h), channels(c) {
-    assign_big(data, std::size_t(w) * h * c, 0.0f);
+  /// All zero; large images are first touched by `pool`'s threads (big_buffer.h).
+  Image(int w, int h, int c, ThreadPool* pool = nullptr) : width(w), height(h), channels(c) {
+    assign_big(data, std::size_t(w) * h * c, 0.0f, pool);
   }
   float* pixel(int x, int y) { return &data[(std::size_t(y) * width + x) * channels]; }
   const float* pixel(int x, int y) const { return &data[(std::size_t(y) * width + x) * channels]; }
@@ -35,12 +37,14 @@ struct Image8 {
 };
 
 /// Rounds an RGB(A) float image (values clamped to [0, 1]) to 8 bits; keeps the first 3 channels.
-Image8 to_rgb8(const Image& image);
+/// Rows in parallel on `pool` when given.
+Image8 to_rgb8(const Image& image, ThreadPool* pool = nullptr);
 
-/// PNG bytes of an 8-bit image (libpng).
-Result<std::string> encode_png(const Image8& image);
+/// PNG bytes of an 8-bit RGB or RGBA image: "up" filter, zlib level 3, compressed in one strip
+/// of rows per thread of `pool` (png_encode.cpp; any reader decodes it the same).
+Result<std::string> encode_png(const Image8& image, ThreadPool* pool = nullptr);
 /// Encodes and writes atomically.
-Status write_png(const Image8& image, const std::string& path);
+Status write_png(const Image8& image, const std::string& path, ThreadPool* pool = nullptr);
 /// Reads a PNG as 8-bit RGB (alpha, palette, grey and 16-bit are converted).
 Result<Image8> read_png(const std::string& path);
 

@@ -100,24 +100,24 @@ struct MultigridSolver::Level {
   std::size_t index(int i, int j) const { return std::size_t(j + 1) * stride + (i + 1); }
 
   // Level 0 has no vectors of its own: the conjugate-gradient vectors are swapped in.
-  void resize(int w, int h, bool with_vectors) {
+  void resize(int w, int h, bool with_vectors, ThreadPool* pool) {
     nx = w;
     ny = h;
     stride = w + 2;
     if (with_vectors) {
-      assign_big(own_wx, size(), 0.0f);
-      assign_big(own_wy, size(), 0.0f);
-      assign_big(own_dir, size(), 0.0f);
+      assign_big(own_wx, size(), 0.0f, pool);
+      assign_big(own_wy, size(), 0.0f, pool);
+      assign_big(own_dir, size(), 0.0f, pool);
       wx = own_wx.data();
       wy = own_wy.data();
       dir = own_dir.data();
     }
-    assign_big(inv_diag, size(), 0.0f);
+    assign_big(inv_diag, size(), 0.0f, pool);
     x.clear();
     b.clear();
     if (with_vectors) {
-      assign_big(x, size(), splat(0));
-      assign_big(b, size(), splat(0));
+      assign_big(x, size(), splat(0), pool);
+      assign_big(b, size(), splat(0), pool);
     }
     stamp.assign(with_vectors ? size() : 0, 0);
     stamp_generation = 0;
@@ -246,7 +246,7 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
   // Level 0 copies the fine operator; its vectors are the V-cycle's work vectors.
   if (levels_.empty()) levels_.push_back(std::make_unique<Level>());
   Level& L0 = *levels_[0];
-  if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height, false);
+  if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height, false, pool);
   L0.wx = sys.wx.data();
   L0.wy = sys.wy.data();
   L0.dir = sys.dir.data();
@@ -260,7 +260,7 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
     if (levels_.size() <= l + 1) levels_.push_back(std::make_unique<Level>());
     Level& C = *levels_[l + 1];
     const int cnx = (F.nx + 1) / 2, cny = (F.ny + 1) / 2;
-    if (C.nx != cnx || C.ny != cny) C.resize(cnx, cny, true);
+    if (C.nx != cnx || C.ny != cny) C.resize(cnx, cny, true, pool);
     for_rows(pool, cnx, cny, options_.parallel_min_pixels, [&](int j0, int j1) {
       for (int J = j0; J < j1; ++J)
         for (int I = 0; I < cnx; ++I) aggregate(F, C, I, J);
@@ -451,6 +451,12 @@ void MultigridSolver::smooth(const GridSystem& sys, std::vector<f4>& u, int swee
       });
 }
 
+void MultigridSolver::release_work_vectors() {
+  std::vector<f4>().swap(r_);
+  std::vector<f4>().swap(p_);
+  std::vector<f4>().swap(q_);
+}
+
 void MultigridSolver::apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z,
                                            ThreadPool* pool) {
   std::vector<f4> rr = r;
@@ -484,7 +490,7 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
   const std::size_t n = L0.size();
   const int nx = L0.nx, ny = L0.ny, stride = L0.stride;
   const int minpx = options_.parallel_min_pixels;
-  if (u.size() != n) assign_big(u, n, splat(0));
+  if (u.size() != n) assign_big(u, n, splat(0), pool);
 
   SolveStats stats;
   stats.levels = static_cast<int>(levels_.size());
@@ -492,9 +498,9 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
   std::vector<f4>& p = p_;
   std::vector<f4>& q = q_;
   if (r.size() != n) {
-    assign_big(r, n, splat(0));
-    assign_big(p, n, splat(0));
-    assign_big(q, n, splat(0));
+    assign_big(r, n, splat(0), pool);
+    assign_big(p, n, splat(0), pool);
+    assign_big(q, n, splat(0), pool);
   }
 
   // Per-chunk partial sums for the dot products (double accumulation, per channel).

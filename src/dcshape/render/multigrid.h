@@ -71,6 +71,10 @@ class MultigridSolver {
   /// relaxation of a warm start before solve().
   void smooth(const GridSystem& system, std::vector<f4>& u, int sweeps, ThreadPool* pool = nullptr);
 
+  /// Frees the conjugate-gradient vectors kept between solves (three times the solution's
+  /// size); the next solve allocates them again. For one-shot renders.
+  void release_work_vectors();
+
   /// u ← M⁻¹ r: one V-cycle from a zero guess (exposed for tests of the preconditioner).
   void apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool);
 

@@ -64,6 +64,7 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   half.blur = false;
   half.antialias = false;
   half.warm_start = false;
+  half.keep_work_memory = false;
   half.solver.on_iteration = nullptr;
   // The half-size renderer lives only for this guess: its memory (a quarter of this one's, and
   // its own cascade's) is free again before the fine solve allocates its work vectors.
@@ -76,20 +77,23 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   const std::vector<f4>& cu = coarse->solution_;
   const float sx = float(cs.width) / W, sy = float(cs.height) / H;
   const f4 scale{1.0f, 1.0f, 1.0f, 1.0f / std::sqrt(sx * sy)};
-  assign_big(solution_, system_.padded_size(), f4{0, 0, 0, 0});
-  for (int y = 0; y < H; ++y) {
-    const float fy = std::clamp((y + 0.5f) * sy - 0.5f, 0.0f, float(cs.height - 1));
-    const int y0 = int(fy), y1 = std::min(y0 + 1, cs.height - 1);
-    const float ty = fy - y0;
-    for (int x = 0; x < W; ++x) {
-      const float fx = std::clamp((x + 0.5f) * sx - 0.5f, 0.0f, float(cs.width - 1));
-      const int x0 = int(fx), x1 = std::min(x0 + 1, cs.width - 1);
-      const float tx = fx - x0;
-      const f4 top = cu[cs.index(x0, y0)] + tx * (cu[cs.index(x1, y0)] - cu[cs.index(x0, y0)]);
-      const f4 bottom = cu[cs.index(x0, y1)] + tx * (cu[cs.index(x1, y1)] - cu[cs.index(x0, y1)]);
-      solution_[system_.index(x, y)] = scale * (top + ty * (bottom - top));
+  assign_big(solution_, system_.padded_size(), f4{0, 0, 0, 0}, pool_.get());
+  auto upsample_rows = [&](std::int64_t ya, std::int64_t yb) {
+    for (int y = int(ya); y < int(yb); ++y) {
+      const float fy = std::clamp((y + 0.5f) * sy - 0.5f, 0.0f, float(cs.height - 1));
+      const int y0 = int(fy), y1 = std::min(y0 + 1, cs.height - 1);
+      const float ty = fy - y0;
+      for (int x = 0; x < W; ++x) {
+        const float fx = std::clamp((x + 0.5f) * sx - 0.5f, 0.0f, float(cs.width - 1));
+        const int x0 = int(fx), x1 = std::min(x0 + 1, cs.width - 1);
+        const float tx = fx - x0;
+        const f4 top = cu[cs.index(x0, y0)] + tx * (cu[cs.index(x1, y0)] - cu[cs.index(x0, y0)]);
+        const f4 bottom = cu[cs.index(x0, y1)] + tx * (cu[cs.index(x1, y1)] - cu[cs.index(x0, y1)]);
+        solution_[system_.index(x, y)] = scale * (top + ty * (bottom - top));
+      }
     }
-  }
+  };
+  pool_->parallel_for(H, upsample_rows);
 }
 Renderer::~Renderer() = default;
 
@@ -160,6 +164,8 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   const bool same_size = system_.width == W && system_.height == H;
   rasterizer_.rasterize(doc, ro, system_, coverage_, pool_.get());
   stats_.crossings = rasterizer_.crossing_count();
+  const bool was_reset = rasterizer_.was_reset();
+  const bool many_changed = rasterizer_.changed_pixels().size() * 8 > std::size_t(W) * std::size_t(H);
   stats_.raster_ms = ms_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
@@ -169,8 +175,7 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   solver_.options() = options.solver;
   // When the curves touched a large part of the image (dense files), a full rebuild in parallel
   // is cheaper than the serial incremental update (roses: 1.8 ms against 11 ms).
-  const bool many_changed = rasterizer_.changed_pixels().size() * 8 > std::size_t(W) * std::size_t(H);
-  if (rasterizer_.was_reset() || many_changed || !same_depth || !operator_ready_ ||
+  if (was_reset || many_changed || !same_depth || !operator_ready_ ||
       !solver_.update_operator(system_, rasterizer_.changed_pixels()))
     solver_.set_operator(system_, pool_.get());
   operator_ready_ = true;
@@ -179,13 +184,10 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   const auto t2 = std::chrono::steady_clock::now();
   if (!options.warm_start || !same_size) solution_.clear();
   stats_.warm = solution_.size() == system_.padded_size();  // before the cascade's guess
-  if (solution_.empty() && options.cascade_above_pixels > 0 &&
-      static_cast<long long>(W) * H > options.cascade_above_pixels)
-    cascade_initial_guess(doc, options);
   if (stats_.warm) {
     // Few touched pixels: relax just them (serial, cheap); many (dense files): sweep the whole
     // grid in parallel.
-    if (!many_changed && !rasterizer_.was_reset()) {
+    if (!many_changed && !was_reset) {
       if (options.warm_relax_sweeps > 0) relax_changed_pixels(options.warm_relax_sweeps);
     } else if (options.warm_smooth_sweeps > 0) {
       solver_.smooth(system_, solution_, options.warm_smooth_sweeps, pool_.get());
@@ -193,7 +195,14 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
     for (int ch = 0; ch < 4; ++ch)
       solver_.options().tolerance[ch] = std::max(options.solver.tolerance[ch], options.warm_tolerance[ch]);
   }
+  // One-shot: the link table is no longer needed; the cascade and the solver's work vectors
+  // reuse its memory. (A warm start and the cascade's cold start exclude each other.)
+  if (!options.keep_work_memory) rasterizer_.release_memory();
+  if (solution_.empty() && options.cascade_above_pixels > 0 &&
+      static_cast<long long>(W) * H > options.cascade_above_pixels)
+    cascade_initial_guess(doc, options);
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
+  if (!options.keep_work_memory) solver_.release_work_vectors();  // compose and blur reuse it
   stats_.solve_ms = ms_since(t2);
   if (!stats_.solve.converged)
     return Error{"the diffusion solver did not converge in " + std::to_string(stats_.solve.iterations) +
@@ -212,8 +221,8 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
                    VariableBlur* blurrer, ThreadPool* pool, Image& img, std::vector<float>& sigma) {
   const bool blur = blurrer != nullptr;
   const int W = sys.width, H = sys.height;
-  if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3);
-  if (blur && sigma.size() != std::size_t(W) * H) assign_big(sigma, std::size_t(W) * H, 0.0f);
+  if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3, pool);
+  if (blur && sigma.size() != std::size_t(W) * H) assign_big(sigma, std::size_t(W) * H, 0.0f, pool);
   auto compose_rows = [&](std::int64_t y0, std::int64_t y1) {
     for (int y = int(y0); y < int(y1); ++y)
       for (int x = 0; x < W; ++x) {

@@ -46,6 +46,13 @@ struct RenderOptions {
   /// frame starts from the last, so its error does not add up (render_bench prints it).
   f4 warm_tolerance = {1.0f / 255, 1.0f / 255, 1.0f / 255, 0.05f};
   long long max_pixels = 64LL * 1024 * 1024;  ///< refuse larger outputs (memory guard)
+  /// true: keep every buffer for the next frame (a live view). false: a one-shot render (an
+  /// export, `dcshape render`): the rasterizer's link table is freed once the system is built
+  /// and the solver's work vectors once it has converged, so that the later stages reuse that
+  /// memory instead of touching fresh pages (poivron at 2048²: the peak falls by a third, and
+  /// on a virtual machine fresh pages cost more than the solve). The next frame still renders
+  /// correctly, from a full rebuild.
+  bool keep_work_memory = true;
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height here are ignored (taken from above)
 };

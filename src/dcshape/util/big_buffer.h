@@ -1,21 +1,28 @@
-// Large work buffers: sized once, backed by transparent huge pages where the kernel offers them.
+// Large work buffers: sized once, backed by transparent huge pages where the kernel offers them,
+// and first touched by all the threads of a pool.
 //
-// A 2048² render touches about a gigabyte of fresh memory; on virtual machines a page fault
+// A 2048² render touches over half a gigabyte of fresh memory; on virtual machines a page fault
 // per 4 KiB page dominates such a render. Asking for huge pages (madvise MADV_HUGEPAGE, a hint
-// the kernel may ignore) before the first touch cuts the number of faults by up to 512×.
+// the kernel may ignore) before the first touch cuts the number of faults by up to 512×. What
+// remains is the host backing each fresh page (about 1–2 ms per MiB on the development VM);
+// two threads faulting at once do that about 1.6× as fast as one (300 MiB: median 289 → 178 ms).
 #pragma once
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "dcshape/util/thread_pool.h"
+
 namespace dcshape {
 
-/// v.assign(n, value), with the new storage advised for huge pages before it is first written.
-/// Keeps the existing storage when its capacity already suffices.
+/// v.assign(n, value), with the new storage advised for huge pages before it is first written,
+/// and (with a pool of several threads, for 8 MiB and more) its pages first touched by all the
+/// pool's threads. Keeps the existing storage when its capacity already suffices.
 template <class T, class A>
-void assign_big(std::vector<T, A>& v, std::size_t n, const T& value) {
+void assign_big(std::vector<T, A>& v, std::size_t n, const T& value, ThreadPool* pool = nullptr) {
   if (v.capacity() < n) {
     std::vector<T, A>().swap(v);
     v.reserve(n);
@@ -26,6 +33,16 @@ void assign_big(std::vector<T, A>& v, std::size_t n, const T& value) {
       const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
       const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(v.data()) + bytes) & ~(kHuge - 1);
       if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    }
+    if (pool != nullptr && pool->size() > 1 && bytes >= (std::size_t(8) << 20)) {
+      // One byte per 4 KiB page of the reserved (not yet constructed) storage, in 2 MiB pieces;
+      // assign() below writes the values into pages that are then present.
+      volatile unsigned char* raw = reinterpret_cast<unsigned char*>(v.data());
+      const std::int64_t pieces = std::int64_t((bytes + kHuge - 1) / kHuge);
+      pool->parallel_for(pieces, [&](std::int64_t a, std::int64_t b) {
+        const std::size_t lo = std::size_t(a) * kHuge, hi = std::min(bytes, std::size_t(b) * kHuge);
+        for (std::size_t at = lo; at < hi; at += 4096) raw[at] = 0;
+      });
     }
   }
   v.assign(n, value);
