@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -81,17 +82,18 @@ TEST(Png, RefusesEmptyAndInconsistentImages) {
 }
 
 TEST(Png, FloatsRoundToNearestAndClamp) {
-  Image img(4, 70, 3);
-  const float values[4] = {-0.5f, 0.5f / 255.0f - 1e-4f, 127.5f / 255.0f + 1e-4f, 2.0f};
-  const std::uint8_t expect[4] = {0, 0, 128, 255};
+  Image img(5, 70, 3);
+  const float values[5] = {-0.5f, 0.5f / 255.0f - 1e-4f, 127.5f / 255.0f + 1e-4f, 2.0f,
+                           std::numeric_limits<float>::quiet_NaN()};
+  const std::uint8_t expect[5] = {0, 0, 128, 255, 0};
   for (int y = 0; y < 70; ++y)
-    for (int x = 0; x < 4; ++x)
+    for (int x = 0; x < 5; ++x)
       for (int c = 0; c < 3; ++c) img.pixel(x, y)[c] = values[x];
   ThreadPool two(2);
   const Image8 a = to_rgb8(img), b = to_rgb8(img, &two);
   EXPECT_EQ(a.data, b.data);
   for (int y = 0; y < 70; ++y)
-    for (int x = 0; x < 4; ++x) EXPECT_EQ(a.data[(std::size_t(y) * 4 + x) * 3 + 1], expect[x]) << x;
+    for (int x = 0; x < 5; ++x) EXPECT_EQ(a.data[(std::size_t(y) * 5 + x) * 3 + 1], expect[x]) << x;
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ Image8 to_rgb8(const Image& image, ThreadPool* pool) {
   auto rows = [&](std::int64_t y0, std::int64_t y1) {
     for (std::size_t i = std::size_t(y0) * image.width; i < std::size_t(y1) * image.width; ++i)
       for (int c = 0; c < 3; ++c) {
-        const float v = std::clamp(image.data[i * C + c], 0.0f, 1.0f);
+        const float f = image.data[i * C + c];
+        const float v = f > 0.0f ? std::min(f, 1.0f) : 0.0f;  // NaN → 0
         out.data[i * 3 + c] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);  // round half up
       }
   };

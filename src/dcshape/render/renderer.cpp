@@ -69,8 +69,7 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   // The half-size renderer lives only for this guess: its memory (a quarter of this one's, and
   // its own cascade's) is free again before the fine solve allocates its work vectors.
   std::unique_ptr<Renderer> coarse = std::make_unique<Renderer>(pool_);
-  Image scratch;
-  if (!coarse->render_into(doc, half, scratch)) return;  // no guess: the fine solve starts cold
+  if (!coarse->solve_frame(doc, half)) return;  // no guess: the fine solve starts cold
   // Bilinear upsampling of the half-size solution (padded layouts); σ is in output pixels, so
   // it doubles with the size.
   const GridSystem& cs = coarse->system_;
@@ -150,6 +149,17 @@ Result<Image> Renderer::render(const Document& doc, const RenderOptions& options
 
 Status Renderer::render_into(const Document& doc, const RenderOptions& options, Image& out) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (Status s = solve_frame(doc, options); !s) return s;
+  const auto t3 = std::chrono::steady_clock::now();
+  compose_image(system_, solution_, options.antialias ? &coverage_ : nullptr,
+                options.blur ? &blur_ : nullptr, pool_.get(), out, sigma_);
+  stats_.finish_ms = ms_since(t3);
+  stats_.total_ms = ms_since(t0);
+  return Status::success();
+}
+
+Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
   Result<std::pair<int, int>> size = output_size(doc, options);
   if (!size) return size.error();
   if (Status ok = check_renderable(doc); !ok) return ok;
@@ -208,12 +218,6 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
     return Error{"the diffusion solver did not converge in " + std::to_string(stats_.solve.iterations) +
                  " iterations (largest change per iteration " +
                  std::to_string(stats_.solve.max_update[0] * 255.0f) + "/255)"};
-
-  const auto t3 = std::chrono::steady_clock::now();
-  compose_image(system_, solution_, options.antialias ? &coverage_ : nullptr,
-                options.blur ? &blur_ : nullptr, pool_.get(), out, sigma_);
-  stats_.finish_ms = ms_since(t3);
-  stats_.total_ms = ms_since(t0);
   return Status::success();
 }
 

@@ -103,6 +103,9 @@ class Renderer {
   ThreadPool& pool() { return *pool_; }
 
  private:
+  // render_into without the final image: raster, operator, solve (fills stats_ but the finish
+  // and total times). The cascade's half-size renders need only the solution.
+  Status solve_frame(const Document& doc, const RenderOptions& options);
   // Starts a cold solve of a large image from a half-size render (see cascade_above_pixels).
   void cascade_initial_guess(const Document& doc, const RenderOptions& options);
 
