@@ -59,7 +59,7 @@ void compare_over_frames(Document doc, int w, int h, int frames) {
       ASSERT_EQ(fast.crossing_count(), reference.crossing_count());
       ASSERT_EQ(fast.was_reset(), reference.was_reset());
       expect_same(sf, cf, sr, cr);
-      if (!fast.was_reset()) {
+      {
         // The same set of changed pixels (the lists may differ in order and repeats).
         std::vector<std::size_t> a = fast.changed_pixels(), b = reference.changed_pixels();
         std::sort(a.begin(), a.end());

@@ -184,6 +184,34 @@ TEST(Renderer, OneShotRenderFreesScratchAndChangesNothing) {
   }
 }
 
+// The cascade's upsampled guess, relaxed next to the curves: the same converged result as the
+// unrelaxed cascade and as the direct solve, in no more full-size iterations.
+TEST(Renderer, CascadeRelaxationKeepsTheResultAndSavesIterations) {
+  const Document doc = testing::random_document(200, 150, 30, 17);
+  RenderOptions relaxed;
+  relaxed.blur = false;
+  relaxed.cascade_above_pixels = 10'000;  // 200 × 150 → 100 × 75 → 50 × 38
+  RenderOptions plain = relaxed;
+  plain.cascade_relax_sweeps = 0;
+  Renderer a(2), b(2);
+  ASSERT_TRUE(a.render(doc, relaxed).ok());
+  ASSERT_TRUE(b.render(doc, plain).ok());
+  EXPECT_LE(a.stats().solve.iterations, b.stats().solve.iterations);
+  Result<std::vector<f4>> exact = solve_direct(a.system(), 0.0);
+  ASSERT_TRUE(exact.ok());
+  const GridSystem& s = a.system();
+  double worst = 0.0, between = 0.0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t k = s.index(x, y);
+        worst = std::max(worst, double(std::fabs(a.solution()[k][c] - (*exact)[k][c])));
+        between = std::max(between, double(std::fabs(a.solution()[k][c] - b.solution()[k][c])));
+      }
+  EXPECT_LT(worst, 1.5 / 255.0);
+  EXPECT_LT(between, 1.5 / 255.0);
+}
+
 // A drag: 24 warm frames, each converged to warm_tolerance (1/255 change per iteration) from
 // the frame before. The error against the exact solution of each frame's system stays about
 // the tolerance (0.50/255 here; render_bench prints 0.4–1.2/255 for the bundled files): it does

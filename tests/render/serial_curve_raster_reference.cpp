@@ -78,6 +78,7 @@ void SerialCurveRasterizer::rasterize(const Document& doc, const RasterOptions& 
     touched_x_.clear();
     touched_y_.clear();
     touched_pixels_.clear();
+    changed_.clear();
     width_ = W;
     height_ = H;
     reset_ = true;
@@ -228,7 +229,7 @@ void SerialCurveRasterizer::rasterize(const Document& doc, const RasterOptions& 
     impose(k, k + stride, crossings_[std::size_t(best_ya_[k])], true);
     impose(k + stride, k, crossings_[std::size_t(best_yb_[k])], false);
   }
-  if (!reset_) changed_.insert(changed_.end(), touched_pixels_.begin(), touched_pixels_.end());
+  changed_.insert(changed_.end(), touched_pixels_.begin(), touched_pixels_.end());
 }
 
 }  // namespace dcshape::testing

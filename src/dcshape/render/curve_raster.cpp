@@ -154,7 +154,6 @@ void CurveRasterizer::release_memory() {
   std::vector<LinkBest>().swap(best_);
   std::vector<Band>().swap(bands_);
   decltype(pending_)().swap(pending_);
-  std::vector<std::size_t>().swap(changed_);
   width_ = height_ = 0;  // the next call starts over
 }
 
@@ -320,8 +319,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   crossing_count_ = 0;
   for (const Band& band : bands_) {
     crossing_count_ += band.crossings.size();
-    if (!reset_)
-      changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
+    changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
   }
 }
 

@@ -50,12 +50,14 @@ class CurveRasterizer {
   std::size_t crossing_count() const { return crossing_count_; }
 
   /// Pixels (padded indices, may repeat) whose Dirichlet term or links changed in the last call:
-  /// those touched by the previous and by this call. Meaningful only if !was_reset().
+  /// those touched by the previous and by this call; after a reset (was_reset()), those next to
+  /// a curve of this call.
   const std::vector<std::size_t>& changed_pixels() const { return changed_; }
   /// True when the last call rebuilt the whole system (first call, or a new output size).
   bool was_reset() const { return reset_; }
   /// Frees the per-link table and the bands kept for the next call's incremental update (16
   /// bytes per pixel and more); the next call then rebuilds the system and coverage.
+  /// changed_pixels() stays as it was.
   void release_memory();
 
  private:

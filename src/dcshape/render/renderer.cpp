@@ -100,7 +100,7 @@ void Renderer::relax_changed_pixels(int sweeps) {
   const GridSystem& S = system_;
   const std::size_t n = S.padded_size(), st = std::size_t(S.stride);
   if (relax_mark_.size() != n || relax_generation_ == UINT32_MAX) {
-    relax_mark_.assign(n, 0);
+    assign_big(relax_mark_, n, std::uint32_t(0), pool_.get());
     relax_generation_ = 0;
   }
   const std::uint32_t gen = ++relax_generation_;
@@ -206,11 +206,19 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
       solver_.options().tolerance[ch] = std::max(options.solver.tolerance[ch], options.warm_tolerance[ch]);
   }
   // One-shot: the link table is no longer needed; the cascade and the solver's work vectors
-  // reuse its memory. (A warm start and the cascade's cold start exclude each other.)
+  // reuse its memory (the list of changed pixels stays, for the relaxations).
   if (!options.keep_work_memory) rasterizer_.release_memory();
   if (solution_.empty() && options.cascade_above_pixels > 0 &&
-      static_cast<long long>(W) * H > options.cascade_above_pixels)
+      static_cast<long long>(W) * H > options.cascade_above_pixels) {
     cascade_initial_guess(doc, options);
+    // Bilinear upsampling mixes the two sides of every curve: relax the pixels next to them.
+    if (options.cascade_relax_sweeps > 0) {
+      if (!many_changed)
+        relax_changed_pixels(options.cascade_relax_sweeps);
+      else
+        solver_.smooth(system_, solution_, options.cascade_relax_sweeps, pool_.get());
+    }
+  }
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
   if (!options.keep_work_memory) solver_.release_work_vectors();  // compose and blur reuse it
   stats_.solve_ms = ms_since(t2);

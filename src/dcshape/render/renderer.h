@@ -30,6 +30,12 @@ struct RenderOptions {
   /// and starts from that solution, upsampled: nested iteration, about halving the work of a
   /// large export. 0 disables it.
   long long cascade_above_pixels = 1'000'000;
+  /// After the cascade's upsampled guess (bilinear, so mixing the two sides of every curve):
+  /// this many Gauss–Seidel sweeps over the pixels next to a curve and their 8 neighbours, or
+  /// over the whole grid in parallel when those are over 1/8 of the image. 2048² renders,
+  /// full-size iterations: poivron 7 → 5, lady_bug 8 → 5, roses 7 → 6, dolphin 8 → 8.
+  /// 0 disables it; the convergence test is unchanged.
+  int cascade_relax_sweeps = 4;
   /// Warm start: the previous frame's solution is first relaxed by Gauss–Seidel sweeps, so that
   /// the solver needs fewer iterations. When the curves touched few pixels (under 1/8 of the
   /// image): this many sweeps over the touched pixels and their 8 neighbours, where it is most
