@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "common/shapes.h"
@@ -16,20 +17,23 @@ namespace {
 
 // Links and distances are identical; Dirichlet sums only differ by the order of their terms.
 void expect_same(const GridSystem& a, const EdgeCoverage& ca, const GridSystem& b,
-                 const EdgeCoverage& cb) {
+                 const testing::DenseEdgeCoverage& cb) {
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   ASSERT_EQ(a.wx, b.wx);
   ASSERT_EQ(a.wy, b.wy);
-  ASSERT_EQ(ca.distance, cb.distance);
+  ASSERT_EQ(ca.slot.size(), cb.distance.size());
   int mismatched_far_sides = 0, edge_pixels = 0;
   for (std::size_t p = 0; p < a.padded_size(); ++p) {
+    const EdgeSample* e = ca.at(p);
+    ASSERT_EQ(e != nullptr ? e->distance : std::numeric_limits<float>::infinity(), cb.distance[p]) << p;
+    const std::int32_t neighbour = e != nullptr ? e->neighbour : -1;
     ASSERT_NEAR(a.dir[p], b.dir[p], 1e-5f * std::max(1.0f, b.dir[p])) << p;
     for (int c = 0; c < 4; ++c)
       ASSERT_NEAR(a.rhs[p][c], b.rhs[p][c], 1e-5f * std::max(1.0f, std::fabs(b.rhs[p][c]))) << p;
     // Two crossings exactly as far from a pixel (paths meeting at a junction): either far side
     // is right, and which comes first differs (west-east-north-south here, merge order there).
-    if (ca.neighbour[p] != cb.neighbour[p]) ++mismatched_far_sides;
+    if (neighbour != cb.neighbour[p]) ++mismatched_far_sides;
     if (std::isfinite(cb.distance[p])) ++edge_pixels;
   }
   EXPECT_LE(mismatched_far_sides, edge_pixels / 500) << "of " << edge_pixels;
@@ -50,7 +54,8 @@ void compare_over_frames(Document doc, int w, int h, int frames) {
     CurveRasterizer fast;
     testing::SerialCurveRasterizer reference;
     GridSystem sf, sr;
-    EdgeCoverage cf, cr;
+    EdgeCoverage cf;
+    testing::DenseEdgeCoverage cr;
     Document d = doc;
     std::mt19937 rng(11);
     for (int f = 0; f < frames; ++f) {
@@ -103,8 +108,15 @@ TEST(CurveRaster, SameSystemOnAnyNumberOfThreads) {
     CurveRasterizer r;
     r.rasterize(doc, ro, s, c, &pool);
     EXPECT_EQ(s.dir, s1.dir);
-    EXPECT_EQ(c.neighbour, c1.neighbour);
-    EXPECT_EQ(c.distance, c1.distance);
+    ASSERT_EQ(c.samples.size(), c1.samples.size());
+    for (std::size_t p = 0; p < s.padded_size(); ++p) {
+      const EdgeSample *a = c.at(p), *b = c1.at(p);
+      ASSERT_EQ(a != nullptr, b != nullptr) << p;
+      if (a == nullptr) continue;
+      ASSERT_EQ(a->distance, b->distance) << p;
+      ASSERT_EQ(a->neighbour, b->neighbour) << p;
+      for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(a->other[ch], b->other[ch]) << p;
+    }
     for (std::size_t p = 0; p < s.padded_size(); ++p)
       for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(s.rhs[p][ch], s1.rhs[p][ch]);
   }

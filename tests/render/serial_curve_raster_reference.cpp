@@ -62,7 +62,7 @@ void SerialCurveRasterizer::add_crossing(bool horizontal_link, std::size_t link,
 }
 
 void SerialCurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, GridSystem& sys,
-                                EdgeCoverage& cov, ThreadPool* pool) {
+                                DenseEdgeCoverage& cov, ThreadPool* pool) {
   const int W = opt.width, H = opt.height;
   const std::size_t n = std::size_t(W + 2) * (H + 2);
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||

@@ -1,6 +1,7 @@
 // Reference for the tests: the rasterizer as first written, with its crossings merged and its
 // Dirichlet terms assembled serially, link by link (dcshape/render/curve_raster.h merges and
-// assembles in row bands, in parallel). Kept verbatim but for the names; not part of the library.
+// assembles in row bands, in parallel), and its dense edge coverage (the library's is sparse).
+// Kept verbatim but for the names; not part of the library.
 //
 // CurveRasterizer: turns a document's paths into the cut links and Dirichlet terms of a
 // GridSystem at a chosen output size, plus the per-pixel data for anti-aliased curve edges.
@@ -23,13 +24,21 @@
 
 namespace dcshape::testing {
 
+/// The edge coverage as first laid out: per padded pixel, distance (+inf: no curve), far-side
+/// colour and neighbour (see EdgeSample).
+struct DenseEdgeCoverage {
+  std::vector<float> distance;
+  std::vector<f4> other;
+  std::vector<std::int32_t> neighbour;
+};
+
 class SerialCurveRasterizer {
  public:
   /// Rasterizes `doc` into `system` (reset to the output size if it differs; otherwise only
   /// the previously cut links are restored first) and fills `coverage`.
   /// Channels: R, G, B in [0, 1] (file value / 255), blur σ in output pixels.
   void rasterize(const Document& doc, const RasterOptions& options, GridSystem& system,
-                 EdgeCoverage& coverage, ThreadPool* pool = nullptr);
+                 DenseEdgeCoverage& coverage, ThreadPool* pool = nullptr);
 
   /// Number of link crossings found by the last call.
   std::size_t crossing_count() const { return crossings_.size(); }

@@ -77,8 +77,7 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
 // Dirichlet terms and edge coverage of the band's pixels next to a cut link. Each pixel is
 // done once, from its four links in a fixed order; it reads the best crossings of links in
 // the band above too (merged before), and writes only its own pixel.
-void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt, GridSystem& sys,
-                                    EdgeCoverage& cov) {
+void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt, GridSystem& sys) {
   const std::size_t stride = std::size_t(sys.stride);
   const float min_theta = float(opt.min_theta);
   const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
@@ -86,6 +85,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   const std::vector<Crossing>& above =
       b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
   const std::size_t first_row_end = sys.index(0, y0) + stride;  // pixels before it: row y0
+  EdgeSample best;  // of the pixel being done
   auto impose = [&](std::size_t pixel, std::size_t across, const Crossing& c, bool pixel_is_a) {
     const float theta = std::max(pixel_is_a ? c.theta_a : 1.0f - c.theta_a, min_theta);
     const bool pixel_left = pixel_is_a == c.a_is_left;
@@ -97,16 +97,17 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
       sys.rhs[pixel] += w * (pixel_left ? c.left : c.right);
     }
     const float dist = theta * c.normal;
-    if (dist < cov.distance[pixel]) {
-      cov.distance[pixel] = dist;
-      cov.other[pixel] = other_has ? (pixel_left ? c.right : c.left) : f4{0, 0, 0, -1};
-      cov.neighbour[pixel] = static_cast<std::int32_t>(across);
+    if (dist < best.distance) {
+      best.distance = dist;
+      best.other = other_has ? (pixel_left ? c.right : c.left) : f4{0, 0, 0, -1};
+      best.neighbour = static_cast<std::int32_t>(across);
     }
   };
   // The west, east and south links of a band's pixel are the band's; the north link of its first
   // row is the band above's.
   auto pixel_done = [&](std::size_t p) {
     band.touched_pixels.push_back(p);
+    best.distance = kInf;
     const LinkBest& west = best_[p - 1];
     const LinkBest& here = best_[p];
     const LinkBest& north = best_[p - stride];
@@ -115,6 +116,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     if (north.yb >= 0)
       impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
     if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
+    if (best.distance < kInf) band.edges.emplace_back(p, best);
   };
   // The pixels next to a cut link are marked in a bitmap of the band's rows first and then done
   // in index order (once each, and walking the grid's arrays forward instead of in path order).
@@ -162,12 +164,10 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   const int W = opt.width, H = opt.height;
   const std::size_t n = std::size_t(W + 2) * (H + 2);
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||
-      cov.distance.size() != n) {
+      cov.slot.size() != n) {
     sys.reset(W, H, pool);
     assign_big(best_, n, LinkBest{}, pool);
-    assign_big(cov.distance, n, kInf, pool);
-    assign_big(cov.other, n, f4{0, 0, 0, 0}, pool);
-    assign_big(cov.neighbour, n, std::int32_t(-1), pool);
+    assign_big(cov.slot, n, std::int32_t(-1), pool);
     bands_.clear();
     changed_.clear();
     width_ = W;
@@ -191,8 +191,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
       for (std::size_t p : band.touched_pixels) {
         sys.dir[p] = 0.0f;
         sys.rhs[p] = f4{0, 0, 0, 0};
-        cov.distance[p] = kInf;
-        cov.neighbour[p] = -1;
+        cov.slot[p] = -1;
       }
     };
     if (pool != nullptr && bands_.size() > 1 && changed_.size() > 4096) {
@@ -207,6 +206,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     band.touched_x.clear();
     band.touched_y.clear();
     band.touched_pixels.clear();
+    band.edges.clear();
   }
 
   const double sx = doc.width > 0 ? double(W) / doc.width : 1.0;
@@ -315,7 +315,18 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     }
   };
   for_bands([&](int b) { merge_band(bands_[std::size_t(b)], b, sys); });
-  for_bands([&](int b) { assemble_band(bands_[std::size_t(b)], b, opt, sys, cov); });
+  for_bands([&](int b) { assemble_band(bands_[std::size_t(b)], b, opt, sys); });
+  // The bands' edge samples, one after the other, and each pixel's slot.
+  std::vector<std::size_t> first(bands_.size() + 1, 0);
+  for (std::size_t b = 0; b < bands_.size(); ++b) first[b + 1] = first[b] + bands_[b].edges.size();
+  cov.samples.resize(first.back());
+  for_bands([&](int b) {
+    std::size_t at = first[std::size_t(b)];
+    for (const auto& [pixel, sample] : bands_[std::size_t(b)].edges) {
+      cov.samples[at] = sample;
+      cov.slot[pixel] = static_cast<std::int32_t>(at++);
+    }
+  });
   crossing_count_ = 0;
   for (const Band& band : bands_) {
     crossing_count_ += band.crossings.size();

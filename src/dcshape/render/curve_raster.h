@@ -28,14 +28,27 @@ struct RasterOptions {
   double min_theta = 1e-3;         ///< clamps crossing distances (pixel units) away from 0
 };
 
-/// Per output pixel (padded index, as GridSystem): the distance from the pixel centre to the
-/// nearest curve crossing one of its links (output pixels; +inf if none) and the colour on the
-/// far side of that curve, for coverage-based anti-aliasing. other[p][3] < 0 marks a far side
-/// without a value (Neumann), where the neighbour pixel's colour is used instead.
+/// A pixel next to a curve: the distance from its centre to the nearest curve crossing one of
+/// its links (output pixels) and the colour on the far side of that curve, for coverage-based
+/// anti-aliasing. other[3] < 0 marks a far side without a value (Neumann), where the neighbour
+/// pixel's colour is used instead.
+struct EdgeSample {
+  float distance = 0.0f;
+  std::int32_t neighbour = -1;  ///< padded index of the pixel across that curve
+  f4 other = {0, 0, 0, 0};
+};
+
+/// The edge samples of the pixels next to a curve, and per output pixel (padded index, as
+/// GridSystem) which one is its: 4 bytes per pixel and 24 per edge pixel (a dense layout took
+/// 24 per pixel: 84 MiB more at 2048²).
 struct EdgeCoverage {
-  std::vector<float> distance;
-  std::vector<f4> other;
-  std::vector<std::int32_t> neighbour;  ///< padded index of the pixel across that curve
+  std::vector<std::int32_t> slot;    ///< per padded pixel: index into samples, -1: no curve
+  std::vector<EdgeSample> samples;   ///< in pixel order within each band of rows
+  /// The sample of padded pixel p, or nullptr if no curve crosses its links.
+  const EdgeSample* at(std::size_t p) const {
+    const std::int32_t s = slot[p];
+    return s < 0 ? nullptr : &samples[std::size_t(s)];
+  }
 };
 
 class CurveRasterizer {
@@ -80,11 +93,11 @@ class CurveRasterizer {
     std::vector<Crossing> crossings;  // of its links, in path order per link
     std::vector<std::size_t> touched_x, touched_y, touched_pixels;
     std::vector<std::uint64_t> mark;  // assembly's bitmap of the band's pixels, zero between calls
+    std::vector<std::pair<std::size_t, EdgeSample>> edges;  // its pixels' samples, pixel order
   };
   int band_of_row(int y) const { return y / band_rows_; }
   void merge_band(Band& band, int b, GridSystem& sys);
-  void assemble_band(Band& band, int b, const RasterOptions& options, GridSystem& sys,
-                     EdgeCoverage& cov);
+  void assemble_band(Band& band, int b, const RasterOptions& options, GridSystem& sys);
 
   std::vector<std::vector<std::vector<Pending>>>
       pending_;  // [path chunk][band], kept between calls

@@ -240,12 +240,12 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
       for (int x = 0; x < W; ++x) {
         const std::size_t p = sys.index(x, y);
         f4 v = u[p];
-        if (cov != nullptr && cov->distance[p] < 0.5f) {
+        const EdgeSample* e = cov != nullptr ? cov->at(p) : nullptr;
+        if (e != nullptr && e->distance < 0.5f) {
           // The curve passes through this pixel's square: the part beyond it (≈ 0.5 − distance of
           // the pixel area for a straight edge) takes the colour on the far side.
-          const float c = 0.5f - cov->distance[p];
-          const f4 far =
-              cov->other[p][3] < 0.0f ? u[std::size_t(cov->neighbour[p])] : cov->other[p];
+          const float c = 0.5f - e->distance;
+          const f4 far = e->other[3] < 0.0f ? u[std::size_t(e->neighbour)] : e->other;
           v = v + c * (far - v);
         }
         float* d = img.pixel(x, y);
