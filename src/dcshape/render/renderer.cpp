@@ -61,8 +61,6 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   RenderOptions half = options;
   half.width = std::max(1, W / 2);
   half.height = std::max(1, H / 2);
-  half.blur = false;
-  half.antialias = false;
   half.warm_start = false;
   half.keep_work_memory = false;
   half.solver.on_iteration = nullptr;
