@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -14,6 +15,25 @@ namespace {
 
 using testing::circle_path;
 using testing::line_path;
+
+// The largest difference between two images of the same size, any channel.
+double max_difference(const Image& a, const Image& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.data.size(); ++i)
+    worst = std::max(worst, double(std::fabs(a.data[i] - b.data[i])));
+  return worst;
+}
+
+// The largest difference in R, G, B between two solutions of `s` (padded layout) over its
+// pixels.
+double max_difference(const GridSystem& s, const std::vector<f4>& u, const std::vector<f4>& v) {
+  double worst = 0.0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, double(std::fabs(u[s.index(x, y)][c] - v[s.index(x, y)][c])));
+  return worst;
+}
 
 // Two concentric circles on a 512² canvas: colour A on the ring side of the inner circle (r = 64),
 // B on the ring side of the outer one (r = 200). In the ring the harmonic solution is
@@ -147,10 +167,7 @@ TEST(Renderer, WarmRenderEqualsColdRender) {
   r.reset_warm_start();
   Result<Image> cold = r.render(doc, o);
   ASSERT_TRUE(warm.ok() && cold.ok());
-  double worst = 0.0;
-  for (std::size_t i = 0; i < warm->data.size(); ++i)
-    worst = std::max(worst, double(std::fabs(warm->data[i] - cold->data[i])));
-  EXPECT_LT(worst, 3.0 / 255.0);
+  EXPECT_LT(max_difference(*warm, *cold), 3.0 / 255.0);
   EXPECT_LE(warm_iterations, r.stats().solve.iterations);
 }
 
@@ -177,10 +194,7 @@ TEST(Renderer, OneShotRenderFreesScratchAndChangesNothing) {
     Renderer fresh(2);
     Result<Image> c = fresh.render(doc, keep);
     ASSERT_TRUE(c.ok());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < c->data.size(); ++i)
-      worst = std::max(worst, double(std::fabs(next_b->data[i] - c->data[i])));
-    EXPECT_LT(worst, 3.0 / 255.0) << "frame " << frame;
+    EXPECT_LT(max_difference(*next_b, *c), 3.0 / 255.0) << "frame " << frame;
   }
 }
 
@@ -199,17 +213,8 @@ TEST(Renderer, CascadeRelaxationKeepsTheResultAndSavesIterations) {
   EXPECT_LE(a.stats().solve.iterations, b.stats().solve.iterations);
   Result<std::vector<f4>> exact = solve_direct(a.system(), 0.0);
   ASSERT_TRUE(exact.ok());
-  const GridSystem& s = a.system();
-  double worst = 0.0, between = 0.0;
-  for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x)
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t k = s.index(x, y);
-        worst = std::max(worst, double(std::fabs(a.solution()[k][c] - (*exact)[k][c])));
-        between = std::max(between, double(std::fabs(a.solution()[k][c] - b.solution()[k][c])));
-      }
-  EXPECT_LT(worst, 1.5 / 255.0);
-  EXPECT_LT(between, 1.5 / 255.0);
+  EXPECT_LT(max_difference(a.system(), a.solution(), *exact), 1.5 / 255.0);
+  EXPECT_LT(max_difference(a.system(), a.solution(), b.solution()), 1.5 / 255.0);
 }
 
 // A drag: 24 warm frames, each converged to warm_tolerance (1/255 change per iteration) from
@@ -236,11 +241,7 @@ TEST(Renderer, WarmFramesOfADragStayWithinTheirTolerance) {
     EXPECT_TRUE(r.stats().warm);
     Result<std::vector<f4>> exact = solve_direct(r.system(), 0.0);
     ASSERT_TRUE(exact.ok());
-    const GridSystem& s = r.system();
-    for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x)
-        for (int c = 0; c < 3; ++c)
-          worst = std::max(worst, double(std::fabs(r.solution()[s.index(x, y)][c] - (*exact)[s.index(x, y)][c])));
+    worst = std::max(worst, max_difference(r.system(), r.solution(), *exact));
   }
   EXPECT_LT(worst, 1.5 / 255.0);
 }
@@ -271,10 +272,7 @@ TEST(Renderer, WarmRelaxationKeepsTheResultAndSavesIterations) {
     Renderer cold(2);
     Result<Image> c = cold.render(doc, o);
     ASSERT_TRUE(c.ok());
-    double worst = 0.0;
-    for (std::size_t i = 0; i < c->data.size(); ++i)
-      worst = std::max(worst, double(std::fabs(a->data[i] - c->data[i])));
-    EXPECT_LT(worst, 3.0 / 255.0) << "frame " << frame;
+    EXPECT_LT(max_difference(*a, *c), 3.0 / 255.0) << "frame " << frame;
   }
 }
 
