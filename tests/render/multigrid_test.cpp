@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "common/shapes.h"
 #include "dcshape/render/curve_raster.h"
@@ -141,6 +143,52 @@ TEST(Multigrid, WarmStartFromTheSolutionStopsAtOnce) {
   const SolveStats warm = mg.solve(sys, u);
   EXPECT_GT(cold.iterations, 1);
   EXPECT_EQ(warm.iterations, 1);
+}
+
+// The smoother runs each red-black pair as one pipelined pass (row j's red half, then row
+// j − 1's black half; rows at a thread's chunk boundary finish after the others). It must do
+// exactly what two plain half-sweeps do: against a textbook red-black Gauss–Seidel, on 1 to 3
+// threads (bit for bit among them), on heights down to one row per thread.
+TEST(Multigrid, PipelinedSmoothingEqualsPlainRedBlackSweeps) {
+  for (auto [w, h] : {std::pair{60, 45}, std::pair{31, 1}, std::pair{23, 2}, std::pair{40, 3}, std::pair{17, 5}}) {
+    const Document doc = testing::random_document(w, h, 8, unsigned(w * 7 + h));
+    GridSystem sys;
+    EdgeCoverage cov;
+    CurveRasterizer raster;
+    raster.rasterize(doc, RasterOptions{w, h}, sys, cov);
+    std::vector<f4> start(sys.padded_size(), f4{0, 0, 0, 0});
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        start[sys.index(x, y)] = f4{float(std::sin(0.3 * x + y)), float(std::cos(0.2 * x * y)), 0.5f, float(x % 3)};
+    // The textbook sweeps: every red pixel ((x + y) even), then every black one.
+    std::vector<f4> expect = start;
+    const std::size_t st = std::size_t(sys.stride);
+    for (int sweep = 0; sweep < 3; ++sweep)
+      for (int colour : {0, 1})
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) {
+            if (((x + y) & 1) != colour) continue;
+            const std::size_t k = sys.index(x, y);
+            const float d = sys.dir[k] + sys.wx[k] + sys.wx[k - 1] + sys.wy[k] + sys.wy[k - st];
+            if (d <= 0.0f) continue;
+            const f4 s = sys.rhs[k] + sys.wx[k - 1] * expect[k - 1] + sys.wx[k] * expect[k + 1] +
+                         sys.wy[k - st] * expect[k - st] + sys.wy[k] * expect[k + st];
+            expect[k] = s * (1.0f / d);
+          }
+    std::vector<f4> first;
+    for (int threads : {1, 2, 3}) {
+      MultigridOptions mo;
+      mo.parallel_min_pixels = 0;  // split even a one-row grid between the threads
+      MultigridSolver mg(mo);
+      ThreadPool pool(threads);
+      mg.set_operator(sys, &pool);
+      std::vector<f4> u = start;
+      mg.smooth(sys, u, 3, &pool);
+      EXPECT_LT(max_abs_difference(sys, u, expect), 1e-6) << w << "×" << h << ", threads " << threads;
+      if (first.empty()) first = u;
+      EXPECT_EQ(0, std::memcmp(first.data(), u.data(), u.size() * sizeof(f4))) << w << "×" << h << ", threads " << threads;
+    }
+  }
 }
 
 }  // namespace

@@ -113,41 +113,67 @@ void downsample(const Image& in, Image& out, ThreadPool* pool) {
   });
 }
 
-// Where a pixel's σ falls among the levels s (increasing, s[0] = 0): the two levels that
-// bracket it, k and k + 1, and its position t in between, so that the pixel's result is
-// (1 − t)·level k + t·level k + 1 (σ ≤ 0: level 0 alone; σ at or past the last level: the
-// last level alone, as k = last − 1, t = 1).
-inline void bracket_of(const std::vector<float>& s, float sp, std::uint8_t& k_out, float& t_out) {
-  if (!(sp > 0.0f)) {
-    k_out = 0;
-    t_out = 0.0f;
-    return;
+// Where a pixel's σ falls among the levels s = {0, 0.5, 1, 2, 4, …}: its hat position, so that
+// level k takes the weight max(0, 1 − |k − position|) (linear interpolation in σ between the
+// two levels that bracket it). σ ≤ 0 (or NaN): 0; σ < 0.5: 2σ; else, with 2σ = m · 2^e and
+// m in [1, 2): e + m (level e + 1 is σ = 2^e / 2). Read from the float's bits, branch-light.
+inline float hat_position(float sigma) {
+  if (!(sigma > 0.0f)) return 0.0f;
+  const float v = 2.0f * sigma;
+  if (v < 1.0f) return v;
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const int e = int(bits >> 23) - 127;
+  bits = (bits & 0x7fffffu) | 0x3f800000u;
+  float m;
+  std::memcpy(&m, &bits, sizeof m);
+  return float(e) + m;
+}
+
+inline float hat_weight(float position, float level) {
+  return std::max(0.0f, 1.0f - std::fabs(level - position));
+}
+
+// out[x·C + c] (+)= hat_weight(position[x], level) · row[x·C + c] for x < W; kAdd: add, else
+// set. RGB rows take 8 pixels (24 floats) per step, the weights spread over the channels by
+// shuffles.
+template <bool kAdd>
+void weighted_row(float* out, const float* row, const float* position, int level, int W, int C) {
+  int x = 0;
+  const float lv = float(level);
+  if (C == 3) {
+    typedef float v8 __attribute__((vector_size(32)));
+    const v8 zero = {}, one = zero + 1.0f;
+    for (; x + 8 <= W; x += 8) {
+      v8 p;
+      std::memcpy(&p, position + x, sizeof p);
+      v8 d = p - lv;
+      d = d < zero ? -d : d;
+      v8 w = one - d;
+      w = w > zero ? w : zero;
+      const v8 spread[3] = {__builtin_shufflevector(w, w, 0, 0, 0, 1, 1, 1, 2, 2),
+                            __builtin_shufflevector(w, w, 2, 3, 3, 3, 4, 4, 4, 5),
+                            __builtin_shufflevector(w, w, 5, 5, 6, 6, 6, 7, 7, 7)};
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t at = std::size_t(x) * 3 + std::size_t(k) * 8;
+        v8 r, o;
+        std::memcpy(&r, row + at, sizeof r);
+        o = spread[k] * r;
+        if constexpr (kAdd) {
+          v8 prev;
+          std::memcpy(&prev, out + at, sizeof prev);
+          o += prev;
+        }
+        std::memcpy(out + at, &o, sizeof o);
+      }
+    }
   }
-  std::size_t k = 0;
-  while (k + 2 < s.size() && s[k + 1] < sp) ++k;
-  k_out = static_cast<std::uint8_t>(k);
-  t_out = std::min(1.0f, (sp - s[k]) / (s[k + 1] - s[k]));
-}
-
-// The weight of level `level` for a pixel bracketed by (k, t) (branch-free).
-inline float weight_of(int k, float t, int level) {
-  return k == level ? 1.0f - t : (k + 1 == level ? t : 0.0f);
-}
-
-// out[x·C + c] (+)= weight_of(k[x], t[x], level) · row[x·C + c] for x < W; kAdd: add, else set.
-// kC > 0 fixes the channel count at compile time (RGB, so that the channel loop unrolls);
-// kC = 0 takes it from C.
-template <bool kAdd, int kC = 0>
-void weighted_row(float* out, const float* row, const std::uint8_t* k, const float* t, int level, int W, int C) {
-  if constexpr (kC == 0)
-    if (C == 3) return weighted_row<kAdd, 3>(out, row, k, t, level, W, C);
-  const int channels = kC > 0 ? kC : C;
-  for (int x = 0; x < W; ++x) {
-    const float w = weight_of(k[x], t[x], level);
-    for (int c = 0; c < channels; ++c) {
-      const float v = w * row[std::size_t(x) * channels + c];
-      if constexpr (kAdd) out[std::size_t(x) * channels + c] += v;
-      else out[std::size_t(x) * channels + c] = v;
+  for (; x < W; ++x) {
+    const float w = hat_weight(position[x], lv);
+    for (int c = 0; c < C; ++c) {
+      const float v = w * row[std::size_t(x) * C + c];
+      if constexpr (kAdd) out[std::size_t(x) * C + c] += v;
+      else out[std::size_t(x) * C + c] = v;
     }
   }
 }
@@ -171,8 +197,28 @@ void variable_blur(Image& img, const std::vector<float>& sigma, ThreadPool* pool
 void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool* pool) {
   const int W = img.width, H = img.height, C = img.channels;
   const std::size_t n = std::size_t(W) * H;
+  // Every pixel's hat position once, and per row the range of levels it takes a weight from
+  // (so that a level's pass skips the rows that take nothing from it) and its largest σ.
+  if (position_.size() != n) assign_big(position_, n, 0.0f, pool);
+  row_levels_.assign(std::size_t(H), {0, 0});
+  std::vector<float> row_max(std::size_t(H), 0.0f);
+  rows(pool, H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* sg = &sigma[std::size_t(y) * W];
+      float* pos = &position_[std::size_t(y) * W];
+      float lo = 1e30f, hi = 0.0f, m = 0.0f;
+      for (int x = 0; x < W; ++x) {
+        pos[x] = hat_position(sg[x]);
+        lo = std::min(lo, pos[x]);
+        hi = std::max(hi, pos[x]);
+        m = std::max(m, sg[x]);
+      }
+      row_levels_[std::size_t(y)] = {int(std::floor(lo)), int(std::ceil(hi))};
+      row_max[std::size_t(y)] = m;
+    }
+  });
   float smax = 0.0f;
-  for (std::size_t i = 0; i < n; ++i) smax = std::max(smax, sigma[i]);
+  for (float m : row_max) smax = std::max(smax, m);
   if (smax < 0.05f) return;
 
   // σ of each level and its resolution factor f (the level is stored at W/f × H/f).
@@ -190,27 +236,6 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   Image& tmp = tmp_;
   Image& result = result_;
   if (result.width != W || result.height != H || result.channels != C) result = Image(W, H, C, pool);
-  // Every pixel's bracket once, and per row the range of levels it uses, so that a level's
-  // pass skips the rows that take nothing from it.
-  if (bracket_k_.size() != n) {
-    assign_big(bracket_k_, n, std::uint8_t(0), pool);
-    assign_big(bracket_t_, n, 0.0f, pool);
-  }
-  row_levels_.assign(std::size_t(H), {0, 0});
-  rows(pool, H, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const std::size_t row = std::size_t(y) * W;
-      int lo = int(s.size()), hi = 0;
-      for (int x = 0; x < W; ++x) {
-        std::uint8_t& k = bracket_k_[row + x];
-        float& t = bracket_t_[row + x];
-        bracket_of(s, sigma[row + x], k, t);
-        lo = std::min(lo, int(k) + (t == 1.0f ? 1 : 0));
-        hi = std::max(hi, int(k) + (t > 0.0f ? 1 : 0));
-      }
-      row_levels_[std::size_t(y)] = {lo, hi};
-    }
-  });
   auto row_uses = [&](int y, int level) {
     return row_levels_[std::size_t(y)].first <= level && level <= row_levels_[std::size_t(y)].second;
   };
@@ -219,7 +244,7 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
     for (int y = y0; y < y1; ++y) {
       const float* src = img.pixel(0, y);
       float* out = result.pixel(0, y);
-      weighted_row<false>(out, src, &bracket_k_[std::size_t(y) * W], &bracket_t_[std::size_t(y) * W], 0, W, C);
+      weighted_row<false>(out, src, &position_[std::size_t(y) * W], 0, W, C);
     }
   });
 
@@ -231,7 +256,7 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
       auto add_row = [&](int y, const float* row) {
         if (!row_uses(y, int(k))) return;
         float* out = result.pixel(0, y);
-        weighted_row<true>(out, row, &bracket_k_[std::size_t(y) * W], &bracket_t_[std::size_t(y) * W], int(k), W, C);
+        weighted_row<true>(out, row, &position_[std::size_t(y) * W], int(k), W, C);
       };
       if (step > 0.0) {
         separable_blur(img, std::sqrt(step), pool, tmp, add_row);
@@ -282,14 +307,13 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
       for (int y = y0; y < y1; ++y) {
         if (row_levels_[std::size_t(y)].second < int(first_reduced)) continue;
         float* out = result.pixel(0, y);
-        const std::uint8_t* bk = &bracket_k_[std::size_t(y) * W];
-        const float* bt = &bracket_t_[std::size_t(y) * W];
+        const float* pos = &position_[std::size_t(y) * W];
         for (int x = 0; x < W; ++x) {
-          const std::size_t k = bk[x];
+          const std::size_t k = std::size_t(pos[x]);  // the lower bracketing level
           if (k + 1 < first_reduced) continue;
           for (std::size_t j : {k, k + 1}) {
-            if (j < first_reduced) continue;
-            const float w = weight_of(bk[x], bt[x], int(j));
+            if (j < first_reduced || j >= s.size()) continue;
+            const float w = hat_weight(pos[x], float(j));
             if (w == 0.0f) continue;
             const Image& L = levels_[j];
             const Tap tx = xtaps[j][std::size_t(x)], ty = ytaps[j][std::size_t(y)];

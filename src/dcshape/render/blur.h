@@ -31,10 +31,9 @@ class VariableBlur {
   // scratch, the full-resolution passes' scratch and the result.
   std::vector<Image> levels_, level_tmp_;
   Image tmp_, result_;
-  // Per pixel: the lower of the two levels that bracket its σ and the position between them;
+  // Per pixel: its hat position among the levels (level k weighs max(0, 1 − |k − position|));
   // per row: the lowest and highest level any of its pixels takes a weight from.
-  std::vector<std::uint8_t> bracket_k_;
-  std::vector<float> bracket_t_;
+  std::vector<float> position_;
   std::vector<std::pair<int, int>> row_levels_;
 };
 

@@ -30,14 +30,17 @@ void flatten(const Path& path, double sx, double sy, double blur_scale, double t
              std::vector<PolyVertex>& out) {
   const int m = path.segment_count();
   out.clear();
+  // Plain roots: the coordinates are bounded (check_renderable), so squares cannot overflow,
+  // and std::hypot costs 3× as much.
+  auto length = [](Vec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); };
   for (int s = 0; s < m; ++s) {
     Cubic c = path.segment(s);
     for (Vec2& p : c.p) p = Vec2{p.x * sx, p.y * sy};
     // Chord deviation ≤ max|B''| / (8 n²) with max|B''| ≤ 6 · max second difference.
-    const double d2 = std::max(norm(c.p[0] - 2.0 * c.p[1] + c.p[2]), norm(c.p[1] - 2.0 * c.p[2] + c.p[3]));
+    const double d2 = std::max(length(c.p[0] - 2.0 * c.p[1] + c.p[2]), length(c.p[1] - 2.0 * c.p[2] + c.p[3]));
     int n = static_cast<int>(std::ceil(std::sqrt(6.0 * d2 / (8.0 * tol))));
     // Keep chords short too, so that side values (linear in u) are sampled finely.
-    const double hull = norm(c.p[1] - c.p[0]) + norm(c.p[2] - c.p[1]) + norm(c.p[3] - c.p[2]);
+    const double hull = length(c.p[1] - c.p[0]) + length(c.p[2] - c.p[1]) + length(c.p[3] - c.p[2]);
     n = std::clamp(std::max(n, static_cast<int>(std::ceil(hull / 4.0))), 1, 8192);
     for (int k = (s == 0 ? 0 : 1); k <= n; ++k) {
       const double t = double(k) / n;
@@ -52,8 +55,19 @@ void flatten(const Path& path, double sx, double sy, double blur_scale, double t
 }  // namespace
 
 // Merges the band's pending crossings of every path chunk, in chunk (= path) order: for each
-// link the crossings nearest to its two pixels, then cuts the link.
+// link the crossings nearest to its two pixels; cuts the link and marks its pixels in the
+// band's bitmap (a south link's lower pixel on the band's last row is the next band's, which
+// finds it by itself).
 void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
+  const std::size_t stride = std::size_t(sys.stride);
+  const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
+  const std::size_t base = std::size_t(y0 + 1) * stride;  // bit 0 of the band's bitmap
+  const std::size_t end = std::size_t(y1 + 1) * stride;
+  band.mark.resize((end - base + 63) / 64, 0);  // all zero between calls
+  auto mark = [&](std::size_t p) {
+    const std::size_t bit = p - base;
+    band.mark[bit >> 6] |= std::uint64_t(1) << (bit & 63);
+  };
   band.crossings.clear();
   for (auto& chunk : pending_) {
     for (const Pending& pc : chunk[std::size_t(b)]) {
@@ -64,8 +78,10 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
       std::int32_t& best_a = pc.horizontal ? lb.xa : lb.ya;
       std::int32_t& best_b = pc.horizontal ? lb.xb : lb.yb;
       if (best_a < 0 && best_b < 0) {
-        (pc.horizontal ? band.touched_x : band.touched_y).push_back(link);
         (pc.horizontal ? sys.wx : sys.wy)[link] = 0.0f;
+        mark(link);
+        const std::size_t far = pc.horizontal ? link + 1 : link + stride;
+        if (far < end) mark(far);
       }
       const float th = pc.crossing.theta_a;
       if (best_a < 0 || th < band.crossings[std::size_t(best_a)].theta_a) best_a = idx;
@@ -80,7 +96,7 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
 void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt, GridSystem& sys) {
   const std::size_t stride = std::size_t(sys.stride);
   const float min_theta = float(opt.min_theta);
-  const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
+  const int y0 = b * band_rows_;
   const std::vector<Crossing>& own = band.crossings;
   const std::vector<Crossing>& above =
       b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
@@ -106,7 +122,6 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   // The west, east and south links of a band's pixel are the band's; the north link of its first
   // row is the band above's.
   auto pixel_done = [&](std::size_t p) {
-    band.touched_pixels.push_back(p);
     best.distance = kInf;
     const LinkBest& west = best_[p - 1];
     const LinkBest& here = best_[p];
@@ -118,23 +133,14 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
     if (best.distance < kInf) band.edges.emplace_back(p, best);
   };
-  // The pixels next to a cut link are marked in a bitmap of the band's rows first and then done
-  // in index order (once each, and walking the grid's arrays forward instead of in path order).
+  // The pixels next to a cut link were marked in a bitmap of the band's rows by merge_band and
+  // are now done in index order (once each, and walking the grid's arrays forward instead of
+  // in path order).
   const std::size_t base = std::size_t(y0 + 1) * stride;
-  band.mark.resize((std::size_t(y1 - y0) * stride + 63) / 64, 0);  // all zero between calls
   auto mark = [&](std::size_t p) {
     const std::size_t bit = p - base;
     band.mark[bit >> 6] |= std::uint64_t(1) << (bit & 63);
   };
-  for (std::size_t k : band.touched_x) {
-    mark(k);
-    mark(k + 1);
-  }
-  const std::size_t last_row_begin = sys.index(0, y1 - 1);
-  for (std::size_t k : band.touched_y) {
-    mark(k);
-    if (k < last_row_begin) mark(k + stride);  // else the pixel below is the next band's
-  }
   // Lower pixels of the band above's cut links on its last row.
   if (y0 > 0)
     for (int x = 0; x < sys.width; ++x) {
@@ -146,7 +152,9 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     if (bits == 0) continue;
     band.mark[w] = 0;
     while (bits != 0) {
-      pixel_done(base + w * 64 + std::size_t(__builtin_ctzll(bits)));
+      const std::size_t p = base + w * 64 + std::size_t(__builtin_ctzll(bits));
+      band.touched_pixels.push_back(p);
+      pixel_done(p);
       bits &= bits - 1;
     }
   }
@@ -179,16 +187,14 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     changed_.clear();
     for (const Band& band : bands_)
       changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
+    // Every cut link belongs to a touched pixel (a pixel owns its east and south links), so
+    // the band's pixel list, in index order, finds them all.
     auto undo = [&](Band& band) {
-      for (std::size_t k : band.touched_x) {
-        sys.wx[k] = 1.0f;
-        best_[k].xa = best_[k].xb = -1;
-      }
-      for (std::size_t k : band.touched_y) {
-        sys.wy[k] = 1.0f;
-        best_[k].ya = best_[k].yb = -1;
-      }
       for (std::size_t p : band.touched_pixels) {
+        LinkBest& lb = best_[p];
+        if (lb.xa >= 0 || lb.xb >= 0) sys.wx[p] = 1.0f;
+        if (lb.ya >= 0 || lb.yb >= 0) sys.wy[p] = 1.0f;
+        lb = LinkBest{};
         sys.dir[p] = 0.0f;
         sys.rhs[p] = f4{0, 0, 0, 0};
         cov.slot[p] = -1;
@@ -203,8 +209,6 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     }
   }
   for (Band& band : bands_) {
-    band.touched_x.clear();
-    band.touched_y.clear();
     band.touched_pixels.clear();
     band.edges.clear();
   }

@@ -91,8 +91,8 @@ class CurveRasterizer {
   // and assembled in parallel without sharing a write.
   struct Band {
     std::vector<Crossing> crossings;  // of its links, in path order per link
-    std::vector<std::size_t> touched_x, touched_y, touched_pixels;
-    std::vector<std::uint64_t> mark;  // assembly's bitmap of the band's pixels, zero between calls
+    std::vector<std::size_t> touched_pixels;  // next to a cut link, index order
+    std::vector<std::uint64_t> mark;  // bitmap of those pixels (merge to assembly), zero between calls
     std::vector<std::pair<std::size_t, EdgeSample>> edges;  // its pixels' samples, pixel order
   };
   int band_of_row(int y) const { return y / band_rows_; }

@@ -82,6 +82,36 @@ void for_rows(ThreadPool* pool, int nx, int ny, int min_pixels, Body&& body) {
   pool->parallel_for(ny, [&](std::int64_t a, std::int64_t b) { body(int(a), int(b)); });
 }
 
+// A pair of half-sweeps, first(j, slot) on every row and then second(j, slot) on every row,
+// as one pass over memory: row j's first half, then row j − 1's second half, whose neighbours
+// (rows j − 2 … j) are final by then. The result is the same as two separate passes. In
+// parallel, each chunk of rows (ThreadPool's split) leaves the second half of its boundary rows,
+// whose neighbours across the boundary belong to another thread, to a short serial tail.
+// `slot` is the chunk's index (for per-chunk sums).
+template <class First, class Second>
+void pipelined_pair(ThreadPool* pool, int nx, int ny, int min_pixels, First&& first, Second&& second) {
+  auto run = [&](int a, int b, int slot) {
+    auto deferred = [&](int j) { return (j == a && a > 0) || (j == b - 1 && b < ny); };
+    for (int j = a; j < b; ++j) {
+      first(j, slot);
+      if (j > a && !deferred(j - 1)) second(j - 1, slot);
+    }
+    if (b > a && !deferred(b - 1)) second(b - 1, slot);
+  };
+  if (pool == nullptr || pool->size() == 1 || std::int64_t(nx) * ny < min_pixels) {
+    run(0, ny, 0);
+    return;
+  }
+  pool->parallel_for(ny, [&](std::int64_t a, std::int64_t b) { run(int(a), int(b), pool->chunk_index(ny, a)); });
+  const int K = pool->size();
+  for (int k = 0; k < K; ++k) {
+    const int a = int(std::int64_t(ny) * k / K), b = int(std::int64_t(ny) * (k + 1) / K);
+    if (a >= b) continue;
+    if (a > 0) second(a, k);
+    if (b < ny && !(b - 1 == a && a > 0)) second(b - 1, k);
+  }
+}
+
 }  // namespace
 
 // One grid: the operator (links, diagonal) and the work vectors of the V-cycle. Level 0 reads
@@ -147,43 +177,29 @@ struct MultigridSolver::Level {
 namespace {
 
 struct LevelOps {
-  static void sweep(const float* wx, const float* wy, const float* inv, const f4* b, f4* x, int nx,
-                    int stride, int colour, int j0, int j1) {
-    for (int j = j0; j < j1; ++j) {
-      const int i0 = (j + colour) & 1;
-      std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
-      for (int i = i0; i < nx; i += 2, p += 2) {
-        const f4 s = b[p] + wx[p - 1] * x[p - 1] + wx[p] * x[p + 1] + wy[p - stride] * x[p - stride] +
-                     wy[p] * x[p + stride];
-        x[p] = s * inv[p];
-      }
+  // One colour's half of a red-black Gauss–Seidel sweep on row j (red: (i + j) even); returns
+  // Σ b·x over the updated pixels when kDot.
+  template <bool kDot = false>
+  static f4 sweep_row(const float* wx, const float* wy, const float* inv, const f4* b, f4* x,
+                      int nx, int stride, int colour, int j) {
+    const int i0 = (j + colour) & 1;
+    std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
+    f4 dot = {0, 0, 0, 0};
+    for (int i = i0; i < nx; i += 2, p += 2) {
+      const f4 s = b[p] + wx[p - 1] * x[p - 1] + wx[p] * x[p + 1] + wy[p - stride] * x[p - stride] +
+                   wy[p] * x[p + stride];
+      x[p] = s * inv[p];
+      if constexpr (kDot) dot += b[p] * x[p];
     }
+    return dot;
   }
 
-  // sweep() that also adds Σ b·x over the updated pixels to acc (per channel).
-  static void sweep_dot(const float* wx, const float* wy, const float* inv, const f4* b, f4* x,
-                        int nx, int stride, int colour, int j0, int j1, std::array<double, 4>& acc) {
-    for (int j = j0; j < j1; ++j) {
-      const int i0 = (j + colour) & 1;
-      std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
-      f4 row = {0, 0, 0, 0};
-      for (int i = i0; i < nx; i += 2, p += 2) {
-        const f4 s = b[p] + wx[p - 1] * x[p - 1] + wx[p] * x[p + 1] + wy[p - stride] * x[p - stride] +
-                     wy[p] * x[p + stride];
-        x[p] = s * inv[p];
-        row += b[p] * x[p];
-      }
-      for (int ch = 0; ch < 4; ++ch) acc[std::size_t(ch)] += row[ch];
-    }
-  }
-
-  // Red pixels of a zero guess: x = b / diag there (neighbours are 0); black pixels 0.
-  static void sweep_from_zero(const float* inv, const f4* b, f4* x, int nx, int stride, int j0, int j1) {
-    for (int j = j0; j < j1; ++j) {
-      const int i0 = j & 1;
-      std::size_t p = std::size_t(j + 1) * stride + 1;
-      for (int i = 0; i < nx; ++i, ++p) x[p] = ((i & 1) == i0) ? b[p] * inv[p] : f4{0, 0, 0, 0};
-    }
+  // The red half of a sweep from a zero guess on row j: x = b / diag on red pixels (their
+  // neighbours are 0). Black pixels are left as they are: the black half overwrites them.
+  static void red_from_zero_row(const float* inv, const f4* b, f4* x, int nx, int stride, int j) {
+    const int i0 = j & 1;
+    std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
+    for (int i = i0; i < nx; i += 2, p += 2) x[p] = b[p] * inv[p];
   }
 
   // For coarse rows [J0, J1): cb(I, J) = Σ over the 2×2 fine aggregate of (b − A x).
@@ -368,28 +384,22 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
     return;
   }
 
-  auto sweep = [&](int colour, bool from_zero) {
-    for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
-      if (from_zero) {
-        LevelOps::sweep_from_zero(L.inv_diag.data(), L.b.data(), L.x.data(), L.nx, L.stride, j0, j1);
-      } else {
-        LevelOps::sweep(L.wx, L.wy, L.inv_diag.data(), L.b.data(), L.x.data(), L.nx,
-                        L.stride, colour, j0, j1);
-      }
-    });
+  const float *wx = L.wx, *wy = L.wy, *inv = L.inv_diag.data();
+  const f4* b = L.b.data();
+  f4* x = L.x.data();
+  const int nx = L.nx, stride = L.stride;
+  auto half = [&](int colour) {
+    return [=](int j, int) { LevelOps::sweep_row(wx, wy, inv, b, x, nx, stride, colour, j); };
   };
   // The guess is zero: the first red half-sweep sees only zero neighbours (x = b / diag on red
-  // pixels, and 0 on black ones, which the black half-sweep then overwrites).
+  // pixels; the black half then sets every black pixel).
   if (options_.pre_smooth > 0) {
-    sweep(0, true);
-    sweep(1, false);
+    pipelined_pair(pool, nx, L.ny, minpx,
+                   [=](int j, int) { LevelOps::red_from_zero_row(inv, b, x, nx, stride, j); }, half(1));
   } else {
     std::fill(L.x.begin(), L.x.end(), splat(0));
   }
-  for (int s = 1; s < options_.pre_smooth; ++s) {
-    sweep(0, false);
-    sweep(1, false);
-  }
+  for (int s = 1; s < options_.pre_smooth; ++s) pipelined_pair(pool, nx, L.ny, minpx, half(0), half(1));
   // Residual of the smoothed guess, summed straight into the coarse right-hand side.
   Level& C = *levels_[static_cast<std::size_t>(l) + 1];
   for_rows(pool, C.nx, C.ny, minpx, [&](int j0, int j1) {
@@ -416,26 +426,19 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
       // of its own.
       const int chunks = pool ? pool->size() : 1;
       std::vector<std::array<double, 4>> part(static_cast<std::size_t>(chunks), {0, 0, 0, 0});
-      for (int colour : {1, 0}) {
-        auto body = [&](int j0, int j1, std::array<double, 4>& acc) {
-          LevelOps::sweep_dot(L.wx, L.wy, L.inv_diag.data(), L.b.data(), L.x.data(),
-                              L.nx, L.stride, colour, j0, j1, acc);
+      auto half_dot = [&](int colour) {
+        return [=, &part](int j, int slot) {
+          const f4 row = LevelOps::sweep_row<true>(wx, wy, inv, b, x, nx, stride, colour, j);
+          for (int ch = 0; ch < 4; ++ch) part[std::size_t(slot)][std::size_t(ch)] += row[ch];
         };
-        if (pool == nullptr || pool->size() == 1 || std::int64_t(L.nx) * L.ny < minpx) {
-          body(0, L.ny, part[0]);
-        } else {
-          pool->parallel_for(L.ny, [&](std::int64_t a, std::int64_t b) {
-            body(int(a), int(b), part[std::size_t(pool->chunk_index(L.ny, a))]);
-          });
-        }
-      }
+      };
+      pipelined_pair(pool, nx, L.ny, minpx, half_dot(1), half_dot(0));
       level0_dot_ = {0, 0, 0, 0};
       for (const auto& c : part)
         for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c[std::size_t(ch)];
       level0_dot_valid_ = true;
     } else {
-      sweep(1, false);
-      sweep(0, false);
+      pipelined_pair(pool, nx, L.ny, minpx, half(1), half(0));
     }
   }
 }
@@ -443,12 +446,14 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
 void MultigridSolver::smooth(const GridSystem& sys, std::vector<f4>& u, int sweeps, ThreadPool* pool) {
   const Level& L = *levels_[0];
   assert(L.nx == sys.width && L.ny == sys.height && u.size() == L.size());
-  for (int s = 0; s < sweeps; ++s)
-    for (int colour : {0, 1})
-      for_rows(pool, L.nx, L.ny, options_.parallel_min_pixels, [&](int j0, int j1) {
-        LevelOps::sweep(L.wx, L.wy, L.inv_diag.data(), sys.rhs.data(), u.data(), L.nx,
-                        L.stride, colour, j0, j1);
-      });
+  const float *wx = L.wx, *wy = L.wy, *inv = L.inv_diag.data();
+  const f4* b = sys.rhs.data();
+  f4* x = u.data();
+  const int nx = L.nx, stride = L.stride;
+  auto half = [&](int colour) {
+    return [=](int j, int) { LevelOps::sweep_row(wx, wy, inv, b, x, nx, stride, colour, j); };
+  };
+  for (int s = 0; s < sweeps; ++s) pipelined_pair(pool, nx, L.ny, options_.parallel_min_pixels, half(0), half(1));
 }
 
 void MultigridSolver::release_work_vectors() {
