@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "dcshape/formats/document_io.h"
 #include "dcshape/render/direct_solver.h"
 #include "dcshape/render/renderer.h"
+#include "dcshape/util/big_buffer.h"
 
 using namespace dcshape;
 using namespace dcshape::bench;
@@ -30,8 +32,9 @@ struct Row {
   double warm_ms, warm_noblur_ms, warm_iterations;
   double direct_ms, max_error_255;
   double warm_error_255;  // last warm frame against its direct solve
-  double export_ms;        // 2048² export, median of 3, < 0 if not run
-  double export_first_ms;  // the first of them
+  double export_ms;              // 2048² export in this process, median of 3, < 0 if not run
+  double export_new_process_ms;  // the same in a new process each time, median of 3
+  double export_new_process_peak_mb;
   double stage_ms[4];  // warm frames with blur, medians: raster, setup, solve, finish
   double peak_mb;
   int ok;
@@ -53,6 +56,42 @@ double difference_from_direct_255(const Renderer& r, double* solve_ms = nullptr)
       for (int c = 0; c < 3; ++c)
         m = std::max(m, double(std::fabs((*direct)[s.index(x, y)][c] - r.solution()[s.index(x, y)][c])));
   return m * 255.0;
+}
+
+// One 2048² export of `doc`: render (one-shot, as `dcshape render` and the editor's export) and
+// PNG encoding, no file.
+struct ExportResult {
+  double ms, peak_mb;
+  int ok;
+};
+ExportResult export_2048_once(const Document& doc, int threads) {
+  ExportResult out{0, 0, 0};
+  Renderer big(threads);
+  RenderOptions e;
+  e.width = 2048;
+  e.height = 2048;
+  e.keep_work_memory = false;
+  const double t0 = now_ms();
+  Result<Image> img = big.render(doc, e);
+  if (img) {
+    Result<std::string> png = encode_png(to_rgb8(*img, &big.pool()), &big.pool());
+    out.ok = png ? 1 : 0;
+  }
+  out.ms = now_ms() - t0;
+  out.peak_mb = peak_rss_mb();
+  return out;
+}
+
+// The same in a new process set up as `dcshape render` is (reuse_freed_memory, fresh pages):
+// what a user of the command waits for. Forked from the benchmark's main process while its
+// heap is small, so that the child's buffers are new pages, not copies of the parent's.
+std::optional<ExportResult> export_2048_new_process(const std::string& path, int threads) {
+  return run_in_child<ExportResult>([&] {
+    reuse_freed_memory();
+    Result<LoadedDocument> loaded = load_document(path);
+    if (!loaded) return ExportResult{0, 0, 0};
+    return export_2048_once(loaded->document, threads);
+  });
 }
 
 Row run(const std::string& path, int frames, int threads, bool export_2048) {
@@ -125,25 +164,13 @@ Row run(const std::string& path, int frames, int threads, bool export_2048) {
   for (int k = 0; k < 4; ++k) row.stage_ms[k] = median(stages[k]);
 
   if (export_2048) {
-    // Render and PNG encoding, three times with a new renderer each: the first is what a new
-    // process pays (fresh memory), the median what a running editor pays.
-    std::vector<double> ex;
+    // Three exports in this running process, a new renderer each: what a running editor pays.
+    std::vector<double> running;
     for (int k = 0; k < 3; ++k) {
-      Renderer big(threads);
-      RenderOptions e;
-      e.width = 2048;
-      e.height = 2048;
-      e.keep_work_memory = false;  // as `dcshape render` and the editor's export
-      t = now_ms();
-      Result<Image> img = big.render(loaded->document, e);
-      if (img) {
-        Result<std::string> png = encode_png(to_rgb8(*img, &big.pool()), &big.pool());
-        (void)png;
-      }
-      ex.push_back(now_ms() - t);
+      const ExportResult e = export_2048_once(loaded->document, threads);
+      if (e.ok) running.push_back(e.ms);
     }
-    row.export_first_ms = ex[0];
-    row.export_ms = median(ex);
+    if (!running.empty()) row.export_ms = median(running);
   }
   row.peak_mb = peak_rss_mb();
   row.ok = 1;
@@ -171,7 +198,7 @@ int main(int argc, char** argv) {
 
   std::printf("# Rendering benchmark\n\nmachine: %s; build: %s; threads: %d; warm frames: %d\n\n",
               machine_name().c_str(), kBuildType, threads, frames);
-  std::printf("| dataset | size | segments | cold ms (iter) | warm ms | warm ms, no blur | warm iter (mean) | direct solve ms | direct / cold | max diff vs direct (1/255) | last warm frame vs direct (1/255) | 2048² export ms (first, median of 3) | peak MiB |\n");
+  std::printf("| dataset | size | segments | cold ms (iter) | warm ms | warm ms, no blur | warm iter (mean) | direct solve ms | direct / cold | max diff vs direct (1/255) | last warm frame vs direct (1/255) | 2048² export ms: new process (peak MiB), running process | peak MiB |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
   int failures = 0;
@@ -180,14 +207,28 @@ int main(int argc, char** argv) {
     const bool is_poivron = f.find("poivron") != std::string::npos;
     const std::optional<Row> result = run_in_child<Row>([&] { return run(f, frames, threads, is_poivron); });
     const bool got = result.has_value();
-    const Row row = got ? *result : Row{};
+    Row row = got ? *result : Row{};
+    if (got && row.ok && is_poivron) {
+      std::vector<double> ms, peak;
+      for (int k = 0; k < 3; ++k)
+        if (const std::optional<ExportResult> e = export_2048_new_process(f, threads); e && e->ok) {
+          ms.push_back(e->ms);
+          peak.push_back(e->peak_mb);
+        }
+      if (!ms.empty()) {
+        row.export_new_process_ms = median(ms);
+        row.export_new_process_peak_mb = median(peak);
+      }
+    }
     if (!got || !row.ok) {
       std::printf("| %s | failed: %s |\n", f.c_str(), got ? row.error : "benchmark process died");
       ++failures;
       continue;
     }
-    char exp[48] = "–";
-    if (row.export_ms >= 0) std::snprintf(exp, sizeof exp, "%.0f, %.0f", row.export_first_ms, row.export_ms);
+    char exp[64] = "–";
+    if (row.export_ms >= 0)
+      std::snprintf(exp, sizeof exp, "%.0f (%.0f), %.0f", row.export_new_process_ms, row.export_new_process_peak_mb,
+                    row.export_ms);
     std::printf("| %s | %d×%d | %d | %.1f (%d) | %.1f | %.1f | %.1f | %.0f | %.1f× | %.2f | %.2f | %s | %.0f |\n", row.name,
                 row.width, row.height, row.segments, row.cold_ms, row.cold_iterations, row.warm_ms,
                 row.warm_noblur_ms, row.warm_iterations, row.direct_ms, row.direct_ms / row.cold_ms,
@@ -203,7 +244,9 @@ int main(int argc, char** argv) {
                 row.stage_ms[2], row.stage_ms[3]);
   std::printf(
       "\nCold renders converge to 0.5/255 per pixel (MultigridOptions::tolerance), warm frames to\n"
-      "1/255 (RenderOptions::warm_tolerance), each from the frame before.\n");
+      "1/255 (RenderOptions::warm_tolerance), each from the frame before. The 2048² export\n"
+      "(render and PNG encoding, no file) is the median of 3 new processes set up as `dcshape render`\n"
+      "and of 3 renders in the benchmark's process.\n");
   std::printf("\nTargets (issue 3): warm ≤ 16 ms for poivron at 512², ≤ 33 ms for roses at its size, 2048² export of poivron ≤ 1500 ms.\n");
   return failures ? 1 : 0;
 }

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "dcshape/command.h"
+#include "dcshape/util/big_buffer.h"
 
 namespace dcshape::cli {
 
@@ -31,6 +32,8 @@ void print_json(const nlohmann::json& object) { std::cout << object.dump(2) << "
 
 int main(int argc, char** argv) {
   using namespace dcshape::cli;
+  // Every command does one job and exits: freed buffers are worth keeping for the next ones.
+  dcshape::reuse_freed_memory();
   CLI::App app{"dcshape: reshape diffusion curve images (global deformation and local editing)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "dcshape 0.1.0");

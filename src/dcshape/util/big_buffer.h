@@ -6,6 +6,8 @@
 // the kernel may ignore) before the first touch cuts the number of faults by up to 512×. What
 // remains is the host backing each fresh page (about 1–2 ms per MiB on the development VM);
 // two threads faulting at once do that about 1.6× as fast as one (300 MiB: median 289 → 178 ms).
+// Processes that render once (the command-line tool) also keep freed blocks for reuse
+// (reuse_freed_memory), so that later buffers land on pages already present.
 #pragma once
 
 #include <sys/mman.h>
@@ -47,5 +49,15 @@ void assign_big(std::vector<T, A>& v, std::size_t n, const T& value, ThreadPool*
   }
   v.assign(n, value);
 }
+
+/// Makes the C library's allocator keep freed memory for reuse by later allocations instead of
+/// handing every block over 32 MiB back to the kernel as soon as it is freed (glibc: no mmap
+/// for large blocks, no trimming of the heap; other C libraries: nothing). A one-shot render
+/// frees and allocates several hundred MiB in turn (the link table, the solver's vectors, the
+/// blur's scratch): kept, the later buffers need no fresh pages. `dcshape render` of poivron at
+/// 2048²: 1.11–1.43 s → 0.71–0.77 s, peak 556 → 591 MiB. For processes that exit after their
+/// job; a long-running one would hold its peak memory until it ends. Call before the first
+/// large allocation.
+void reuse_freed_memory();
 
 }  // namespace dcshape
