@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <tuple>
 #include <utility>
 
 #include "common/shapes.h"
@@ -143,6 +144,30 @@ TEST(Multigrid, WarmStartFromTheSolutionStopsAtOnce) {
   const SolveStats warm = mg.solve(sys, u);
   EXPECT_GT(cold.iterations, 1);
   EXPECT_EQ(warm.iterations, 1);
+}
+
+// The preconditioner's strength, not just its result: the V-cycle (red-only restricted
+// residual after smoothing, pipelined sweeps) keeps the iteration count of the plain
+// textbook cycle it replaced (13, 15, 16 to 1e-6 here; one more is allowed for another
+// compiler's rounding); a wrong term would still converge, only more slowly.
+TEST(Multigrid, ConvergesInAFewIterations) {
+  for (auto [w, h, curves, seed, most] : {std::tuple{128, 96, 60, 6u, 14}, std::tuple{256, 256, 80, 3u, 16},
+                                          std::tuple{300, 200, 40, 9u, 17}}) {
+    const Document doc = testing::random_document(w, h, curves, seed);
+    GridSystem sys;
+    EdgeCoverage cov;
+    CurveRasterizer raster;
+    raster.rasterize(doc, RasterOptions{w, h}, sys, cov);
+    MultigridOptions mo;
+    mo.tolerance = f4{1e-6f, 1e-6f, 1e-6f, 1e-6f};
+    MultigridSolver mg(mo);
+    ThreadPool pool(2);
+    mg.set_operator(sys, &pool);
+    std::vector<f4> u;
+    const SolveStats st = mg.solve(sys, u, &pool);
+    EXPECT_TRUE(st.converged);
+    EXPECT_LE(st.iterations, most) << w << "×" << h;
+  }
 }
 
 // The smoother runs each red-black pair as one pipelined pass (row j's red half, then row

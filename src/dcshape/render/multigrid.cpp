@@ -221,6 +221,26 @@ struct LevelOps {
     }
   }
 
+  // restricted_residual after a smoothing pair whose last half was black: every black pixel's
+  // equation then holds (it was solved with its red neighbours final), so only the two red
+  // pixels of each aggregate, (2I, 2J) and (2I + 1, 2J + 1), are summed: half the work.
+  static void restricted_red_residual(const float* wx, const float* wy, const float* dir, const f4* b,
+                                      const f4* x, int nx, int ny, int stride, f4* cb, int cnx,
+                                      int cstride, int J0, int J1) {
+    const std::size_t st = std::size_t(stride);
+    for (int J = J0; J < J1; ++J) {
+      f4* out = cb + std::size_t(J + 1) * cstride + 1;
+      const std::size_t top = std::size_t(2 * J + 1) * st + 1;  // fine pixel (0, 2J)
+      const bool has_second_row = 2 * J + 1 < ny;
+      for (int I = 0; I < cnx; ++I) {
+        const std::size_t p = top + std::size_t(2 * I);
+        f4 r = b[p] - apply_one(wx, wy, dir, x, p, st);
+        if (has_second_row && 2 * I + 1 < nx) r += b[p + st + 1] - apply_one(wx, wy, dir, x, p + st + 1, st);
+        out[I] = r;
+      }
+    }
+  }
+
   // r = b − A x on rows [j0, j1).
   static void residual(const float* wx, const float* wy, const float* dir, const f4* b, const f4* x,
                        f4* r, int nx, int stride, int j0, int j1) {
@@ -400,11 +420,17 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
     std::fill(L.x.begin(), L.x.end(), splat(0));
   }
   for (int s = 1; s < options_.pre_smooth; ++s) pipelined_pair(pool, nx, L.ny, minpx, half(0), half(1));
-  // Residual of the smoothed guess, summed straight into the coarse right-hand side.
+  // Residual of the smoothed guess, summed straight into the coarse right-hand side (from
+  // its red pixels alone after a smoothing pair).
   Level& C = *levels_[static_cast<std::size_t>(l) + 1];
+  const bool smoothed = options_.pre_smooth > 0;
   for_rows(pool, C.nx, C.ny, minpx, [&](int j0, int j1) {
-    LevelOps::restricted_residual(L.wx, L.wy, L.dir, L.b.data(), L.x.data(),
-                                  L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
+    if (smoothed)
+      LevelOps::restricted_red_residual(L.wx, L.wy, L.dir, L.b.data(), L.x.data(),
+                                        L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
+    else
+      LevelOps::restricted_residual(L.wx, L.wy, L.dir, L.b.data(), L.x.data(),
+                                    L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
   });
   vcycle(l + 1, pool);
   const f4 alpha = splat(options_.coarse_scale);
