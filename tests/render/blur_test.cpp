@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -24,6 +25,44 @@ TEST(Blur, GaussianOfAnImpulseIsTheSampledGaussian) {
     EXPECT_NEAR(img.pixel(30 + d, 30)[1], expect, 2e-4) << d;
   }
   EXPECT_EQ(img.pixel(30, 30)[0], 0.0f);
+}
+
+// The separable blur streams each thread's chunk of rows through a ring of horizontally blurred
+// rows, with halos of the neighbouring chunks' rows: against a direct 2D convolution with the
+// same (normalized, clamped-edge) kernel, on 1 to 3 threads, with kernels wider than a chunk.
+TEST(Blur, StreamedGaussianEqualsTheDirectConvolution) {
+  for (double sigma : {0.8, 2.5, 12.0}) {
+    const int W = 37, H = 70, C = 3;
+    Image img(W, H, C);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        for (int c = 0; c < C; ++c) img.pixel(x, y)[c] = float(((x * 7 + y * 3 + c * 5) % 11) / 10.0);
+    const int r = std::max(1, int(std::ceil(3.0 * sigma)));
+    std::vector<double> k(std::size_t(2 * r + 1));
+    double sum = 0.0;
+    for (int i = -r; i <= r; ++i) sum += k[std::size_t(i + r)] = std::exp(-0.5 * i * i / (sigma * sigma));
+    for (double& v : k) v /= sum;
+    Image expect(W, H, C);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        for (int c = 0; c < C; ++c) {
+          double v = 0.0;
+          for (int j = -r; j <= r; ++j)
+            for (int i = -r; i <= r; ++i)
+              v += k[std::size_t(i + r)] * k[std::size_t(j + r)] *
+                   img.pixel(std::clamp(x + i, 0, W - 1), std::clamp(y + j, 0, H - 1))[c];
+          expect.pixel(x, y)[c] = float(v);
+        }
+    for (int threads : {1, 2, 3}) {
+      ThreadPool pool(threads);
+      Image got = img;
+      gaussian_blur(got, sigma, &pool);
+      double worst = 0.0;
+      for (std::size_t i = 0; i < got.data.size(); ++i)
+        worst = std::max(worst, double(std::fabs(got.data[i] - expect.data[i])));
+      EXPECT_LT(worst, 1e-5) << "σ " << sigma << ", threads " << threads;
+    }
+  }
 }
 
 TEST(Blur, VariableBlurWithConstantSigmaAtALevelEqualsTheGaussian) {
@@ -158,7 +197,7 @@ Image reference_variable_blur(const Image& img, const std::vector<float>& sigma)
 // σ varying smoothly over 0 … 11 px (every level, full and reduced resolution, and values
 // exactly on levels), on odd sizes, one thread and two.
 TEST(Blur, VariableBlurMatchesThePlainBlurStack) {
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {
     ThreadPool pool(threads);
     for (auto [w, h] : {std::pair{97, 75}, std::pair{130, 66}}) {
       Image img(w, h, 3);

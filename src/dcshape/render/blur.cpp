@@ -56,43 +56,82 @@ inline void weighted_sum(const float* const* src, const float* w, int taps, std:
   }
 }
 
-// Separable Gaussian, in place. Rows are contiguous floats (all channels interleaved), so
-// both passes are sums of shifted rows. `row_done(y, row)`, if given, is called with each
-// finished row of the blurred image (on the thread that made it).
+// Separable Gaussian, in place, in one streaming pass per chunk of rows: each output row is the
+// vertical sum of 2r + 1 horizontally blurred rows kept in a ring (in cache), so the image is
+// read once and written once, with no scratch image. Rows are contiguous floats (all channels
+// interleaved), so both passes are sums of shifted rows. In parallel, each thread takes one chunk
+// of rows; the r rows beyond each end of its chunk, which the neighbouring threads overwrite,
+// are blurred horizontally into halo buffers first. `row_done(y, row)`, if given, is called with
+// each finished row of the blurred image (on the thread that made it).
 template <class RowDone>
-void separable_blur(Image& img, double sigma, ThreadPool* pool, Image& tmp, RowDone&& row_done) {
+void separable_blur(Image& img, double sigma, ThreadPool* pool, RowDone&& row_done) {
   if (sigma <= 0.0) return;
   const std::vector<float> k = gaussian_kernel(sigma);
   const int r = static_cast<int>(k.size() / 2), taps = 2 * r + 1;
   const int W = img.width, H = img.height, C = img.channels;
   const std::size_t rowlen = std::size_t(W) * C;
-  if (tmp.width != W || tmp.height != H || tmp.channels != C) tmp = Image(W, H, C, pool);
-  // Horizontal: a row padded by r clamped pixels on each side.
-  rows(pool, H, [&](int y0, int y1) {
-    std::vector<float> pad(std::size_t(W + 2 * r) * C);
-    std::vector<const float*> src(static_cast<std::size_t>(taps));
-    for (int t = 0; t < taps; ++t) src[std::size_t(t)] = &pad[std::size_t(t) * C];
-    for (int y = y0; y < y1; ++y) {
-      const float* row = img.pixel(0, y);
-      std::memcpy(&pad[std::size_t(r) * C], row, rowlen * sizeof(float));
-      for (int x = 0; x < r; ++x)
-        for (int c = 0; c < C; ++c) {
-          pad[std::size_t(x) * C + c] = row[c];
-          pad[std::size_t(W + r + x) * C + c] = row[std::size_t(W - 1) * C + c];
-        }
-      weighted_sum(src.data(), k.data(), taps, rowlen, tmp.pixel(0, y));
+  // Horizontal blur of image row y into out, through a row padded by r clamped pixels.
+  auto horizontal = [&](int y, float* out, std::vector<float>& pad, std::vector<const float*>& src) {
+    const float* row = img.pixel(0, y);
+    std::memcpy(&pad[std::size_t(r) * C], row, rowlen * sizeof(float));
+    for (int x = 0; x < r; ++x)
+      for (int c = 0; c < C; ++c) {
+        pad[std::size_t(x) * C + c] = row[c];
+        pad[std::size_t(W + r + x) * C + c] = row[std::size_t(W - 1) * C + c];
+      }
+    weighted_sum(src.data(), k.data(), taps, rowlen, out);
+  };
+  const int chunks = (pool == nullptr || pool->size() == 1 || H < 64) ? 1 : pool->size();
+  struct Scratch {
+    std::vector<float> pad, ring, halo;  // halo: rows y0 − r … y0 − 1, then y1 … y1 + r − 1
+    std::vector<const float*> src, vsrc;
+  };
+  std::vector<Scratch> scratch(static_cast<std::size_t>(chunks));
+  auto bounds = [&](int c) { return std::pair<int, int>{int(std::int64_t(H) * c / chunks), int(std::int64_t(H) * (c + 1) / chunks)}; };
+  auto setup = [&](int c) {
+    Scratch& sc = scratch[std::size_t(c)];
+    sc.pad.resize(std::size_t(W + 2 * r) * C);
+    sc.src.resize(std::size_t(taps));
+    sc.vsrc.resize(std::size_t(taps));
+    for (int t = 0; t < taps; ++t) sc.src[std::size_t(t)] = &sc.pad[std::size_t(t) * C];
+    sc.ring.resize(std::size_t(taps) * rowlen);
+    sc.halo.resize(std::size_t(2 * r) * rowlen);
+    const auto [y0, y1] = bounds(c);
+    for (int i = 0; i < r; ++i) {
+      horizontal(std::clamp(y0 - r + i, 0, H - 1), &sc.halo[std::size_t(i) * rowlen], sc.pad, sc.src);
+      horizontal(std::clamp(y1 + i, 0, H - 1), &sc.halo[std::size_t(r + i) * rowlen], sc.pad, sc.src);
     }
-  });
-  // Vertical, back into img.
-  rows(pool, H, [&](int y0, int y1) {
-    std::vector<const float*> src(static_cast<std::size_t>(taps));
+  };
+  auto stream = [&](int c) {
+    Scratch& sc = scratch[std::size_t(c)];
+    const auto [y0, y1] = bounds(c);
+    auto ring_row = [&](int a) { return &sc.ring[std::size_t(a % taps) * rowlen]; };
+    auto row_of = [&](int a) -> const float* {  // horizontally blurred row a, a in [y0 − r, y1 + r)
+      if (a < y0) return &sc.halo[std::size_t(a - (y0 - r)) * rowlen];
+      if (a >= y1) return &sc.halo[std::size_t(r + a - y1) * rowlen];
+      return ring_row(a);
+    };
+    for (int a = y0; a < std::min(y1, y0 + r); ++a) horizontal(a, ring_row(a), sc.pad, sc.src);
     for (int y = y0; y < y1; ++y) {
-      for (int t = -r; t <= r; ++t)
-        src[std::size_t(t + r)] = tmp.pixel(0, std::clamp(y + t, 0, H - 1));
+      // Row y + r enters the window (read before any row at or past it is overwritten).
+      if (y + r < y1) horizontal(y + r, ring_row(y + r), sc.pad, sc.src);
+      for (int t = -r; t <= r; ++t) sc.vsrc[std::size_t(t + r)] = row_of(y + t);
       float* dst = img.pixel(0, y);
-      weighted_sum(src.data(), k.data(), taps, rowlen, dst);
+      weighted_sum(sc.vsrc.data(), k.data(), taps, rowlen, dst);
       if constexpr (!std::is_same_v<std::decay_t<RowDone>, std::nullptr_t>) row_done(y, dst);
     }
+  };
+  if (chunks == 1) {
+    setup(0);
+    stream(0);
+    return;
+  }
+  // The halos first, all of them before any thread writes a row.
+  pool->parallel_for(chunks, [&](std::int64_t a, std::int64_t b) {
+    for (std::int64_t c = a; c < b; ++c) setup(int(c));
+  });
+  pool->parallel_for(chunks, [&](std::int64_t a, std::int64_t b) {
+    for (std::int64_t c = a; c < b; ++c) stream(int(c));
   });
 }
 
@@ -182,8 +221,7 @@ void weighted_row(float* out, const float* row, const float* position, int level
 
 void gaussian_blur(Image& img, double sigma, ThreadPool* pool) {
   if (sigma <= 0.0 || img.width == 0 || img.height == 0) return;
-  Image tmp;
-  separable_blur(img, sigma, pool, tmp, nullptr);
+  separable_blur(img, sigma, pool, nullptr);
 }
 
 void variable_blur(Image& img, const std::vector<float>& sigma, ThreadPool* pool) {
@@ -227,13 +265,9 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   std::vector<int> f(s.size(), 1);
   for (std::size_t k = 1; k < s.size(); ++k) f[k] = s[k] >= 4.0f ? f[k - 1] * 2 : 1;
 
-  // levels_[k] holds reduced-resolution level k (level_tmp_[k] its scratch); full-resolution
-  // levels live in `img` itself, one after the other.
-  if (levels_.size() < s.size()) {
-    levels_.resize(s.size());
-    level_tmp_.resize(s.size());
-  }
-  Image& tmp = tmp_;
+  // levels_[k] holds reduced-resolution level k; full-resolution levels live in `img` itself,
+  // one after the other.
+  if (levels_.size() < s.size()) levels_.resize(s.size());
   Image& result = result_;
   if (result.width != W || result.height != H || result.channels != C) result = Image(W, H, C, pool);
   auto row_uses = [&](int y, int level) {
@@ -259,7 +293,7 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
         weighted_row<true>(out, row, &position_[std::size_t(y) * W], int(k), W, C);
       };
       if (step > 0.0) {
-        separable_blur(img, std::sqrt(step), pool, tmp, add_row);
+        separable_blur(img, std::sqrt(step), pool, add_row);
       } else {
         rows(pool, H, [&](int y0, int y1) {
           for (int y = y0; y < y1; ++y) add_row(y, img.pixel(0, y));
@@ -274,7 +308,7 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
     downsample(prev, L, pool);
     variance += 0.25 * double(f[k - 1]) * f[k - 1];  // the 2-tap box at the old spacing
     const double step = double(s[k]) * s[k] - variance;
-    if (step > 0.0) separable_blur(L, std::sqrt(step) / f[k], pool, level_tmp_[k], nullptr);
+    if (step > 0.0) separable_blur(L, std::sqrt(step) / f[k], pool, nullptr);
     variance = double(s[k]) * s[k];
   }
 

@@ -27,10 +27,9 @@ class VariableBlur {
   void apply(Image& image, const std::vector<float>& sigma, ThreadPool* pool = nullptr);
 
  private:
-  // Scratch, kept between calls: the reduced-resolution levels and their separable passes'
-  // scratch, the full-resolution passes' scratch and the result.
-  std::vector<Image> levels_, level_tmp_;
-  Image tmp_, result_;
+  // Scratch, kept between calls: the reduced-resolution levels and the result.
+  std::vector<Image> levels_;
+  Image result_;
   // Per pixel: its hat position among the levels (level k weighs max(0, 1 − |k − position|));
   // per row: the lowest and highest level any of its pixels takes a weight from.
   std::vector<float> position_;
