@@ -122,10 +122,11 @@ void EditorApp::run_pending() {
 }
 
 // The export renders a copy of the document on a thread of its own, so that editing goes on;
-// Cancel (or a new export) drops the result and nothing is written.
+// Cancel (or a new export) stops the render (RenderOptions::cancel) and nothing is written.
 struct EditorApp::ExportJob {
   std::thread worker;
   std::atomic<bool> done{false};
+  std::atomic<bool> cancel{false};
   std::string path, error;
   int width = 0, height = 0;
   std::string png;  // the encoded file, written by the UI thread unless cancelled
@@ -141,6 +142,7 @@ void EditorApp::start_export(const std::string& path) {
   RenderOptions ro;
   ro.scale = export_scale_;
   ro.keep_work_memory = false;  // one image: free the scratch as soon as it is done with
+  ro.cancel = &job->cancel;     // the job outlives its worker (its destructor joins)
   ExportJob* j = job.get();
   job->worker = std::thread([j, doc = session_->document(), ro] {
     Renderer r(2);
@@ -162,7 +164,8 @@ void EditorApp::start_export(const std::string& path) {
 
 void EditorApp::cancel_export() {
   if (!export_) return;
-  export_.reset();  // joins: the render finishes, its image is dropped
+  export_->cancel.store(true);
+  export_.reset();  // joins: the render stops at its next check (a solver iteration)
   message_ = "export cancelled; nothing written";
 }
 

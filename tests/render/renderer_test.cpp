@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <random>
 
@@ -196,6 +197,37 @@ TEST(Renderer, OneShotRenderFreesScratchAndChangesNothing) {
     ASSERT_TRUE(c.ok());
     EXPECT_LT(max_difference(*next_b, *c), 3.0 / 255.0) << "frame " << frame;
   }
+}
+
+// RenderOptions::cancel: set before the render, nothing is done; set during the solve (here by
+// the solver's callback after its first iteration), the render stops there with "render
+// cancelled". The next render starts cold and gives the image of a fresh renderer.
+TEST(Renderer, CancelStopsTheRenderAndTheNextStartsCold) {
+  const Document doc = testing::random_document(160, 120, 25, 4);
+  Renderer r(2);
+  std::atomic<bool> stop{true};
+  RenderOptions o;
+  o.cancel = &stop;
+  Result<Image> before = r.render(doc, o);
+  ASSERT_FALSE(before.ok());
+  EXPECT_EQ(before.error().message, kRenderCancelled);
+  stop = false;
+  o.solver.on_iteration = [&](int, f4) { stop = true; };
+  Result<Image> during = r.render(doc, o);
+  ASSERT_FALSE(during.ok());
+  EXPECT_EQ(during.error().message, kRenderCancelled);
+  EXPECT_TRUE(r.stats().solve.cancelled);
+  EXPECT_EQ(r.stats().solve.iterations, 1);
+  EXPECT_TRUE(r.solution().empty());
+  stop = false;
+  o.solver.on_iteration = nullptr;
+  Result<Image> after = r.render(doc, o);
+  ASSERT_TRUE(after.ok()) << after.error().message;
+  EXPECT_FALSE(r.stats().warm);
+  Renderer fresh(2);
+  Result<Image> expect = fresh.render(doc);
+  ASSERT_TRUE(expect.ok());
+  EXPECT_LT(max_difference(*after, *expect), 1e-6);
 }
 
 // The cascade's upsampled guess, relaxed next to the curves: the same converged result as the

@@ -646,6 +646,10 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
       stats.converged = true;
       break;
     }
+    if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed)) {
+      stats.cancelled = true;
+      break;
+    }
     std::vector<f4>& z = q;  // q is free until the next A p
     precondition_in_place(r, z, pool);
     Partial rz_new{};

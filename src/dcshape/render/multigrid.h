@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -34,11 +35,15 @@ struct MultigridOptions {
   /// Called after every iteration with the iteration count and the largest change (R, G, B, σ);
   /// for progress lines. May be empty.
   std::function<void(int iteration, f4 max_update)> on_iteration;
+  /// If set: read after every iteration; once true, solve() stops (SolveStats::cancelled) and
+  /// `u` holds the unconverged iterate. For a render another thread may cancel.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct SolveStats {
   int iterations = 0;
   bool converged = false;
+  bool cancelled = false;  ///< stopped by MultigridOptions::cancel before converging
   f4 max_update = {0, 0, 0, 0};  ///< of the last iteration, per channel
   int levels = 0;
 };

@@ -145,9 +145,21 @@ Result<Image> Renderer::render(const Document& doc, const RenderOptions& options
   return out;
 }
 
+namespace {
+
+bool cancelled(const RenderOptions& o) {
+  return o.cancel != nullptr && o.cancel->load(std::memory_order_relaxed);
+}
+
+}  // namespace
+
 Status Renderer::render_into(const Document& doc, const RenderOptions& options, Image& out) {
   const auto t0 = std::chrono::steady_clock::now();
   if (Status s = solve_frame(doc, options); !s) return s;
+  if (cancelled(options)) {
+    solution_.clear();
+    return Error{kRenderCancelled};
+  }
   const auto t3 = std::chrono::steady_clock::now();
   compose_image(system_, solution_, options.antialias ? &coverage_ : nullptr,
                 options.blur ? &blur_ : nullptr, pool_.get(), out, sigma_);
@@ -158,6 +170,7 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
 
 Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (cancelled(options)) return Error{kRenderCancelled};
   Result<std::pair<int, int>> size = output_size(doc, options);
   if (!size) return size.error();
   if (Status ok = check_renderable(doc); !ok) return ok;
@@ -181,6 +194,7 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   // frame or the previous one are recomputed on every level.
   const bool same_depth = solver_.options().coarsest_unknowns == options.solver.coarsest_unknowns;
   solver_.options() = options.solver;
+  if (options.cancel != nullptr) solver_.options().cancel = options.cancel;
   // When the curves touched a large part of the image (dense files), a full rebuild in parallel
   // is cheaper than the serial incremental update (roses: 1.8 ms against 11 ms).
   if (was_reset || many_changed || !same_depth || !operator_ready_ ||
@@ -209,6 +223,10 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   if (solution_.empty() && options.cascade_above_pixels > 0 &&
       static_cast<long long>(W) * H > options.cascade_above_pixels) {
     cascade_initial_guess(doc, options);
+    if (cancelled(options)) {
+      solution_.clear();
+      return Error{kRenderCancelled};
+    }
     // Bilinear upsampling mixes the two sides of every curve: relax the pixels next to them.
     if (options.cascade_relax_sweeps > 0) {
       if (!many_changed)
@@ -220,6 +238,10 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
   if (!options.keep_work_memory) solver_.release_work_vectors();  // compose and blur reuse it
   stats_.solve_ms = ms_since(t2);
+  if (stats_.solve.cancelled) {
+    solution_.clear();  // unconverged: the next render must not start from it
+    return Error{kRenderCancelled};
+  }
   if (!stats_.solve.converged)
     return Error{"the diffusion solver did not converge in " + std::to_string(stats_.solve.iterations) +
                  " iterations (largest change per iteration " +

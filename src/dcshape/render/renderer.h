@@ -6,6 +6,7 @@
 // previous frame and needs few iterations (what the editor does while a handle is dragged).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 
@@ -59,6 +60,10 @@ struct RenderOptions {
   /// on a virtual machine fresh pages cost more than the solve). The next frame still renders
   /// correctly, from a full rebuild.
   bool keep_work_memory = true;
+  /// If set: another thread may store true to stop the render. It is read before each stage
+  /// and after every solver iteration (a 2048² render stops within about 0.1 s); the render
+  /// then returns the error "render cancelled", and the next one starts cold.
+  const std::atomic<bool>* cancel = nullptr;
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height here are ignored (taken from above)
 };
@@ -79,6 +84,9 @@ inline constexpr double kMaxRenderCoordinate = 1e9;
 /// and point (1-based). Documents from the readers always pass (they refuse more); this guards
 /// documents built or deformed in code, so that NaN never reaches the rasterizer.
 Status check_renderable(const Document& doc);
+
+/// The message of a render stopped through RenderOptions::cancel.
+inline constexpr const char* kRenderCancelled = "render cancelled";
 
 /// Output size for `doc` under `options` (width, height ≥ 1), or an Error if too large.
 Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions& options);
