@@ -163,13 +163,15 @@ struct MultigridSolver::Level {
     inv_diag[p] = d > 0.0f ? 1.0f / d : 1.0f;
   }
 
-  void finish_diagonal() {
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t p = index(i, j);
-        const float d = dir[p] + wx[p] + wx[p - 1] + wy[p] + wy[p - stride];
-        inv_diag[p] = d > 0.0f ? 1.0f / d : 1.0f;
-      }
+  void finish_diagonal(ThreadPool* pool, int min_pixels) {
+    for_rows(pool, nx, ny, min_pixels, [&](int j0, int j1) {
+      for (int j = j0; j < j1; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t p = index(i, j);
+          const float d = dir[p] + wx[p] + wx[p - 1] + wy[p] + wy[p - stride];
+          inv_diag[p] = d > 0.0f ? 1.0f / d : 1.0f;
+        }
+    });
   }
 };
 
@@ -286,7 +288,7 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
   L0.wx = sys.wx.data();
   L0.wy = sys.wy.data();
   L0.dir = sys.dir.data();
-  L0.finish_diagonal();
+  L0.finish_diagonal(pool, options_.parallel_min_pixels);
 
   // Coarsen by 2×2 aggregation until the grid is small enough for a dense factorization.
   std::size_t l = 0;
@@ -301,7 +303,7 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
       for (int J = j0; J < j1; ++J)
         for (int I = 0; I < cnx; ++I) aggregate(F, C, I, J);
     });
-    C.finish_diagonal();
+    C.finish_diagonal(pool, options_.parallel_min_pixels);
     ++l;
   }
   levels_.resize(l + 1);
