@@ -188,6 +188,10 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   const bool was_reset = rasterizer_.was_reset();
   const bool many_changed = rasterizer_.changed_pixels().size() * 8 > std::size_t(W) * std::size_t(H);
   stats_.raster_ms = ms_since(t0);
+  if (cancelled(options)) {
+    solution_.clear();
+    return Error{kRenderCancelled};
+  }
 
   const auto t1 = std::chrono::steady_clock::now();
   // Same hierarchy depth (coarsest size) and grid: only the pixels the curves touched in this

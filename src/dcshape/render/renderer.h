@@ -60,9 +60,12 @@ struct RenderOptions {
   /// on a virtual machine fresh pages cost more than the solve). The next frame still renders
   /// correctly, from a full rebuild.
   bool keep_work_memory = true;
-  /// If set: another thread may store true to stop the render. It is read before each stage
-  /// and after every solver iteration (a 2048² render stops within about 0.1 s); the render
-  /// then returns the error "render cancelled", and the next one starts cold.
+  /// If set: another thread may store true to stop the render. It is read before and after
+  /// the rasterization, before the final image, and after every solver iteration (also in the
+  /// cascade's smaller renders); the stages in between run to their end. The render then
+  /// returns the error "render cancelled", and the next one starts cold. A 2048² render of
+  /// poivron returned 40–280 ms after the flag was set (the longest when set while its fresh
+  /// buffers were being faulted in).
   const std::atomic<bool>* cancel = nullptr;
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height here are ignored (taken from above)
