@@ -23,6 +23,15 @@ double max_abs_difference(const GridSystem& s, const std::vector<f4>& a, const s
   return m;
 }
 
+// The discrete system of `doc` rasterized at w × h.
+GridSystem system_of(const Document& doc, int w, int h) {
+  GridSystem sys;
+  EdgeCoverage cov;
+  CurveRasterizer raster;
+  raster.rasterize(doc, RasterOptions{w, h}, sys, cov);
+  return sys;
+}
+
 struct Case {
   int w, h, curves;
   unsigned seed;
@@ -33,10 +42,7 @@ class MultigridOracle : public ::testing::TestWithParam<Case> {};
 // Rasterizes a random document, solves it to 1e-7 with `mo` on `threads` threads and checks the
 // result against the direct solve of the same system within 1e-4.
 void expect_matches_direct_solve(const Document& doc, int w, int h, MultigridOptions mo, int threads) {
-  GridSystem sys;
-  EdgeCoverage cov;
-  CurveRasterizer raster;
-  raster.rasterize(doc, RasterOptions{w, h}, sys, cov);
+  const GridSystem sys = system_of(doc, w, h);
   mo.tolerance = f4{1e-7f, 1e-7f, 1e-7f, 1e-7f};
   mo.max_iterations = 500;
   MultigridSolver mg(mo);
@@ -88,11 +94,7 @@ INSTANTIATE_TEST_SUITE_P(Bands, MultigridBands,
 
 TEST(Multigrid, SameResultOnOneAndTwoThreads) {
   const Document doc = testing::random_document(200, 180, 40, 9);
-  GridSystem sys;
-  EdgeCoverage cov;
-  CurveRasterizer raster;
-  RasterOptions ro{200, 180};
-  raster.rasterize(doc, ro, sys, cov);
+  const GridSystem sys = system_of(doc, 200, 180);
   MultigridSolver a, b;
   ThreadPool one(1), two(2);
   a.set_operator(sys, &one);
@@ -133,10 +135,7 @@ TEST(Multigrid, UpdateOperatorEqualsSetOperator) {
 
 TEST(Multigrid, WarmStartFromTheSolutionStopsAtOnce) {
   const Document doc = testing::random_document(96, 96, 20, 11);
-  GridSystem sys;
-  EdgeCoverage cov;
-  CurveRasterizer raster;
-  raster.rasterize(doc, RasterOptions{96, 96}, sys, cov);
+  const GridSystem sys = system_of(doc, 96, 96);
   MultigridSolver mg;
   mg.set_operator(sys);
   std::vector<f4> u;
@@ -154,10 +153,7 @@ TEST(Multigrid, ConvergesInAFewIterations) {
   for (auto [w, h, curves, seed, most] : {std::tuple{128, 96, 60, 6u, 14}, std::tuple{256, 256, 80, 3u, 16},
                                           std::tuple{300, 200, 40, 9u, 17}}) {
     const Document doc = testing::random_document(w, h, curves, seed);
-    GridSystem sys;
-    EdgeCoverage cov;
-    CurveRasterizer raster;
-    raster.rasterize(doc, RasterOptions{w, h}, sys, cov);
+    const GridSystem sys = system_of(doc, w, h);
     MultigridOptions mo;
     mo.tolerance = f4{1e-6f, 1e-6f, 1e-6f, 1e-6f};
     MultigridSolver mg(mo);
@@ -177,10 +173,7 @@ TEST(Multigrid, ConvergesInAFewIterations) {
 TEST(Multigrid, PipelinedSmoothingEqualsPlainRedBlackSweeps) {
   for (auto [w, h] : {std::pair{60, 45}, std::pair{31, 1}, std::pair{23, 2}, std::pair{40, 3}, std::pair{17, 5}}) {
     const Document doc = testing::random_document(w, h, 8, unsigned(w * 7 + h));
-    GridSystem sys;
-    EdgeCoverage cov;
-    CurveRasterizer raster;
-    raster.rasterize(doc, RasterOptions{w, h}, sys, cov);
+    const GridSystem sys = system_of(doc, w, h);
     std::vector<f4> start(sys.padded_size(), f4{0, 0, 0, 0});
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)

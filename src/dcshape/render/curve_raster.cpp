@@ -64,10 +64,7 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
   const std::size_t base = std::size_t(y0 + 1) * stride;  // bit 0 of the band's bitmap
   const std::size_t end = std::size_t(y1 + 1) * stride;
   band.mark.resize((end - base + 63) / 64, 0);  // all zero between calls
-  auto mark = [&](std::size_t p) {
-    const std::size_t bit = p - base;
-    band.mark[bit >> 6] |= std::uint64_t(1) << (bit & 63);
-  };
+  auto mark = [&](std::size_t p) { band.set_mark(p - base); };
   band.crossings.clear();
   for (auto& chunk : pending_) {
     for (const Pending& pc : chunk[std::size_t(b)]) {
@@ -137,10 +134,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   // are now done in index order (once each, and walking the grid's arrays forward instead of
   // in path order).
   const std::size_t base = std::size_t(y0 + 1) * stride;
-  auto mark = [&](std::size_t p) {
-    const std::size_t bit = p - base;
-    band.mark[bit >> 6] |= std::uint64_t(1) << (bit & 63);
-  };
+  auto mark = [&](std::size_t p) { band.set_mark(p - base); };
   // Lower pixels of the band above's cut links on its last row.
   if (y0 > 0)
     for (int x = 0; x < sys.width; ++x) {

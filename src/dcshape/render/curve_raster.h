@@ -93,6 +93,7 @@ class CurveRasterizer {
     std::vector<Crossing> crossings;  // of its links, in path order per link
     std::vector<std::size_t> touched_pixels;  // next to a cut link, index order
     std::vector<std::uint64_t> mark;  // bitmap of those pixels (merge to assembly), zero between calls
+    void set_mark(std::size_t bit) { mark[bit >> 6] |= std::uint64_t(1) << (bit & 63); }
     std::vector<std::pair<std::size_t, EdgeSample>> edges;  // its pixels' samples, pixel order
   };
   int band_of_row(int y) const { return y / band_rows_; }

@@ -153,13 +153,23 @@ bool cancelled(const RenderOptions& o) {
 
 }  // namespace
 
+Status Renderer::stop_cancelled() {
+  solution_.clear();  // unconverged or half made: the next render must not start from it
+  return Error{kRenderCancelled};
+}
+
+void Renderer::relax_guess(bool few_changed, int band_sweeps, int grid_sweeps) {
+  if (few_changed) {
+    if (band_sweeps > 0) relax_changed_pixels(band_sweeps);
+  } else if (grid_sweeps > 0) {
+    solver_.smooth(system_, solution_, grid_sweeps, pool_.get());
+  }
+}
+
 Status Renderer::render_into(const Document& doc, const RenderOptions& options, Image& out) {
   const auto t0 = std::chrono::steady_clock::now();
   if (Status s = solve_frame(doc, options); !s) return s;
-  if (cancelled(options)) {
-    solution_.clear();
-    return Error{kRenderCancelled};
-  }
+  if (cancelled(options)) return stop_cancelled();
   const auto t3 = std::chrono::steady_clock::now();
   compose_image(system_, solution_, options.antialias ? &coverage_ : nullptr,
                 options.blur ? &blur_ : nullptr, pool_.get(), out, sigma_);
@@ -188,10 +198,7 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   const bool was_reset = rasterizer_.was_reset();
   const bool many_changed = rasterizer_.changed_pixels().size() * 8 > std::size_t(W) * std::size_t(H);
   stats_.raster_ms = ms_since(t0);
-  if (cancelled(options)) {
-    solution_.clear();
-    return Error{kRenderCancelled};
-  }
+  if (cancelled(options)) return stop_cancelled();
 
   const auto t1 = std::chrono::steady_clock::now();
   // Same hierarchy depth (coarsest size) and grid: only the pixels the curves touched in this
@@ -211,13 +218,7 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   if (!options.warm_start || !same_size) solution_.clear();
   stats_.warm = solution_.size() == system_.padded_size();  // before the cascade's guess
   if (stats_.warm) {
-    // Few touched pixels: relax just them (serial, cheap); many (dense files): sweep the whole
-    // grid in parallel.
-    if (!many_changed && !was_reset) {
-      if (options.warm_relax_sweeps > 0) relax_changed_pixels(options.warm_relax_sweeps);
-    } else if (options.warm_smooth_sweeps > 0) {
-      solver_.smooth(system_, solution_, options.warm_smooth_sweeps, pool_.get());
-    }
+    relax_guess(!many_changed && !was_reset, options.warm_relax_sweeps, options.warm_smooth_sweeps);
     for (int ch = 0; ch < 4; ++ch)
       solver_.options().tolerance[ch] = std::max(options.solver.tolerance[ch], options.warm_tolerance[ch]);
   }
@@ -227,25 +228,14 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   if (solution_.empty() && options.cascade_above_pixels > 0 &&
       static_cast<long long>(W) * H > options.cascade_above_pixels) {
     cascade_initial_guess(doc, options);
-    if (cancelled(options)) {
-      solution_.clear();
-      return Error{kRenderCancelled};
-    }
+    if (cancelled(options)) return stop_cancelled();
     // Bilinear upsampling mixes the two sides of every curve: relax the pixels next to them.
-    if (options.cascade_relax_sweeps > 0) {
-      if (!many_changed)
-        relax_changed_pixels(options.cascade_relax_sweeps);
-      else
-        solver_.smooth(system_, solution_, options.cascade_relax_sweeps, pool_.get());
-    }
+    relax_guess(!many_changed, options.cascade_relax_sweeps, options.cascade_relax_sweeps);
   }
   stats_.solve = solver_.solve(system_, solution_, pool_.get());
   if (!options.keep_work_memory) solver_.release_work_vectors();  // compose and blur reuse it
   stats_.solve_ms = ms_since(t2);
-  if (stats_.solve.cancelled) {
-    solution_.clear();  // unconverged: the next render must not start from it
-    return Error{kRenderCancelled};
-  }
+  if (stats_.solve.cancelled) return stop_cancelled();
   if (!stats_.solve.converged)
     return Error{"the diffusion solver did not converge in " + std::to_string(stats_.solve.iterations) +
                  " iterations (largest change per iteration " +

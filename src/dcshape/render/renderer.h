@@ -141,6 +141,11 @@ class Renderer {
   std::vector<float> relax_inv_;         // their inverse diagonals
   // Gauss–Seidel sweeps of solution_ over the changed pixels and their neighbours.
   void relax_changed_pixels(int sweeps);
+  // Relaxes a starting guess (the previous frame, the cascade's): band_sweeps over the changed
+  // pixels when they are few (serial, cheap), else grid_sweeps over the whole grid (parallel).
+  void relax_guess(bool few_changed, int band_sweeps, int grid_sweeps);
+  // The exit of a cancelled render: forgets the solution, returns kRenderCancelled.
+  Status stop_cancelled();
   VariableBlur blur_;  // solver_ holds the hierarchy of system_ as last rasterized
 };
 
