@@ -22,6 +22,22 @@ foreach(part ${DCSHAPE_TEST_PARTS})
         target_compile_definitions(${target} PRIVATE DCSHAPE_EDITOR_PATH="$<TARGET_FILE:dcshape-editor>")
         add_dependencies(${target} dcshape-editor)
       endif()
+      # Build time (most of CI's): the test code itself is compiled at -O1 in Release (the
+      # library under test keeps its own -O3), and every test target shares one precompiled
+      # header of the heavy headers they all include (the first target builds it).
+      # GCC 12 warns, wrongly, of a memcpy overflow in std::string's operator+ at -O1 (GCC PR
+      # 105329); the serial rasterizer reference must round exactly as the -O3 library does.
+      target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1> -Wno-stringop-overflow)
+      set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/render/serial_curve_raster_reference.cpp"
+        PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>" SKIP_PRECOMPILE_HEADERS ON)
+      if(NOT DCSHAPE_TEST_PCH_TARGET)
+        set(DCSHAPE_TEST_PCH_TARGET ${target})
+        target_precompile_headers(${target} PRIVATE
+          <gtest/gtest.h> <Eigen/Core> <Eigen/SparseCore> <nlohmann/json.hpp>
+          <algorithm> <cmath> <filesystem> <fstream> <functional> <random> <string> <vector>)
+      else()
+        target_precompile_headers(${target} REUSE_FROM ${DCSHAPE_TEST_PCH_TARGET})
+      endif()
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
   endif()
