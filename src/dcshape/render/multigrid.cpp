@@ -12,7 +12,6 @@
 #include <immintrin.h>
 #endif
 
-#include "dcshape/render/red_black_planes.h"
 #include "dcshape/util/big_buffer.h"
 
 namespace dcshape {
@@ -115,27 +114,27 @@ void pipelined_pair(ThreadPool* pool, int nx, int ny, int min_pixels, First&& fi
 
 }  // namespace
 
-// One grid of the hierarchy. Its operator is kept twice: as padded arrays (links, Dirichlet
-// terms), which the coarsening and the dense coarsest solve read, and as red-black planes,
-// which the sweeps read. Level 0 reads the caller's GridSystem in place (no copy) and uses the
-// conjugate-gradient vectors; coarser levels own their arrays and vectors (planar).
+// One grid: the operator (links, diagonal) and the work vectors of the V-cycle. Level 0 reads
+// the links and Dirichlet terms of the caller's GridSystem in place (no copy); coarser levels
+// own theirs.
 struct MultigridSolver::Level {
   int nx = 0, ny = 0, stride = 0;
   const float *wx = nullptr, *wy = nullptr, *dir = nullptr;  // the operator, read access
   std::vector<float> own_wx, own_wy, own_dir;                 // storage of coarse levels
-  RedBlackPlanes rb;
-  std::vector<float> x, b;  // V-cycle vectors, red-black planes (coarse levels)
+  std::vector<float> inv_diag;
+  std::vector<f4> x, b;
   std::vector<std::uint32_t> stamp;  // marks aggregates already recomputed in update_operator
   std::uint32_t stamp_generation = 0;
 
   std::size_t size() const { return std::size_t(stride) * (ny + 2); }
   std::size_t index(int i, int j) const { return std::size_t(j + 1) * stride + (i + 1); }
 
-  void resize(int w, int h, bool coarse, ThreadPool* pool) {
+  // Level 0 has no vectors of its own: the conjugate-gradient vectors are swapped in.
+  void resize(int w, int h, bool with_vectors, ThreadPool* pool) {
     nx = w;
     ny = h;
     stride = w + 2;
-    if (coarse) {
+    if (with_vectors) {
       assign_big(own_wx, size(), 0.0f, pool);
       assign_big(own_wy, size(), 0.0f, pool);
       assign_big(own_dir, size(), 0.0f, pool);
@@ -143,22 +142,107 @@ struct MultigridSolver::Level {
       wy = own_wy.data();
       dir = own_dir.data();
     }
-    rb.resize(w, h, pool);
+    assign_big(inv_diag, size(), 0.0f, pool);
     x.clear();
     b.clear();
-    if (coarse) {
-      assign_big(x, rb.vector_size(), 0.0f, pool);
-      assign_big(b, rb.vector_size(), 0.0f, pool);
+    if (with_vectors) {
+      assign_big(x, size(), splat(0), pool);
+      assign_big(b, size(), splat(0), pool);
     }
-    stamp.assign(coarse ? size() : 0, 0);
+    stamp.assign(with_vectors ? size() : 0, 0);
     stamp_generation = 0;
+  }
+
+  // The full diagonal and its inverse. A pixel with no links and no Dirichlet term (an empty
+  // 1×1 region) gets a unit diagonal so that it stays at 0 instead of dividing by zero.
+  // Diagonal of pixel p (padded index); ghost pixels are left alone.
+  void update_diagonal(std::size_t p) {
+    const int i = int(p % stride) - 1, j = int(p / stride) - 1;
+    if (i < 0 || j < 0 || i >= nx || j >= ny) return;
+    const float d = dir[p] + wx[p] + wx[p - 1] + wy[p] + wy[p - stride];
+    inv_diag[p] = d > 0.0f ? 1.0f / d : 1.0f;
+  }
+
+  void finish_diagonal(ThreadPool* pool, int min_pixels) {
+    for_rows(pool, nx, ny, min_pixels, [&](int j0, int j1) {
+      for (int j = j0; j < j1; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t p = index(i, j);
+          const float d = dir[p] + wx[p] + wx[p - 1] + wy[p] + wy[p - stride];
+          inv_diag[p] = d > 0.0f ? 1.0f / d : 1.0f;
+        }
+    });
   }
 };
 
-// The residual on padded f4 arrays (apply_operator, for tests).
+// Sweeps and residual on raw padded arrays (shared by the levels and the CG driver).
 namespace {
 
 struct LevelOps {
+  // One colour's half of a red-black Gauss–Seidel sweep on row j (red: (i + j) even); returns
+  // Σ b·x over the updated pixels when kDot.
+  template <bool kDot = false>
+  static f4 sweep_row(const float* wx, const float* wy, const float* inv, const f4* b, f4* x,
+                      int nx, int stride, int colour, int j) {
+    const int i0 = (j + colour) & 1;
+    std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
+    f4 dot = {0, 0, 0, 0};
+    for (int i = i0; i < nx; i += 2, p += 2) {
+      const f4 s = b[p] + wx[p - 1] * x[p - 1] + wx[p] * x[p + 1] + wy[p - stride] * x[p - stride] +
+                   wy[p] * x[p + stride];
+      x[p] = s * inv[p];
+      if constexpr (kDot) dot += b[p] * x[p];
+    }
+    return dot;
+  }
+
+  // The red half of a sweep from a zero guess on row j: x = b / diag on red pixels (their
+  // neighbours are 0). Black pixels are left as they are: the black half overwrites them.
+  static void red_from_zero_row(const float* inv, const f4* b, f4* x, int nx, int stride, int j) {
+    const int i0 = j & 1;
+    std::size_t p = std::size_t(j + 1) * stride + (i0 + 1);
+    for (int i = i0; i < nx; i += 2, p += 2) x[p] = b[p] * inv[p];
+  }
+
+  // For coarse rows [J0, J1): cb(I, J) = Σ over the 2×2 fine aggregate of (b − A x).
+  static void restricted_residual(const float* wx, const float* wy, const float* dir, const f4* b,
+                                  const f4* x, int nx, int ny, int stride, f4* cb, int cnx,
+                                  int cstride, int J0, int J1) {
+    for (int J = J0; J < J1; ++J) {
+      f4* out = cb + std::size_t(J + 1) * cstride + 1;
+      for (int I = 0; I < cnx; ++I) out[I] = f4{0, 0, 0, 0};
+      for (int j = 2 * J; j < std::min(2 * J + 2, ny); ++j) {
+        std::size_t p = std::size_t(j + 1) * stride + 1;
+        int i = 0;
+        for (; i + 1 < nx; i += 2, p += 2) {
+          const f8 r = load2(b + p) - apply_pair(wx, wy, dir, x, p, std::size_t(stride));
+          out[i >> 1] += low(r) + high(r);
+        }
+        if (i < nx) out[i >> 1] += b[p] - apply_one(wx, wy, dir, x, p, std::size_t(stride));
+      }
+    }
+  }
+
+  // restricted_residual after a smoothing pair whose last half was black: every black pixel's
+  // equation then holds (it was solved with its red neighbours final), so only the two red
+  // pixels of each aggregate, (2I, 2J) and (2I + 1, 2J + 1), are summed: half the work.
+  static void restricted_red_residual(const float* wx, const float* wy, const float* dir, const f4* b,
+                                      const f4* x, int nx, int ny, int stride, f4* cb, int cnx,
+                                      int cstride, int J0, int J1) {
+    const std::size_t st = std::size_t(stride);
+    for (int J = J0; J < J1; ++J) {
+      f4* out = cb + std::size_t(J + 1) * cstride + 1;
+      const std::size_t top = std::size_t(2 * J + 1) * st + 1;  // fine pixel (0, 2J)
+      const bool has_second_row = 2 * J + 1 < ny;
+      for (int I = 0; I < cnx; ++I) {
+        const std::size_t p = top + std::size_t(2 * I);
+        f4 r = b[p] - apply_one(wx, wy, dir, x, p, st);
+        if (has_second_row && 2 * I + 1 < nx) r += b[p + st + 1] - apply_one(wx, wy, dir, x, p + st + 1, st);
+        out[I] = r;
+      }
+    }
+  }
+
   // r = b − A x on rows [j0, j1).
   static void residual(const float* wx, const float* wy, const float* dir, const f4* b, const f4* x,
                        f4* r, int nx, int stride, int j0, int j1) {
@@ -168,185 +252,6 @@ struct LevelOps {
       for (; i + 1 < nx; i += 2, p += 2)
         store2(r + p, load2(b + p) - apply_pair(wx, wy, dir, x, p, std::size_t(stride)));
       if (i < nx) r[p] = b[p] - apply_one(wx, wy, dir, x, p, std::size_t(stride));
-    }
-  }
-};
-
-// The finest grid's passes on red-black planes (red_black_planes.h). `Y` is a padded row in
-// [1, ny]; vectors are 8 planes (colour, channel); every loop covers whole 8-float blocks, whose
-// ghost and padding entries are 0 and stay 0.
-struct PlaneOps {
-  using G = RedBlackPlanes;
-
-  static float sum_lanes(f8c v) {
-    const f8c h = v + __builtin_shufflevector(v, v, 4, 5, 6, 7, 0, 1, 2, 3);
-    return h[0] + h[1] + h[2] + h[3];
-  }
-
-  // One colour's half-sweep on row Y: x = (b + Σ w x_neighbour) / diagonal; with kDot, adds
-  // Σ b·x of the row to dot[ch].
-  template <bool kDot>
-  static void sweep_row(const G& g, const float* b, float* x, int c, int Y, double* dot = nullptr) {
-    const std::size_t P = g.plane;
-    const int s = (Y + c) & 1, o = c ^ 1;
-    const std::size_t r0 = g.row(Y), rn = g.row(Y - 1), rs = g.row(Y + 1);
-    const float* wWp = g.op_plane(o, G::kEast) + r0 + s - 1;
-    const float* wEp = g.op_plane(c, G::kEast) + r0;
-    const float* wNp = g.op_plane(o, G::kSouth) + rn;
-    const float* wSp = g.op_plane(c, G::kSouth) + r0;
-    const float* ivp = g.op_plane(c, G::kInverse) + r0;
-    f8c acc[4] = {};
-    const int n = 8 * g.blocks;
-    for (int k = 0; k < n; k += 8) {
-      const f8c wW = load8(wWp + k), wE = load8(wEp + k), wN = load8(wNp + k), wS = load8(wSp + k),
-                iv = load8(ivp + k);
-      for (int ch = 0; ch < 4; ++ch) {
-        const float* xo = x + std::size_t(4 * o + ch) * P;
-        const f8c bv = load8(b + std::size_t(4 * c + ch) * P + r0 + k);
-        const f8c v = (bv + wW * load8(xo + r0 + s - 1 + k) + wE * load8(xo + r0 + s + k) +
-                       wN * load8(xo + rn + k) + wS * load8(xo + rs + k)) * iv;
-        store8(x + std::size_t(4 * c + ch) * P + r0 + k, v);
-        if constexpr (kDot) acc[ch] += bv * v;
-      }
-    }
-    if constexpr (kDot)
-      for (int ch = 0; ch < 4; ++ch) dot[ch] += sum_lanes(acc[ch]);
-  }
-
-  // The red half-sweep from a zero guess on row Y: x = b / diagonal (its neighbours are 0).
-  static void red_from_zero_row(const G& g, const float* b, float* x, int Y) {
-    const std::size_t P = g.plane, r0 = g.row(Y);
-    const float* ivp = g.op_plane(0, G::kInverse) + r0;
-    const int n = 8 * g.blocks;
-    for (int k = 0; k < n; k += 8) {
-      const f8c iv = load8(ivp + k);
-      for (int ch = 0; ch < 4; ++ch)
-        store8(x + std::size_t(ch) * P + r0 + k, load8(b + std::size_t(ch) * P + r0 + k) * iv);
-    }
-  }
-
-  // Colour c's positions K = k0 … k0 + n − 1 (n a multiple of 8) on row Y, all four channels;
-  // channel ch of position k0 + k is out[ch·out_stride + k]:
-  //   kMode 0: out = A x, and dot[ch] += Σ x·(A x);   kMode 1: out = b − A x (out may be b);
-  //   kMode 2: out += b − A x.
-  // (Every pointer is a local before the loop: stores through float* could alias g's members.)
-  template <int kMode>
-  static void apply_row(const G& g, const float* b, const float* x, int c, int Y, int k0, int n,
-                        float* out, std::size_t out_stride, double* dot = nullptr) {
-    const std::size_t P = g.plane;
-    const int s = (Y + c) & 1, o = c ^ 1;
-    const std::size_t r0 = g.row(Y) + std::size_t(k0), rn = g.row(Y - 1) + std::size_t(k0),
-                      rs = g.row(Y + 1) + std::size_t(k0);
-    const float* wWp = g.op_plane(o, G::kEast) + r0 + s - 1;
-    const float* wEp = g.op_plane(c, G::kEast) + r0;
-    const float* wNp = g.op_plane(o, G::kSouth) + rn;
-    const float* wSp = g.op_plane(c, G::kSouth) + r0;
-    const float* dp = g.op_plane(c, G::kDiagonal) + r0;
-    const float* xc = x + std::size_t(4 * c) * P + r0;
-    const float* xo = x + std::size_t(4 * o) * P;
-    const float* bc = kMode == 0 ? nullptr : b + std::size_t(4 * c) * P + r0;
-    f8c acc[4] = {};
-    for (int k = 0; k < n; k += 8) {
-      const f8c wW = load8(wWp + k), wE = load8(wEp + k), wN = load8(wNp + k), wS = load8(wSp + k),
-                d = load8(dp + k);
-      for (int ch = 0; ch < 4; ++ch) {
-        const std::size_t cp = std::size_t(ch) * P;
-        const f8c xk = load8(xc + cp + k);
-        const f8c ax = d * xk - wW * load8(xo + cp + r0 + s - 1 + k) - wE * load8(xo + cp + r0 + s + k) -
-                       wN * load8(xo + cp + rn + k) - wS * load8(xo + cp + rs + k);
-        float* dst = out + std::size_t(ch) * out_stride + k;
-        if constexpr (kMode == 0) {
-          store8(dst, ax);
-          acc[ch] += xk * ax;
-        } else if constexpr (kMode == 1) {
-          store8(dst, load8(bc + cp + k) - ax);
-        } else {
-          store8(dst, load8(dst) + load8(bc + cp + k) - ax);
-        }
-      }
-    }
-    if constexpr (kMode == 0)
-      for (int ch = 0; ch < 4; ++ch) dot[ch] += sum_lanes(acc[ch]);
-  }
-
-  // For coarse rows [J0, J1): the coarse b of aggregate (I, J) = Σ over its 2×2 fine pixels
-  // of (b − A x), or over its two red pixels (2I, 2J) and (2I + 1, 2J + 1) only when
-  // `red_only` (after a smoothing pair whose last half was black, the black pixels' equations
-  // hold). Written into the coarse grid `cg`'s planes `cb`; `tmp`: scratch.
-  static void restrict_rows(const G& g, const float* b, const float* x, bool red_only, const G& cg,
-                            float* cb, std::vector<float>& tmp, int J0, int J1) {
-    const int cnx = cg.nx;
-    const int n = (cnx + 7) / 8 * 8;
-    // One coarse row per channel in natural order, shifted by one: tmp[ch][X] for X = I + 1.
-    const std::size_t tw = std::size_t(std::max(n + 8, 16 * cg.blocks));
-    tmp.assign(4 * tw, 0.0f);
-    for (int J = J0; J < J1; ++J) {
-      const int Y1 = 2 * J + 1, Y2 = 2 * J + 2;  // fine rows 2J and 2J + 1
-      const bool has_second = Y2 <= g.ny;
-      float* acc = tmp.data() + 1;
-      apply_row<1>(g, b, x, 0, Y1, 0, n, acc, tw);                  // (2I, 2J): X = 2I + 1
-      if (has_second) apply_row<2>(g, b, x, 0, Y2, 1, n, acc, tw);  // (2I + 1, 2J + 1)
-      if (!red_only) {
-        apply_row<2>(g, b, x, 1, Y1, 1, n, acc, tw);                  // (2I + 1, 2J)
-        if (has_second) apply_row<2>(g, b, x, 1, Y2, 0, n, acc, tw);  // (2I, 2J + 1)
-      }
-      // Past the last aggregate the fine residual is 0 (ghosts, padding): so is tmp there.
-      const int Yc = J + 1;
-      const std::size_t at = cg.row(Yc);
-      float* even = cb + std::size_t(4 * (Yc & 1)) * cg.plane + at;
-      float* odd = cb + std::size_t(4 * ((Yc + 1) & 1)) * cg.plane + at;
-      for (int ch = 0; ch < 4; ++ch) {
-        const float* t = tmp.data() + std::size_t(ch) * tw;
-        const std::size_t cp = std::size_t(ch) * cg.plane;
-        for (int k = 0; k < 8 * cg.blocks; k += 8) {
-          const f8c lo = load8(t + 2 * k), hi = load8(t + 2 * k + 8);
-          store8(even + cp + k, __builtin_shufflevector(lo, hi, 0, 2, 4, 6, 8, 10, 12, 14));
-          store8(odd + cp + k, __builtin_shufflevector(lo, hi, 1, 3, 5, 7, 9, 11, 13, 15));
-        }
-      }
-    }
-  }
-
-  // x += α·(coarse correction) on the fine rows of coarse rows [J0, J1): every pixel of an
-  // aggregate takes its coarse value. cx: the coarse grid `cg`'s planes; `tmp` scratch.
-  static void prolong_rows(const G& g, float* x, const G& cg, const float* cx, f4 alpha,
-                           std::vector<float>& tmp, int J0, int J1) {
-    const std::size_t P = g.plane;
-    const int n = 8 * g.blocks;
-    const std::size_t tw = std::size_t(std::max(n + 16, 16 * cg.blocks));
-    tmp.assign(4 * tw, 0.0f);
-    for (int J = J0; J < J1; ++J) {
-      // The coarse row per channel in natural order: tmp[ch][X] for X = I + 1 (ghosts 0).
-      const int Yc = J + 1;
-      const std::size_t at = cg.row(Yc);
-      const float* even = cx + std::size_t(4 * (Yc & 1)) * cg.plane + at;
-      const float* odd = cx + std::size_t(4 * ((Yc + 1) & 1)) * cg.plane + at;
-      for (int ch = 0; ch < 4; ++ch) {
-        float* t = tmp.data() + std::size_t(ch) * tw;
-        const std::size_t cp = std::size_t(ch) * cg.plane;
-        for (int k = 0; k < 8 * cg.blocks; k += 8) {
-          const f8c e = load8(even + cp + k), o = load8(odd + cp + k);
-          store8(t + 2 * k, __builtin_shufflevector(e, o, 0, 8, 1, 9, 2, 10, 3, 11));
-          store8(t + 2 * k + 8, __builtin_shufflevector(e, o, 4, 12, 5, 13, 6, 14, 7, 15));
-        }
-      }
-      for (int Y = 2 * J + 1; Y <= std::min(2 * J + 2, g.ny); ++Y) {
-        const std::size_t r0 = g.row(Y);
-        for (int c = 0; c < 2; ++c) {
-          // Odd rows: red K is aggregate K, black K aggregate K − 1; even rows the other way.
-          // Past the east ghost the shifted row is 0; the west ghost takes aggregate −1 (0).
-          const int shift = ((Y & 1) == (c == 0 ? 1 : 0)) ? 1 : 0;
-          for (int ch = 0; ch < 4; ++ch) {
-            float* xc = x + std::size_t(4 * c + ch) * P + r0;
-            const float* t = tmp.data() + std::size_t(ch) * tw + shift;
-            const float a = alpha[ch];
-            for (int k = 0; k < n; k += 8) store8(xc + k, load8(xc + k) + a * load8(t + k));
-          }
-        }
-        // The east ghost X = nx + 1 took its west neighbour's aggregate: back to 0.
-        const int Xg = g.nx + 1;
-        for (int ch = 0; ch < 4; ++ch) x[std::size_t(4 * ((Xg + Y) & 1) + ch) * P + r0 + std::size_t(Xg / 2)] = 0.0f;
-      }
     }
   }
 };
@@ -376,14 +281,14 @@ void MultigridSolver::aggregate(const Level& F, Level& C, int I, int J) {
 }
 
 void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
-  // Level 0 reads the fine operator in place; the red-black planes copy it for the sweeps.
+  // Level 0 copies the fine operator; its vectors are the V-cycle's work vectors.
   if (levels_.empty()) levels_.push_back(std::make_unique<Level>());
   Level& L0 = *levels_[0];
   if (L0.nx != sys.width || L0.ny != sys.height) L0.resize(sys.width, sys.height, false, pool);
   L0.wx = sys.wx.data();
   L0.wy = sys.wy.data();
   L0.dir = sys.dir.data();
-  L0.rb.set_operator(L0.wx, L0.wy, L0.dir, pool, options_.parallel_min_pixels);
+  L0.finish_diagonal(pool, options_.parallel_min_pixels);
 
   // Coarsen by 2×2 aggregation until the grid is small enough for a dense factorization.
   std::size_t l = 0;
@@ -398,7 +303,7 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
       for (int J = j0; J < j1; ++J)
         for (int I = 0; I < cnx; ++I) aggregate(F, C, I, J);
     });
-    C.rb.set_operator(C.wx, C.wy, C.dir, pool, options_.parallel_min_pixels);
+    C.finish_diagonal(pool, options_.parallel_min_pixels);
     ++l;
   }
   levels_.resize(l + 1);
@@ -407,12 +312,12 @@ void MultigridSolver::set_operator(const GridSystem& sys, ThreadPool* pool) {
 
 bool MultigridSolver::update_operator(const GridSystem& sys, const std::vector<std::size_t>& changed) {
   if (levels_.empty() || levels_[0]->nx != sys.width || levels_[0]->ny != sys.height) return false;
-  // Level 0 reads the system in place: only the changed pixels' planes are recomputed.
+  // Level 0 reads the system in place: only the changed pixels' diagonals are recomputed.
   Level& L0 = *levels_[0];
   L0.wx = sys.wx.data();
   L0.wy = sys.wy.data();
   L0.dir = sys.dir.data();
-  for (std::size_t p : changed) L0.rb.update_pixel(L0.wx, L0.wy, L0.dir, p);
+  for (std::size_t p : changed) L0.update_diagonal(p);
 
   // Coarser levels: recompute the aggregates that hold a changed pixel; a coarse diagonal also
   // depends on its west and north neighbours' links, so the east and south neighbours of a
@@ -432,8 +337,11 @@ bool MultigridSolver::update_operator(const GridSystem& sys, const std::vector<s
       aggregate(F, C, i / 2, j / 2);
     }
     const std::size_t cst = std::size_t(C.stride);
-    for (std::size_t q : coarse)
-      for (std::size_t r : {q, q + 1, q + cst}) C.rb.update_pixel(C.wx, C.wy, C.dir, r);
+    for (std::size_t q : coarse) {
+      C.update_diagonal(q);
+      C.update_diagonal(q + 1);
+      C.update_diagonal(q + cst);
+    }
     fine.swap(coarse);
   }
   factor_coarsest();
@@ -474,56 +382,17 @@ void MultigridSolver::factor_coarsest() {
   }
 }
 
-// Rows of the finest grid: body(Y0, Y1) over padded rows [1, ny], in parallel when large.
-namespace {
-
-template <class Body>
-void for_plane_rows(ThreadPool* pool, const RedBlackPlanes& g, int min_pixels, Body&& body) {
-  for_rows(pool, g.nx, g.ny, min_pixels, [&](int j0, int j1) { body(j0 + 1, j1 + 1); });
-}
-
-}  // namespace
-
-void MultigridSolver::ensure_work_vectors(ThreadPool* pool, std::vector<f4>* release_after_u) {
-  const std::size_t n = levels_[0]->rb.vector_size();
-  // Fresh and zero: the ghost and padding entries must be 0 (nothing writes them but zeros).
-  auto fresh = [&](std::vector<float>& v) {
-    if (v.size() == n) return;
-    std::vector<float>().swap(v);
-    assign_big(v, n, 0.0f, pool);
-  };
-  fresh(u_);
-  if (release_after_u != nullptr) {
-    // The caller's guess into u_, then freed: the other vectors may take its memory.
-    levels_[0]->rb.scatter(*release_after_u, u_, pool, options_.parallel_min_pixels);
-    std::vector<f4>().swap(*release_after_u);
-  }
-  for (std::vector<float>* v : {&r_, &p_, &q_}) fresh(*v);
-}
-
-void MultigridSolver::smooth_planes(const float* b, float* x, int sweeps, ThreadPool* pool) {
-  const RedBlackPlanes& g = levels_[0]->rb;
-  auto half = [&](int c) { return [&g, b, x, c](int j, int) { PlaneOps::sweep_row<false>(g, b, x, c, j + 1); }; };
-  for (int s = 0; s < sweeps; ++s) pipelined_pair(pool, g.nx, g.ny, options_.parallel_min_pixels, half(0), half(1));
-}
-
-void MultigridSolver::vcycle(int l, const float* b, float* x, ThreadPool* pool) {
+void MultigridSolver::vcycle(int l, ThreadPool* pool) {
   Level& L = *levels_[static_cast<std::size_t>(l)];
-  const RedBlackPlanes& g = L.rb;
   const int minpx = options_.parallel_min_pixels;
-  if (l == 0) level0_dot_valid_ = false;
   if (static_cast<std::size_t>(l) + 1 == levels_.size()) {
-    // Coarsest: forward and back substitution with the dense factor, per channel (in the
-    // padded f4 layout; at most coarsest_unknowns pixels).
-    std::vector<f4> bn(L.size(), splat(0)), xn(L.size(), splat(0));
-    std::vector<float> bp(b, b + g.vector_size()), xp(g.vector_size(), 0.0f);
-    g.gather(bp, bn, nullptr, minpx);
+    // Coarsest: forward and back substitution with the dense factor, per channel.
     const int n = coarse_n_;
     std::vector<double> y(static_cast<std::size_t>(n));
     auto at = [&](int r, int c) { return coarse_factor_[std::size_t(c) * n + r]; };
     for (int ch = 0; ch < 4; ++ch) {
       for (int a = 0; a < n; ++a) {
-        double s = bn[L.index(a % L.nx, a / L.nx)][ch];
+        double s = L.b[L.index(a % L.nx, a / L.nx)][ch];
         for (int k = 0; k < a; ++k) s -= at(a, k) * y[k];
         y[a] = s / at(a, a);
       }
@@ -532,78 +401,111 @@ void MultigridSolver::vcycle(int l, const float* b, float* x, ThreadPool* pool) 
         for (int k = a + 1; k < n; ++k) s -= at(k, a) * y[k];
         y[a] = s / at(a, a);
       }
-      for (int a = 0; a < n; ++a) xn[L.index(a % L.nx, a / L.nx)][ch] = float(y[a]);
+      for (int a = 0; a < n; ++a) L.x[L.index(a % L.nx, a / L.nx)][ch] = float(y[a]);
     }
-    g.scatter(xn, xp, nullptr, minpx);
-    std::copy(xp.begin(), xp.end(), x);
     return;
   }
-  auto half = [&](int c) { return [&g, b, x, c](int j, int) { PlaneOps::sweep_row<false>(g, b, x, c, j + 1); }; };
-  // The guess is zero: the first red half-sweep sees only zero neighbours (x = b / diagonal on
-  // red pixels; the black half then sets every black pixel).
+
+  const float *wx = L.wx, *wy = L.wy, *inv = L.inv_diag.data();
+  const f4* b = L.b.data();
+  f4* x = L.x.data();
+  const int nx = L.nx, stride = L.stride;
+  auto half = [&](int colour) {
+    return [=](int j, int) { LevelOps::sweep_row(wx, wy, inv, b, x, nx, stride, colour, j); };
+  };
+  // The guess is zero: the first red half-sweep sees only zero neighbours (x = b / diag on red
+  // pixels; the black half then sets every black pixel).
   if (options_.pre_smooth > 0) {
-    pipelined_pair(pool, g.nx, g.ny, minpx,
-                   [&g, b, x](int j, int) { PlaneOps::red_from_zero_row(g, b, x, j + 1); }, half(1));
+    pipelined_pair(pool, nx, L.ny, minpx,
+                   [=](int j, int) { LevelOps::red_from_zero_row(inv, b, x, nx, stride, j); }, half(1));
   } else {
-    std::fill(x, x + g.vector_size(), 0.0f);
+    std::fill(L.x.begin(), L.x.end(), splat(0));
   }
-  for (int s = 1; s < options_.pre_smooth; ++s) pipelined_pair(pool, g.nx, g.ny, minpx, half(0), half(1));
-  // Residual of the smoothed guess, summed straight into the coarse right-hand side (from its
-  // red pixels alone after a smoothing pair).
+  for (int s = 1; s < options_.pre_smooth; ++s) pipelined_pair(pool, nx, L.ny, minpx, half(0), half(1));
+  // Residual of the smoothed guess, summed straight into the coarse right-hand side (from
+  // its red pixels alone after a smoothing pair).
   Level& C = *levels_[static_cast<std::size_t>(l) + 1];
-  const bool red_only = options_.pre_smooth > 0;
-  for_rows(pool, C.nx, C.ny, minpx, [&](int J0, int J1) {
-    std::vector<float> tmp;
-    PlaneOps::restrict_rows(g, b, x, red_only, C.rb, C.b.data(), tmp, J0, J1);
+  const bool smoothed = options_.pre_smooth > 0;
+  for_rows(pool, C.nx, C.ny, minpx, [&](int j0, int j1) {
+    if (smoothed)
+      LevelOps::restricted_red_residual(L.wx, L.wy, L.dir, L.b.data(), L.x.data(),
+                                        L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
+    else
+      LevelOps::restricted_residual(L.wx, L.wy, L.dir, L.b.data(), L.x.data(),
+                                    L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
   });
-  vcycle(l + 1, C.b.data(), C.x.data(), pool);
+  vcycle(l + 1, pool);
   const f4 alpha = splat(options_.coarse_scale);
-  for_rows(pool, C.nx, C.ny, minpx, [&](int J0, int J1) {
-    std::vector<float> tmp;
-    PlaneOps::prolong_rows(g, x, C.rb, C.x.data(), alpha, tmp, J0, J1);
+  for_rows(pool, L.nx, L.ny, minpx, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t p = L.index(0, j);
+      const f4* c = C.x.data() + C.index(0, j / 2);
+      f4* x = L.x.data();
+      const f8 alpha2 = twice(alpha);
+      int i = 0;
+      for (; i + 1 < L.nx; i += 2, p += 2) store2(x + p, load2(x + p) + alpha2 * twice(c[i / 2]));
+      if (i < L.nx) x[p] += alpha * c[i / 2];
+    }
   });
-  // Post-smoothing, black first. On the finest level the last pair also forms r·z (b is r, x
-  // is z): a pixel's z is final once its colour's last half-sweep has run, so the dot product
-  // needs no pass of its own.
-  const int plain = l == 0 ? options_.post_smooth - 1 : options_.post_smooth;
-  for (int s = 0; s < plain; ++s) pipelined_pair(pool, g.nx, g.ny, minpx, half(1), half(0));
-  if (l == 0 && options_.post_smooth > 0) {
-    const int chunks = pool ? pool->size() : 1;
-    std::vector<std::array<double, 4>> part(static_cast<std::size_t>(chunks), {0, 0, 0, 0});
-    auto half_dot = [&](int c) {
-      return [&g, b, x, c, &part](int j, int slot) {
-        PlaneOps::sweep_row<true>(g, b, x, c, j + 1, part[std::size_t(slot)].data());
+  for (int s = 0; s < options_.post_smooth; ++s) {
+    if (l == 0 && s + 1 == options_.post_smooth) {
+      // The last pair on the finest level also forms r·z (b is r there, x is z): a pixel's z
+      // is final once its colour's last half-sweep has run, so the dot product needs no pass
+      // of its own.
+      const int chunks = pool ? pool->size() : 1;
+      std::vector<std::array<double, 4>> part(static_cast<std::size_t>(chunks), {0, 0, 0, 0});
+      auto half_dot = [&](int colour) {
+        return [=, &part](int j, int slot) {
+          const f4 row = LevelOps::sweep_row<true>(wx, wy, inv, b, x, nx, stride, colour, j);
+          for (int ch = 0; ch < 4; ++ch) part[std::size_t(slot)][std::size_t(ch)] += row[ch];
+        };
       };
-    };
-    pipelined_pair(pool, g.nx, g.ny, minpx, half_dot(1), half_dot(0));
-    level0_dot_ = {0, 0, 0, 0};
-    for (const auto& c : part)
-      for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c[std::size_t(ch)];
-    level0_dot_valid_ = true;
+      pipelined_pair(pool, nx, L.ny, minpx, half_dot(1), half_dot(0));
+      level0_dot_ = {0, 0, 0, 0};
+      for (const auto& c : part)
+        for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c[std::size_t(ch)];
+      level0_dot_valid_ = true;
+    } else {
+      pipelined_pair(pool, nx, L.ny, minpx, half(1), half(0));
+    }
   }
 }
 
 void MultigridSolver::smooth(const GridSystem& sys, std::vector<f4>& u, int sweeps, ThreadPool* pool) {
-  assert(levels_[0]->rb.nx == sys.width && levels_[0]->rb.ny == sys.height && u.size() == sys.padded_size());
-  ensure_work_vectors(pool);
-  const int minpx = options_.parallel_min_pixels;
-  levels_[0]->rb.scatter(u, u_, pool, minpx);
-  levels_[0]->rb.scatter(sys.rhs, r_, pool, minpx);
-  smooth_planes(r_.data(), u_.data(), sweeps, pool);
-  levels_[0]->rb.gather(u_, u, pool, minpx);
+  const Level& L = *levels_[0];
+  assert(L.nx == sys.width && L.ny == sys.height && u.size() == L.size());
+  const float *wx = L.wx, *wy = L.wy, *inv = L.inv_diag.data();
+  const f4* b = sys.rhs.data();
+  f4* x = u.data();
+  const int nx = L.nx, stride = L.stride;
+  auto half = [&](int colour) {
+    return [=](int j, int) { LevelOps::sweep_row(wx, wy, inv, b, x, nx, stride, colour, j); };
+  };
+  for (int s = 0; s < sweeps; ++s) pipelined_pair(pool, nx, L.ny, options_.parallel_min_pixels, half(0), half(1));
 }
 
 void MultigridSolver::release_work_vectors() {
-  for (std::vector<float>* v : {&u_, &r_, &p_, &q_}) std::vector<float>().swap(*v);
+  std::vector<f4>().swap(r_);
+  std::vector<f4>().swap(p_);
+  std::vector<f4>().swap(q_);
 }
 
 void MultigridSolver::apply_preconditioner(const std::vector<f4>& r, std::vector<f4>& z,
                                            ThreadPool* pool) {
-  std::vector<float> rr(levels_[0]->rb.vector_size(), 0.0f), zz(levels_[0]->rb.vector_size(), 0.0f);
-  levels_[0]->rb.scatter(r, rr, pool, options_.parallel_min_pixels);
-  vcycle(0, rr.data(), zz.data(), pool);
+  std::vector<f4> rr = r;
   z.assign(r.size(), splat(0));
-  levels_[0]->rb.gather(zz, z, pool, options_.parallel_min_pixels);
+  precondition_in_place(rr, z, pool);
+}
+
+// The V-cycle's level-0 vectors are swapped with the caller's (no copies on the hot path).
+void MultigridSolver::precondition_in_place(std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool) {
+  Level& L0 = *levels_[0];
+  level0_dot_valid_ = false;
+  L0.b.swap(r);
+  L0.x.swap(z);
+  vcycle(0, pool);
+  L0.b.swap(r);
+  L0.x.swap(z);
 }
 
 void apply_operator(const GridSystem& s, const std::vector<f4>& x, std::vector<f4>& y) {
@@ -614,24 +516,25 @@ void apply_operator(const GridSystem& s, const std::vector<f4>& x, std::vector<f
   for (f4& v : y) v = -v;
 }
 
-SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u_out, ThreadPool* pool,
-                                  int first_sweeps) {
+SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, ThreadPool* pool) {
   assert(!levels_.empty() && levels_[0]->nx == sys.width && levels_[0]->ny == sys.height &&
-         levels_[0]->wx == sys.wx.data() && levels_[0]->rb.nx == sys.width && levels_[0]->rb.ny == sys.height);
-  const RedBlackPlanes& g = levels_[0]->rb;
-  const int ny = g.ny;
+         levels_[0]->wx == sys.wx.data());
+  Level& L0 = *levels_[0];
+  const std::size_t n = L0.size();
+  const int nx = L0.nx, ny = L0.ny, stride = L0.stride;
   const int minpx = options_.parallel_min_pixels;
-  // No guess of the right size: start from 0 (fresh planes are zero).
-  const bool zero_guess = u_out.size() != sys.padded_size();
-  if (zero_guess) std::vector<float>().swap(u_);
-  // (With release_memory the guess is read into the planes, and freed, before the other
-  // vectors are allocated.)
-  ensure_work_vectors(pool, options_.release_memory && !zero_guess ? &u_out : nullptr);
-  const std::size_t P = g.plane, hs = std::size_t(g.hs);
-  float *u = u_.data(), *r = r_.data(), *p = p_.data(), *q = q_.data();
+  if (u.size() != n) assign_big(u, n, splat(0), pool);
 
   SolveStats stats;
   stats.levels = static_cast<int>(levels_.size());
+  std::vector<f4>& r = r_;
+  std::vector<f4>& p = p_;
+  std::vector<f4>& q = q_;
+  if (r.size() != n) {
+    assign_big(r, n, splat(0), pool);
+    assign_big(p, n, splat(0), pool);
+    assign_big(q, n, splat(0), pool);
+  }
 
   // Per-chunk partial sums for the dot products (double accumulation, per channel).
   const int chunks = pool ? pool->size() : 1;
@@ -642,11 +545,11 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u_out,
   std::vector<Partial> part(static_cast<std::size_t>(chunks));
   auto reduce = [&](auto&& row_body) {
     for (Partial& c : part) c = Partial{{0, 0, 0, 0}, splat(0)};
-    if (pool == nullptr || pool->size() == 1 || std::int64_t(g.nx) * ny < minpx) {
-      row_body(1, ny + 1, part[0]);
+    if (pool == nullptr || pool->size() == 1 || std::int64_t(nx) * ny < minpx) {
+      row_body(0, ny, part[0]);
     } else {
       pool->parallel_for(ny, [&](std::int64_t a, std::int64_t b) {
-        row_body(int(a) + 1, int(b) + 1, part[std::size_t(pool->chunk_index(ny, a))]);
+        row_body(int(a), int(b), part[std::size_t(pool->chunk_index(ny, a))]);
       });
     }
     Partial total{{0, 0, 0, 0}, splat(0)};
@@ -656,50 +559,51 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u_out,
     }
     return total;
   };
-  // The contiguous span of rows [Y0, Y1) of plane (colour c, channel ch), margins included.
-  auto span = [&](float* v, int c, int ch, int Y0) { return v + std::size_t(4 * c + ch) * P + std::size_t(Y0) * hs; };
-  const auto span_length = [&](int Y0, int Y1) { return std::size_t(Y1 - Y0) * hs; };
 
-  // Guess and right-hand side into the planes, the first relaxation, r = b − A u in place.
-  if (!options_.release_memory && !zero_guess) levels_[0]->rb.scatter(u_out, u_, pool, minpx);
-  levels_[0]->rb.scatter(sys.rhs, r_, pool, minpx);
-  if (first_sweeps > 0) smooth_planes(r, u, first_sweeps, pool);
-  for_plane_rows(pool, g, minpx, [&](int Y0, int Y1) {
-    for (int Y = Y0; Y < Y1; ++Y)
-      for (int c = 0; c < 2; ++c)
-        PlaneOps::apply_row<1>(g, r, u, c, Y, 0, 8 * g.blocks, r + std::size_t(4 * c) * P + g.row(Y), P);
+  for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
+    LevelOps::residual(L0.wx, L0.wy, L0.dir, sys.rhs.data(), u.data(),
+                       r.data(), nx, stride, j0, j1);
   });
-  vcycle(0, r, p, pool);  // p = z0
+  precondition_in_place(r, p, pool);  // p = z0
   auto dot_from_vcycle = [&](Partial& out) {
     if (!level0_dot_valid_) return false;
     for (int ch = 0; ch < 4; ++ch) out.v[ch] = level0_dot_[std::size_t(ch)];
     out.maxv = splat(0);
     return true;
   };
-  auto dot_rz = [&](const float* z) {
-    return reduce([&](int Y0, int Y1, Partial& acc) {
-      for (int c = 0; c < 2; ++c)
-        for (int ch = 0; ch < 4; ++ch) {
-          const float* a = span(r, c, ch, Y0);
-          const float* bz = z + (a - r);
-          f8c s = {};
-          const std::size_t m = span_length(Y0, Y1);
-          for (std::size_t i = 0; i < m; i += 8) s += load8(a + i) * load8(bz + i);
-          acc.v[ch] += PlaneOps::sum_lanes(s);
-        }
-    });
-  };
   Partial rz{};
-  if (!dot_from_vcycle(rz)) rz = dot_rz(p);
+  if (!dot_from_vcycle(rz)) rz = reduce([&](int j0, int j1, Partial& acc) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t k = L0.index(0, j);
+      for (int i = 0; i < nx; ++i, ++k)
+        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += double(r[k][ch]) * p[k][ch];
+    }
+  });
 
   bool active[4] = {true, true, true, true};
   for (int it = 0; it < options_.max_iterations; ++it) {
     // q = A p and p·q
-    Partial pq = reduce([&](int Y0, int Y1, Partial& acc) {
-      for (int Y = Y0; Y < Y1; ++Y)
-        for (int c = 0; c < 2; ++c)
-          PlaneOps::apply_row<0>(g, nullptr, p, c, Y, 0, 8 * g.blocks, q + std::size_t(4 * c) * P + g.row(Y), P,
-                                 acc.v);
+    Partial pq = reduce([&](int j0, int j1, Partial& acc) {
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        const float *wx = L0.wx, *wy = L0.wy, *dir = L0.dir;
+        f4* qq = q.data();
+        const f4* pp = p.data();
+        f8 row2 = {0, 0, 0, 0, 0, 0, 0, 0};
+        int i = 0;
+        for (; i + 1 < nx; i += 2, k += 2) {
+          const f8 a = apply_pair(wx, wy, dir, pp, k, std::size_t(stride));
+          store2(qq + k, a);
+          row2 += load2(pp + k) * a;
+        }
+        f4 row = low(row2) + high(row2);
+        if (i < nx) {
+          const f4 a = apply_one(wx, wy, dir, pp, k, std::size_t(stride));
+          qq[k] = a;
+          row += pp[k] * a;
+        }
+        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
+      }
     });
     // Per channel: a channel that has converged is frozen (α = 0), so that float round-off
     // in a finished channel cannot blow up while the others go on.
@@ -707,23 +611,30 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u_out,
     for (int ch = 0; ch < 4; ++ch)
       if (active[ch] && pq.v[ch] > 0.0 && std::isfinite(pq.v[ch])) alpha[ch] = float(rz.v[ch] / pq.v[ch]);
     // u += α p, r −= α q, and the largest change.
-    Partial upd = reduce([&](int Y0, int Y1, Partial& acc) {
-      const std::size_t m = span_length(Y0, Y1);
-      for (int c = 0; c < 2; ++c)
-        for (int ch = 0; ch < 4; ++ch) {
-          float *uu = span(u, c, ch, Y0), *rr = span(r, c, ch, Y0);
-          const float *pp = span(p, c, ch, Y0), *qq = span(q, c, ch, Y0);
-          const float a = alpha[ch];
-          f8c mx = {};
-          for (std::size_t i = 0; i < m; i += 8) {
-            const f8c du = a * load8(pp + i);
-            store8(uu + i, load8(uu + i) + du);
-            store8(rr + i, load8(rr + i) - a * load8(qq + i));
-            mx = maxv(mx, absv(du));
-          }
-          const f8c h = maxv(mx, __builtin_shufflevector(mx, mx, 4, 5, 6, 7, 0, 1, 2, 3));
-          acc.maxv[ch] = std::max({acc.maxv[ch], h[0], h[1], h[2], h[3]});
+    Partial upd = reduce([&](int j0, int j1, Partial& acc) {
+      f4 m = splat(0);
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        f4 *uu = u.data(), *rr = r.data();
+        const f4 *pp = p.data(), *qq = q.data();
+        const f8 alpha2 = twice(alpha);
+        f8 m2 = {0, 0, 0, 0, 0, 0, 0, 0};
+        int i = 0;
+        for (; i + 1 < nx; i += 2, k += 2) {
+          const f8 du = alpha2 * load2(pp + k);
+          store2(uu + k, load2(uu + k) + du);
+          store2(rr + k, load2(rr + k) - alpha2 * load2(qq + k));
+          m2 = maxv(m2, absv(du));
         }
+        m = max4(m, max4(low(m2), high(m2)));
+        if (i < nx) {
+          const f4 du = alpha * pp[k];
+          uu[k] += du;
+          rr[k] -= alpha * qq[k];
+          m = max4(m, abs4(du));
+        }
+      }
+      acc.maxv = max4(acc.maxv, m);
     });
     stats.iterations = it + 1;
     stats.max_update = upd.maxv;
@@ -741,29 +652,32 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u_out,
       stats.cancelled = true;
       break;
     }
-    float* z = q;  // q is free until the next A p
-    vcycle(0, r, z, pool);
+    std::vector<f4>& z = q;  // q is free until the next A p
+    precondition_in_place(r, z, pool);
     Partial rz_new{};
-    if (!dot_from_vcycle(rz_new)) rz_new = dot_rz(z);
+    if (!dot_from_vcycle(rz_new)) rz_new = reduce([&](int j0, int j1, Partial& acc) {
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        f4 row = splat(0);
+        for (int i = 0; i < nx; ++i, ++k) row += r[k] * z[k];
+        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
+      }
+    });
     f4 beta;
     for (int ch = 0; ch < 4; ++ch) beta[ch] = active[ch] && rz.v[ch] > 0.0 ? float(rz_new.v[ch] / rz.v[ch]) : 0.0f;
     rz = rz_new;
-    for_plane_rows(pool, g, minpx, [&](int Y0, int Y1) {
-      const std::size_t m = span_length(Y0, Y1);
-      for (int c = 0; c < 2; ++c)
-        for (int ch = 0; ch < 4; ++ch) {
-          float* pp = span(p, c, ch, Y0);
-          const float* zz = span(z, c, ch, Y0);
-          const float bt = beta[ch];
-          for (std::size_t i = 0; i < m; i += 8) store8(pp + i, load8(zz + i) + bt * load8(pp + i));
-        }
+    for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
+      for (int j = j0; j < j1; ++j) {
+        std::size_t k = L0.index(0, j);
+        f4* pp = p.data();
+        const f4* zz = z.data();
+        const f8 beta2 = twice(beta);
+        int i = 0;
+        for (; i + 1 < nx; i += 2, k += 2) store2(pp + k, load2(zz + k) + beta2 * load2(pp + k));
+        if (i < nx) pp[k] = zz[k] + beta * pp[k];
+      }
     });
   }
-  if (options_.release_memory)
-    for (std::vector<float>* v : {&r_, &p_, &q_}) std::vector<float>().swap(*v);
-  if (u_out.size() != sys.padded_size()) assign_big(u_out, sys.padded_size(), splat(0), pool);
-  levels_[0]->rb.gather(u_, u_out, pool, minpx);
-  if (options_.release_memory) std::vector<float>().swap(u_);
   return stats;
 }
 

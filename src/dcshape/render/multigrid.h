@@ -7,9 +7,7 @@
 // across curves through the coarse correction. The smoother is red-black Gauss–Seidel,
 // symmetric (red-black before, black-red after), so the V-cycle is an SPD preconditioner.
 // The solve is warm-started from the caller's previous solution: while an image is dragged
-// the solution changes little and a few iterations suffice. Internally every level, and the
-// conjugate-gradient vectors, are in a red-black, channel-planar layout (red_black_planes.h):
-// solve() converts the caller's f4 guess in and the solution out (about 1 ms of a roses frame).
+// the solution changes little and a few iterations suffice.
 #pragma once
 
 #include <array>
@@ -40,10 +38,6 @@ struct MultigridOptions {
   /// If set: read after every iteration; once true, solve() stops (SolveStats::cancelled) and
   /// `u` holds the unconverged iterate. For a render another thread may cancel.
   const std::atomic<bool>* cancel = nullptr;
-  /// One-shot solves (the lowest peak memory): solve() frees the caller's guess once it has
-  /// read it, and its own work vectors before it writes the solution back (the next solve
-  /// allocates them again).
-  bool release_memory = false;
 };
 
 struct SolveStats {
@@ -75,17 +69,14 @@ class MultigridSolver {
 
   /// Solves A u = system.rhs. `u` holds the initial guess on entry (resized and zeroed if its
   /// size does not match) and the solution on return; padded layout as in GridSystem.
-  /// `first_sweeps` red-black Gauss–Seidel sweeps relax the guess before the iterations start
-  /// (as smooth() would, without converting u to the solver's layout and back twice).
-  SolveStats solve(const GridSystem& system, std::vector<f4>& u, ThreadPool* pool = nullptr,
-                   int first_sweeps = 0);
+  SolveStats solve(const GridSystem& system, std::vector<f4>& u, ThreadPool* pool = nullptr);
 
   /// `sweeps` red-black Gauss–Seidel sweeps of u toward A u = system.rhs on the finest grid
   /// (padded layout; the operator of the last set/update_operator), in parallel: a cheap
   /// relaxation of a warm start before solve().
   void smooth(const GridSystem& system, std::vector<f4>& u, int sweeps, ThreadPool* pool = nullptr);
 
-  /// Frees the conjugate-gradient vectors kept between solves (four times the solution's
+  /// Frees the conjugate-gradient vectors kept between solves (three times the solution's
   /// size); the next solve allocates them again. For one-shot renders.
   void release_work_vectors();
 
@@ -99,19 +90,14 @@ class MultigridSolver {
   struct Level;
   static void aggregate(const Level& fine, Level& coarse, int I, int J);
   void factor_coarsest();
-  // x ← one V-cycle from level `level` down, from a zero guess, for right-hand side b (both
-  // in that level's red-black planes); on level 0, x = M⁻¹ b.
-  void vcycle(int level, const float* b, float* x, ThreadPool* pool);
-  // Sizes the conjugate-gradient vectors; with `release_after_u`, reads that guess into u_ and
-  // frees it before allocating the others.
-  void ensure_work_vectors(ThreadPool* pool, std::vector<f4>* release_after_u = nullptr);
-  void smooth_planes(const float* b, float* x, int sweeps, ThreadPool* pool);
+  void vcycle(int level, ThreadPool* pool);
+  void precondition_in_place(std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool);
 
   MultigridOptions options_;
   std::vector<std::unique_ptr<Level>> levels_;
   std::vector<double> coarse_factor_;  // dense Cholesky of the coarsest level, n × n column-major
   int coarse_n_ = 0;
-  std::vector<float> u_, r_, p_, q_;  // conjugate-gradient vectors (red-black planes), kept
+  std::vector<f4> r_, p_, q_;  // conjugate-gradient work vectors, kept between solves
   std::array<double, 4> level0_dot_{};  // r·z formed by the last V-cycle's final sweeps
   bool level0_dot_valid_ = false;
 };

@@ -158,10 +158,12 @@ Status Renderer::stop_cancelled() {
   return Error{kRenderCancelled};
 }
 
-int Renderer::relax_guess(bool few_changed, int band_sweeps, int grid_sweeps) {
-  if (!few_changed) return std::max(0, grid_sweeps);
-  if (band_sweeps > 0) relax_changed_pixels(band_sweeps);
-  return 0;
+void Renderer::relax_guess(bool few_changed, int band_sweeps, int grid_sweeps) {
+  if (few_changed) {
+    if (band_sweeps > 0) relax_changed_pixels(band_sweeps);
+  } else if (grid_sweeps > 0) {
+    solver_.smooth(system_, solution_, grid_sweeps, pool_.get());
+  }
 }
 
 Status Renderer::render_into(const Document& doc, const RenderOptions& options, Image& out) {
@@ -204,7 +206,6 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   const bool same_depth = solver_.options().coarsest_unknowns == options.solver.coarsest_unknowns;
   solver_.options() = options.solver;
   if (options.cancel != nullptr) solver_.options().cancel = options.cancel;
-  solver_.options().release_memory = !options.keep_work_memory;
   // When the curves touched a large part of the image (dense files), a full rebuild in parallel
   // is cheaper than the serial incremental update (roses: 1.8 ms against 11 ms).
   if (was_reset || many_changed || !same_depth || !operator_ready_ ||
@@ -216,9 +217,8 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   const auto t2 = std::chrono::steady_clock::now();
   if (!options.warm_start || !same_size) solution_.clear();
   stats_.warm = solution_.size() == system_.padded_size();  // before the cascade's guess
-  int first_sweeps = 0;  // over the whole grid, by the solver
   if (stats_.warm) {
-    first_sweeps = relax_guess(!many_changed && !was_reset, options.warm_relax_sweeps, options.warm_smooth_sweeps);
+    relax_guess(!many_changed && !was_reset, options.warm_relax_sweeps, options.warm_smooth_sweeps);
     for (int ch = 0; ch < 4; ++ch)
       solver_.options().tolerance[ch] = std::max(options.solver.tolerance[ch], options.warm_tolerance[ch]);
   }
@@ -230,9 +230,9 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
     cascade_initial_guess(doc, options);
     if (cancelled(options)) return stop_cancelled();
     // Bilinear upsampling mixes the two sides of every curve: relax the pixels next to them.
-    first_sweeps = relax_guess(!many_changed, options.cascade_relax_sweeps, options.cascade_relax_sweeps);
+    relax_guess(!many_changed, options.cascade_relax_sweeps, options.cascade_relax_sweeps);
   }
-  stats_.solve = solver_.solve(system_, solution_, pool_.get(), first_sweeps);
+  stats_.solve = solver_.solve(system_, solution_, pool_.get());
   if (!options.keep_work_memory) solver_.release_work_vectors();  // compose and blur reuse it
   stats_.solve_ms = ms_since(t2);
   if (stats_.solve.cancelled) return stop_cancelled();

@@ -142,9 +142,8 @@ class Renderer {
   // Gauss–Seidel sweeps of solution_ over the changed pixels and their neighbours.
   void relax_changed_pixels(int sweeps);
   // Relaxes a starting guess (the previous frame, the cascade's): band_sweeps over the changed
-  // pixels when they are few (serial, cheap, done here; returns 0), else returns grid_sweeps,
-  // the sweeps over the whole grid the solver is to start with (in its own layout, parallel).
-  int relax_guess(bool few_changed, int band_sweeps, int grid_sweeps);
+  // pixels when they are few (serial, cheap), else grid_sweeps over the whole grid (parallel).
+  void relax_guess(bool few_changed, int band_sweeps, int grid_sweeps);
   // The exit of a cancelled render: forgets the solution, returns kRenderCancelled.
   Status stop_cancelled();
   VariableBlur blur_;  // solver_ holds the hierarchy of system_ as last rasterized
