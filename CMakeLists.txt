@@ -86,8 +86,9 @@ add_executable(dcshape ${DCSHAPE_CLI_SOURCES})
 target_include_directories(dcshape PRIVATE "${CLI11_INCLUDE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/apps")
 target_link_libraries(dcshape PRIVATE dcshape::core nlohmann_json::nlohmann_json)
 target_compile_options(dcshape PRIVATE -Wall -Wextra)
-# Every command includes command.h (CLI11 and nlohmann/json, header-only): parsed once.
-target_precompile_headers(dcshape PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/apps/dcshape/command.h")
+# Every command includes command.h (CLI11 and nlohmann/json, header-only, their templates
+# instantiated in every file): built as two unity files, 46 instead of 264 s of compiler time.
+set_target_properties(dcshape PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 # `dcshape bench table1` measures the bundled examples of this source tree by default.
 target_compile_definitions(dcshape PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")
 

@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The serial rasterizer reference must round exactly as the -O3 library does: compiled on its
+# own (no precompiled header, not in a unity file) with the library's optimization.
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/render/serial_curve_raster_reference.cpp"
+  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>" SKIP_PRECOMPILE_HEADERS ON SKIP_UNITY_BUILD_INCLUSION ON)
+
 # One test executable per pipeline folder; tests/<part>/x_test.cpp mirrors src/dcshape/<part>/x.cpp.
 file(GLOB DCSHAPE_TEST_PARTS LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(part ${DCSHAPE_TEST_PARTS})
@@ -26,10 +31,8 @@ foreach(part ${DCSHAPE_TEST_PARTS})
       # library under test keeps its own -O3), and every test target shares one precompiled
       # header of the heavy headers they all include (the first target builds it).
       # GCC 12 warns, wrongly, of a memcpy overflow in std::string's operator+ at -O1 (GCC PR
-      # 105329); the serial rasterizer reference must round exactly as the -O3 library does.
+      # 105329).
       target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1> -Wno-stringop-overflow)
-      set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/render/serial_curve_raster_reference.cpp"
-        PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>" SKIP_PRECOMPILE_HEADERS ON)
       if(NOT DCSHAPE_TEST_PCH_TARGET)
         set(DCSHAPE_TEST_PCH_TARGET ${target})
         target_precompile_headers(${target} PRIVATE
@@ -38,6 +41,10 @@ foreach(part ${DCSHAPE_TEST_PARTS})
       else()
         target_precompile_headers(${target} REUSE_FROM ${DCSHAPE_TEST_PCH_TARGET})
       endif()
+      # …and each target's files are compiled four at a time as one (unity build): 179 instead
+      # of 318 s of compiler time for the Release tests. Helpers in different test files of a
+      # folder therefore need different names.
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
   endif()

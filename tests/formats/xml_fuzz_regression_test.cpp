@@ -17,7 +17,7 @@ namespace {
 using testing::kOneCurve;
 using testing::replaced;
 
-Document read_ok(const std::string& text) {
+Document read_regression_case(const std::string& text) {
   Result<Document> r = parse_curveset_xml(text, "fuzz.xml");
   EXPECT_TRUE(r.ok()) << r.error().message;
   return r.ok() ? std::move(r).value() : Document{};
@@ -31,9 +31,9 @@ TEST(XmlFuzzRegression, KeptElementWithEscapedWhitespaceSurvivesEverySave) {
                "  <weight_set><weight w=\"1\"/>&#10;  <weight w=\"2\"/></weight_set>\n"
                "  <note>a&#13;b&#13;&#10;c</note>\n"
                "  <blur_points_set>");
-  const Document first = read_ok(text);
+  const Document first = read_regression_case(text);
   ASSERT_EQ(first.paths[0].kept_elements.size(), 2u);
-  const Document second = read_ok(write_curveset_xml(first));
+  const Document second = read_regression_case(write_curveset_xml(first));
   EXPECT_EQ(second.paths[0].kept_elements, first.paths[0].kept_elements);
   EXPECT_EQ(write_curveset_xml(second), write_curveset_xml(first));
 }
@@ -60,7 +60,7 @@ TEST(XmlFuzzRegression, SceneCurveSetCanvasAttributesAreNotWrittenTwice) {
       written.find(R"(<curve_set image_width="100" image_height="90" nb_curves="1" author="me">)"),
       std::string::npos)
       << written;
-  const Document back = read_ok(written);
+  const Document back = read_regression_case(written);
   EXPECT_EQ(back.width, 100);
   EXPECT_EQ(back.kept_attributes, read->document.kept_attributes);
 
