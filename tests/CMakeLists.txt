@@ -41,9 +41,9 @@ foreach(part ${DCSHAPE_TEST_PARTS})
       else()
         target_precompile_headers(${target} REUSE_FROM ${DCSHAPE_TEST_PCH_TARGET})
       endif()
-      # …and each target's files are compiled four at a time as one (unity build): 179 instead
-      # of 318 s of compiler time for the Release tests. Helpers in different test files of a
-      # folder therefore need different names.
+      # …and each target's files are compiled four at a time as one (unity build). The three
+      # together: 508 → 179 s of compiler time for the Release tests. Helpers in different
+      # test files of a folder therefore need different names.
       set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
