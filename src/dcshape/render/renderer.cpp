@@ -155,6 +155,9 @@ bool cancelled(const RenderOptions& o) {
 
 Status Renderer::stop_cancelled() {
   solution_.clear();  // unconverged or half made: the next render must not start from it
+  // Stopped after rasterizing, the solver's hierarchy is that of the frame before, and the
+  // next frame's list of changed pixels no longer holds that frame's: rebuild it in full.
+  operator_ready_ = false;
   return Error{kRenderCancelled};
 }
 

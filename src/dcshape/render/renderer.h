@@ -144,7 +144,8 @@ class Renderer {
   // Relaxes a starting guess (the previous frame, the cascade's): band_sweeps over the changed
   // pixels when they are few (serial, cheap), else grid_sweeps over the whole grid (parallel).
   void relax_guess(bool few_changed, int band_sweeps, int grid_sweeps);
-  // The exit of a cancelled render: forgets the solution, returns kRenderCancelled.
+  // The exit of a cancelled render: forgets the solution and the solver's hierarchy, returns
+  // kRenderCancelled.
   Status stop_cancelled();
   VariableBlur blur_;  // solver_ holds the hierarchy of system_ as last rasterized
 };
