@@ -243,6 +243,31 @@ struct LevelOps {
     }
   }
 
+  // restricted_red_residual after the pair that starts from zero (red x = b / diag, then the
+  // black half): a red pixel's b − diag · x is then 0 and its residual is the pull of its four
+  // black neighbours alone, Σ w · x (the same up to round-off, with fewer loads: the two red
+  // pixels of an aggregate share its two black pixels).
+  static void restricted_residual_after_zero_pair(const float* wx, const float* wy, const f4* x,
+                                                  int nx, int ny, int stride, f4* cb, int cnx,
+                                                  int cstride, int J0, int J1) {
+    const std::size_t st = std::size_t(stride);
+    for (int J = J0; J < J1; ++J) {
+      f4* out = cb + std::size_t(J + 1) * cstride + 1;
+      const std::size_t top = std::size_t(2 * J + 1) * st + 1;  // fine pixel (0, 2J)
+      const bool has_second_row = 2 * J + 1 < ny;
+      for (int I = 0; I < cnx; ++I) {
+        // a = (2I, 2J) and d = (2I + 1, 2J + 1) red; b east of a, c south of a, black.
+        const std::size_t a = top + std::size_t(2 * I), b = a + 1, c = a + st;
+        f4 r = wx[a - 1] * x[a - 1] + wy[a - st] * x[a - st] + wx[a] * x[b] + wy[a] * x[c];
+        if (has_second_row && 2 * I + 1 < nx) {
+          const std::size_t d = c + 1;
+          r += wy[b] * x[b] + wx[c] * x[c] + wx[d] * x[d + 1] + wy[d] * x[d + st];
+        }
+        out[I] = r;
+      }
+    }
+  }
+
   // r = b − A x on rows [j0, j1).
   static void residual(const float* wx, const float* wy, const float* dir, const f4* b, const f4* x,
                        f4* r, int nx, int stride, int j0, int j1) {
@@ -427,7 +452,10 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
   Level& C = *levels_[static_cast<std::size_t>(l) + 1];
   const bool smoothed = options_.pre_smooth > 0;
   for_rows(pool, C.nx, C.ny, minpx, [&](int j0, int j1) {
-    if (smoothed)
+    if (options_.pre_smooth == 1)
+      LevelOps::restricted_residual_after_zero_pair(L.wx, L.wy, L.x.data(), L.nx, L.ny, L.stride,
+                                                    C.b.data(), C.nx, C.stride, j0, j1);
+    else if (smoothed)
       LevelOps::restricted_red_residual(L.wx, L.wy, L.dir, L.b.data(), L.x.data(),
                                         L.nx, L.ny, L.stride, C.b.data(), C.nx, C.stride, j0, j1);
     else
