@@ -67,7 +67,7 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
   auto mark = [&](std::size_t p) { band.set_mark(p - base); };
   band.crossings.clear();
   for (auto& chunk : pending_) {
-    for (const Pending& pc : chunk[std::size_t(b)]) {
+    for (const Pending& pc : chunk[std::size_t(b)].items) {
       const auto idx = static_cast<std::int32_t>(band.crossings.size());
       band.crossings.push_back(pc.crossing);
       const std::size_t link = pc.link;
@@ -87,10 +87,29 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
   }
 }
 
+// The pixels of the band's first row below a cut link of the band above (merged before) join
+// the band's bitmap; the bitmap then counts the band's pixels next to a cut link.
+std::size_t CurveRasterizer::count_band(Band& band, int b, const GridSystem& sys) {
+  const std::size_t stride = std::size_t(sys.stride);
+  const int y0 = b * band_rows_;
+  const std::size_t base = std::size_t(y0 + 1) * stride;
+  if (y0 > 0)
+    for (int x = 0; x < sys.width; ++x) {
+      const std::size_t p = sys.index(x, y0);
+      if (best_[p - stride].yb >= 0) band.set_mark(p - base);
+    }
+  std::size_t n = 0;
+  for (std::uint64_t w : band.mark) n += std::size_t(__builtin_popcountll(w));
+  return n;
+}
+
 // Dirichlet terms and edge coverage of the band's pixels next to a cut link. Each pixel is
 // done once, from its four links in a fixed order; it reads the best crossings of links in
-// the band above too (merged before), and writes only its own pixel.
-void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt, GridSystem& sys) {
+// the band above too (merged before), and writes only its own pixel and its edge sample, the
+// band's samples in pixel order from `first` on (straight into the coverage: a list per band
+// to be copied after took 40 % of the assembly).
+void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt, GridSystem& sys,
+                                    EdgeCoverage& cov, std::size_t first) {
   const std::size_t stride = std::size_t(sys.stride);
   const float min_theta = float(opt.min_theta);
   const int y0 = b * band_rows_;
@@ -128,19 +147,14 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     if (north.yb >= 0)
       impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
     if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
-    if (best.distance < kInf) band.edges.emplace_back(p, best);
+    // Every marked pixel has a cut link, so a finite distance (count_band counted it).
+    cov.samples[first] = best;
+    cov.slot[p] = static_cast<std::int32_t>(first++);
   };
   // The pixels next to a cut link were marked in a bitmap of the band's rows by merge_band and
-  // are now done in index order (once each, and walking the grid's arrays forward instead of
-  // in path order).
+  // count_band and are now done in index order (once each, and walking the grid's arrays
+  // forward instead of in path order).
   const std::size_t base = std::size_t(y0 + 1) * stride;
-  auto mark = [&](std::size_t p) { band.set_mark(p - base); };
-  // Lower pixels of the band above's cut links on its last row.
-  if (y0 > 0)
-    for (int x = 0; x < sys.width; ++x) {
-      const std::size_t p = sys.index(x, y0);
-      if (best_[p - stride].yb >= 0) mark(p);
-    }
   for (std::size_t w = 0; w < band.mark.size(); ++w) {
     std::uint64_t bits = band.mark[w];
     if (bits == 0) continue;
@@ -202,10 +216,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
       for (Band& band : bands_) undo(band);
     }
   }
-  for (Band& band : bands_) {
-    band.touched_pixels.clear();
-    band.edges.clear();
-  }
+  for (Band& band : bands_) band.touched_pixels.clear();
 
   const double sx = doc.width > 0 ? double(W) / doc.width : 1.0;
   const double sy = doc.height > 0 ? double(H) / doc.height : 1.0;
@@ -214,7 +225,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   auto index = [stride](int x, int y) { return std::size_t(y + 1) * stride + std::size_t(x + 1); };
 
   // Crossings of paths [p0, p1), in path order, into `out`. Pure: runs on any thread.
-  auto collect = [&](std::size_t p0, std::size_t p1, std::vector<std::vector<Pending>>& out) {
+  auto collect = [&](std::size_t p0, std::size_t p1, std::vector<PendingList>& out) {
     std::vector<PolyVertex> poly;
     for (std::size_t pi = p0; pi < p1; ++pi) {
       const Path& path = doc.paths[pi];
@@ -252,7 +263,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
             const float tf = float(t);
             c.left = a.left + tf * (b.left - a.left);
             c.right = a.right + tf * (b.right - a.right);
-            out[std::size_t(band_of_row(j))].push_back({false, index(i, j), c});
+            out[std::size_t(band_of_row(j))].items.push_back({false, index(i, j), c});
           }
         }
         // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
@@ -276,7 +287,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
             const float tf = float(t);
             c.left = a.left + tf * (b.left - a.left);
             c.right = a.right + tf * (b.right - a.right);
-            out[std::size_t(band_of_row(j))].push_back({true, index(i, j), c});
+            out[std::size_t(band_of_row(j))].items.push_back({true, index(i, j), c});
           }
         }
       }
@@ -294,7 +305,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   if (pending_.size() != std::size_t(chunks)) pending_.resize(std::size_t(chunks));
   for (auto& chunk : pending_) {
     chunk.resize(std::size_t(nbands));
-    for (auto& v : chunk) v.clear();
+    for (auto& v : chunk) v.items.clear();
   }
   if (chunks == 1) {
     collect(0, np, pending_[0]);
@@ -313,18 +324,13 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     }
   };
   for_bands([&](int b) { merge_band(bands_[std::size_t(b)], b, sys); });
-  for_bands([&](int b) { assemble_band(bands_[std::size_t(b)], b, opt, sys); });
-  // The bands' edge samples, one after the other, and each pixel's slot.
+  // The bands' edge samples, one after the other: each band's count first, then its samples
+  // and each pixel's slot.
   std::vector<std::size_t> first(bands_.size() + 1, 0);
-  for (std::size_t b = 0; b < bands_.size(); ++b) first[b + 1] = first[b] + bands_[b].edges.size();
+  for_bands([&](int b) { first[std::size_t(b) + 1] = count_band(bands_[std::size_t(b)], b, sys); });
+  for (std::size_t b = 0; b < bands_.size(); ++b) first[b + 1] += first[b];
   cov.samples.resize(first.back());
-  for_bands([&](int b) {
-    std::size_t at = first[std::size_t(b)];
-    for (const auto& [pixel, sample] : bands_[std::size_t(b)].edges) {
-      cov.samples[at] = sample;
-      cov.slot[pixel] = static_cast<std::int32_t>(at++);
-    }
-  });
+  for_bands([&](int b) { assemble_band(bands_[std::size_t(b)], b, opt, sys, cov, first[std::size_t(b)]); });
   crossing_count_ = 0;
   for (const Band& band : bands_) {
     crossing_count_ += band.crossings.size();

@@ -89,19 +89,27 @@ class CurveRasterizer {
   // A band of whole pixel rows. It owns the links stored at its pixels (a vertical link belongs
   // to the band of its upper pixel) and the Dirichlet terms of its pixels, so bands are merged
   // and assembled in parallel without sharing a write.
-  struct Band {
+  struct alignas(64) Band {  // one per thread: on cache lines of its own
     std::vector<Crossing> crossings;  // of its links, in path order per link
     std::vector<std::size_t> touched_pixels;  // next to a cut link, index order
     std::vector<std::uint64_t> mark;  // bitmap of those pixels (merge to assembly), zero between calls
     void set_mark(std::size_t bit) { mark[bit >> 6] |= std::uint64_t(1) << (bit & 63); }
-    std::vector<std::pair<std::size_t, EdgeSample>> edges;  // its pixels' samples, pixel order
   };
   int band_of_row(int y) const { return y / band_rows_; }
   void merge_band(Band& band, int b, GridSystem& sys);
-  void assemble_band(Band& band, int b, const RasterOptions& options, GridSystem& sys);
+  // Marks the band's first-row pixels below the band above's cut links; returns the number of
+  // the band's pixels next to a cut link (each gets one edge sample).
+  std::size_t count_band(Band& band, int b, const GridSystem& sys);
+  // Assembles the band's pixels; their edge samples go to coverage.samples from index `first`.
+  void assemble_band(Band& band, int b, const RasterOptions& options, GridSystem& sys,
+                     EdgeCoverage& coverage, std::size_t first);
 
-  std::vector<std::vector<std::vector<Pending>>>
-      pending_;  // [path chunk][band], kept between calls
+  // A list that threads fill side by side: on cache lines of its own (its end pointer moves with
+  // every crossing).
+  struct alignas(64) PendingList {
+    std::vector<Pending> items;
+  };
+  std::vector<std::vector<PendingList>> pending_;  // [path chunk][band], kept between calls
   std::vector<Band> bands_;
   int band_rows_ = 1;
   std::size_t crossing_count_ = 0;
