@@ -481,17 +481,20 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
       // is final once its colour's last half-sweep has run, so the dot product needs no pass
       // of its own.
       const int chunks = pool ? pool->size() : 1;
-      std::vector<std::array<double, 4>> part(static_cast<std::size_t>(chunks), {0, 0, 0, 0});
+      struct alignas(64) Sum {  // one per thread, on a cache line of its own (added to every row)
+        std::array<double, 4> v{};
+      };
+      std::vector<Sum> part(static_cast<std::size_t>(chunks));
       auto half_dot = [&](int colour) {
         return [=, &part](int j, int slot) {
           const f4 row = LevelOps::sweep_row<true>(wx, wy, inv, b, x, nx, stride, colour, j);
-          for (int ch = 0; ch < 4; ++ch) part[std::size_t(slot)][std::size_t(ch)] += row[ch];
+          for (int ch = 0; ch < 4; ++ch) part[std::size_t(slot)].v[std::size_t(ch)] += row[ch];
         };
       };
       pipelined_pair(pool, nx, L.ny, minpx, half_dot(1), half_dot(0));
       level0_dot_ = {0, 0, 0, 0};
-      for (const auto& c : part)
-        for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c[std::size_t(ch)];
+      for (const Sum& c : part)
+        for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c.v[std::size_t(ch)];
       level0_dot_valid_ = true;
     } else {
       pipelined_pair(pool, nx, L.ny, minpx, half(1), half(0));

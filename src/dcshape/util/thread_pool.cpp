@@ -15,9 +15,11 @@ namespace {
 
 // A solver issues dozens of short jobs per iteration; waking a sleeping thread costs tens of
 // microseconds. So a thread that has just finished a job spins this long for the next one
-// before it goes to sleep on the condition variable. Short enough that an idle pool costs
-// nothing, and no spinning at all between frames.
-constexpr auto kSpin = std::chrono::microseconds(30);
+// before it goes to sleep on the condition variable: long enough to outlast the serial steps
+// between a frame's jobs (the solver's small coarse levels, the raster's merges of lists),
+// short enough that an idle pool costs nothing. Roses' warm frame, interleaved runs: median
+// 29.6 ms with 30 µs, 27.7 with 100 µs, 27.6 with 300 µs.
+constexpr auto kSpin = std::chrono::microseconds(100);
 
 template <class Ready>
 bool spin_until(Ready&& ready) {
