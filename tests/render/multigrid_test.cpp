@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <thread>
 #include <tuple>
 #include <utility>
 
@@ -92,17 +94,34 @@ INSTANTIATE_TEST_SUITE_P(Bands, MultigridBands,
                                            BandCase{75, 29, 2, 1, 1}, BandCase{150, 33, 1, 1, 1},
                                            BandCase{90, 70, 3, 2, 2}));
 
-TEST(Multigrid, SameResultOnOneAndTwoThreads) {
+// Bit for bit the same solution on one, two or three threads, and when the pool splits the rows
+// unevenly (it follows the threads' measured speeds): the dot products are summed per row.
+TEST(Multigrid, SameResultOnAnyNumberOfThreadsAndAnySplit) {
   const Document doc = testing::random_document(200, 180, 40, 9);
   const GridSystem sys = system_of(doc, 200, 180);
-  MultigridSolver a, b;
-  ThreadPool one(1), two(2);
-  a.set_operator(sys, &one);
-  b.set_operator(sys, &two);
-  std::vector<f4> ua, ub;
-  a.solve(sys, ua, &one);
-  b.solve(sys, ub, &two);
-  EXPECT_LT(max_abs_difference(sys, ua, ub), 1e-5);
+  ThreadPool skewed(2);
+  for (int job = 0; job < 20; ++job)  // thread 1 slow: it gets the smaller chunks from now on
+    skewed.parallel_for(1000, [&](std::int64_t a, std::int64_t b) {
+      if (skewed.chunk_index(1000, a) == 1) std::this_thread::sleep_for(std::chrono::microseconds(10 * (b - a)));
+    });
+  ASSERT_LT(skewed.chunk(1).second - skewed.chunk(1).first, 400);
+  std::vector<f4> first;
+  SolveStats first_stats;
+  ThreadPool one(1), two(2), three(3);
+  for (ThreadPool* pool : {&one, &two, &three, &skewed}) {
+    MultigridSolver mg;
+    mg.set_operator(sys, pool);
+    std::vector<f4> u;
+    const SolveStats st = mg.solve(sys, u, pool);
+    ASSERT_TRUE(st.converged);
+    if (first.empty()) {
+      first = u;
+      first_stats = st;
+      continue;
+    }
+    EXPECT_EQ(st.iterations, first_stats.iterations) << pool->size() << " threads";
+    EXPECT_EQ(0, std::memcmp(first.data(), u.data(), u.size() * sizeof(f4))) << pool->size() << " threads";
+  }
 }
 
 // The incremental hierarchy update (only the pixels the curves touched, the finest level read

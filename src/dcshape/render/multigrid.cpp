@@ -105,7 +105,7 @@ void pipelined_pair(ThreadPool* pool, int nx, int ny, int min_pixels, First&& fi
   pool->parallel_for(ny, [&](std::int64_t a, std::int64_t b) { run(int(a), int(b), pool->chunk_index(ny, a)); });
   const int K = pool->size();
   for (int k = 0; k < K; ++k) {
-    const int a = int(std::int64_t(ny) * k / K), b = int(std::int64_t(ny) * (k + 1) / K);
+    const int a = int(pool->chunk(k).first), b = int(pool->chunk(k).second);
     if (a >= b) continue;
     if (a > 0) second(a, k);
     if (b < ny && !(b - 1 == a && a > 0)) second(b - 1, k);
@@ -282,6 +282,11 @@ struct LevelOps {
 };
 
 }  // namespace
+
+struct MultigridSolver::RowSum {
+  double v[4];  // a dot product's part, per channel
+  f4 maxv;      // a largest change, per channel
+};
 
 MultigridSolver::MultigridSolver(MultigridOptions options) : options_(options) {}
 MultigridSolver::~MultigridSolver() = default;
@@ -480,21 +485,20 @@ void MultigridSolver::vcycle(int l, ThreadPool* pool) {
       // The last pair on the finest level also forms r·z (b is r there, x is z): a pixel's z
       // is final once its colour's last half-sweep has run, so the dot product needs no pass
       // of its own.
-      const int chunks = pool ? pool->size() : 1;
-      struct alignas(64) Sum {  // one per thread, on a cache line of its own (added to every row)
-        std::array<double, 4> v{};
-      };
-      std::vector<Sum> part(static_cast<std::size_t>(chunks));
+      // Per row (its black half, then its red half), added up in row order: the same result
+      // however the rows are split between threads.
+      std::vector<std::array<double, 4>>& part = row_dots_;
+      part.assign(std::size_t(L.ny), {0, 0, 0, 0});
       auto half_dot = [&](int colour) {
-        return [=, &part](int j, int slot) {
+        return [=, &part](int j, int) {
           const f4 row = LevelOps::sweep_row<true>(wx, wy, inv, b, x, nx, stride, colour, j);
-          for (int ch = 0; ch < 4; ++ch) part[std::size_t(slot)].v[std::size_t(ch)] += row[ch];
+          for (int ch = 0; ch < 4; ++ch) part[std::size_t(j)][std::size_t(ch)] += row[ch];
         };
       };
       pipelined_pair(pool, nx, L.ny, minpx, half_dot(1), half_dot(0));
       level0_dot_ = {0, 0, 0, 0};
-      for (const Sum& c : part)
-        for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c.v[std::size_t(ch)];
+      for (const auto& c : part)
+        for (int ch = 0; ch < 4; ++ch) level0_dot_[std::size_t(ch)] += c[std::size_t(ch)];
       level0_dot_valid_ = true;
     } else {
       pipelined_pair(pool, nx, L.ny, minpx, half(1), half(0));
@@ -567,22 +571,20 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
     assign_big(q, n, splat(0), pool);
   }
 
-  // Per-chunk partial sums for the dot products (double accumulation, per channel).
-  const int chunks = pool ? pool->size() : 1;
-  struct alignas(64) Partial {
-    double v[4];
-    f4 maxv;
-  };
-  std::vector<Partial> part(static_cast<std::size_t>(chunks));
+  // Partial sums of the dot products per row (double accumulation, per channel), added up in
+  // row order: the same result however the rows are split between threads.
+  using Partial = RowSum;
+  std::vector<Partial>& part = row_sums_;
+  part.resize(std::size_t(ny));
   auto reduce = [&](auto&& row_body) {
-    for (Partial& c : part) c = Partial{{0, 0, 0, 0}, splat(0)};
-    if (pool == nullptr || pool->size() == 1 || std::int64_t(nx) * ny < minpx) {
-      row_body(0, ny, part[0]);
-    } else {
-      pool->parallel_for(ny, [&](std::int64_t a, std::int64_t b) {
-        row_body(int(a), int(b), part[std::size_t(pool->chunk_index(ny, a))]);
-      });
-    }
+    auto rows = [&](int j0, int j1) {
+      for (int j = j0; j < j1; ++j) {
+        Partial& c = part[std::size_t(j)];
+        c = Partial{{0, 0, 0, 0}, splat(0)};
+        row_body(j, j + 1, c);
+      }
+    };
+    for_rows(pool, nx, ny, minpx, rows);
     Partial total{{0, 0, 0, 0}, splat(0)};
     for (const Partial& c : part) {
       for (int ch = 0; ch < 4; ++ch) total.v[ch] += c.v[ch];

@@ -99,6 +99,9 @@ class MultigridSolver {
   int coarse_n_ = 0;
   std::vector<f4> r_, p_, q_;  // conjugate-gradient work vectors, kept between solves
   std::array<double, 4> level0_dot_{};  // r·z formed by the last V-cycle's final sweeps
+  std::vector<std::array<double, 4>> row_dots_;  // its parts, per row of level 0
+  struct RowSum;
+  std::vector<RowSum> row_sums_;  // the conjugate-gradient dot products' parts, per row
   bool level0_dot_valid_ = false;
 };
 

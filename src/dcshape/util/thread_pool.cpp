@@ -1,6 +1,8 @@
 #include "dcshape/util/thread_pool.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -36,6 +38,9 @@ bool spin_until(Ready&& ready) {
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
   if (threads <= 0) threads = 1;
+  bounds_.assign(static_cast<std::size_t>(threads) + 1, 0);
+  weight_.assign(static_cast<std::size_t>(threads), 1.0 / threads);
+  took_.assign(static_cast<std::size_t>(threads), 0.0);
   workers_.reserve(static_cast<std::size_t>(threads - 1));
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }
@@ -49,6 +54,23 @@ ThreadPool::~ThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
+void ThreadPool::split(std::int64_t n) {
+  const int k = size();
+  bounds_[0] = 0;
+  if (n < kBalanceFrom) {
+    for (int c = 1; c <= k; ++c) bounds_[std::size_t(c)] = n * c / k;
+    return;
+  }
+  double at = 0.0;
+  for (int c = 1; c <= k; ++c) {
+    at += weight_[std::size_t(c - 1)];
+    std::int64_t b = c == k ? n : static_cast<std::int64_t>(std::llround(at * double(n)));
+    // Every chunk at least one item, in order.
+    b = std::clamp(b, bounds_[std::size_t(c - 1)] + 1, n - (k - c));
+    bounds_[std::size_t(c)] = b;
+  }
+}
+
 void ThreadPool::parallel_for(std::int64_t n,
                               const std::function<void(std::int64_t, std::int64_t)>& body,
                               std::int64_t min_parallel) {
@@ -60,17 +82,40 @@ void ThreadPool::parallel_for(std::int64_t n,
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    split(n);
     body_ = &body;
     n_ = n;
     pending_.store(k - 1);
     generation_.fetch_add(1);
   }
   wake_.notify_all();
-  body(0, n / k);  // chunk 0 on the caller
+  const auto t0 = std::chrono::steady_clock::now();
+  body(bounds_[0], bounds_[1]);  // chunk 0 on the caller
+  took_[0] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!spin_until([this] { return pending_.load(std::memory_order_acquire) == 0; })) {
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return pending_.load() == 0; });
   }
+  if (n < kBalanceFrom) return;
+  // Each thread's speed on this job (items per second), as shares; the weights follow them
+  // smoothly (a job's timing is noisy), and no thread's share falls below a tenth of even.
+  double total = 0.0, longest = 0.0;
+  std::vector<double>& speed = speed_;
+  speed.resize(std::size_t(k));
+  for (int c = 0; c < k; ++c) {
+    const double t = took_[std::size_t(c)];
+    longest = std::max(longest, t);
+    speed[std::size_t(c)] = t > 0.0 ? double(bounds_[std::size_t(c) + 1] - bounds_[std::size_t(c)]) / t : 0.0;
+    total += speed[std::size_t(c)];
+  }
+  if (!(total > 0.0) || longest < 20e-6) return;  // too short to time
+  double sum = 0.0;
+  for (int c = 0; c < k; ++c) {
+    double& w = weight_[std::size_t(c)];
+    w = std::max(0.1 / k, 0.8 * w + 0.2 * speed[std::size_t(c)] / total);
+    sum += w;
+  }
+  for (double& w : weight_) w /= sum;
 }
 
 void ThreadPool::worker_loop(int index) {
@@ -89,8 +134,10 @@ void ThreadPool::worker_loop(int index) {
       body = body_;
       n = n_;
     }
-    const std::int64_t k = size();
-    (*body)(n * index / k, n * (index + 1) / k);
+    (void)n;
+    const auto t0 = std::chrono::steady_clock::now();
+    (*body)(bounds_[std::size_t(index)], bounds_[std::size_t(index) + 1]);
+    took_[std::size_t(index)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(mutex_);
       done_.notify_one();

@@ -12,6 +12,7 @@
 #include <functional>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace dcshape {
@@ -27,24 +28,44 @@ class ThreadPool {
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
   /// Calls body(begin, end) on disjoint chunks that cover [0, n), one chunk per thread, and
-  /// returns when all are done. Chunks are contiguous and in order: chunk k of size() covers
-  /// [n·k/size(), n·(k+1)/size()). Runs inline when n < min_parallel or the pool has one thread.
+  /// returns when all are done. Chunks are contiguous, in order, and none is empty; chunk k
+  /// runs on thread k (0: the caller). Runs inline when n < min_parallel or the pool has one
+  /// thread. Below kBalanceFrom items, chunk k covers [n·k/size(), n·(k+1)/size()); from there
+  /// on the chunks follow the threads' speeds measured on the jobs before (a virtual machine's
+  /// cores are not equally fast: on this project's 2-core machines one was often 25 % slower
+  /// than the other, by turns), so that they finish together. So a result must not depend on
+  /// where the chunks begin: sum per row, or per item, not per chunk.
   void parallel_for(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body,
                     std::int64_t min_parallel = 1);
 
-  /// The index k of the chunk of parallel_for(n, ...) that begins at `begin` (for per-chunk
-  /// partial results): the k with n·k/size() == begin.
+  /// Jobs of at least this many items are split by the threads' measured speeds.
+  static constexpr std::int64_t kBalanceFrom = 64;
+
+  /// The index k of the chunk of the current (or last) parallel_for(n, ...) that begins at
+  /// `begin` (for per-chunk scratch); 0 when it ran inline.
   int chunk_index(std::int64_t n, std::int64_t begin) const {
-    const int k = size();
-    for (int c = 0; c < k; ++c)
-      if (n * c / k == begin) return c;
+    (void)n;
+    for (int c = 0; c < size(); ++c)
+      if (bounds_[std::size_t(c)] == begin) return c;
     return 0;
+  }
+
+  /// [begin, end) of chunk k of the last parallel_for that ran on the threads.
+  std::pair<std::int64_t, std::int64_t> chunk(int k) const {
+    return {bounds_[std::size_t(k)], bounds_[std::size_t(k) + 1]};
   }
 
  private:
   void worker_loop(int index);
 
+  // Splits [0, n) into bounds_ for the next job.
+  void split(std::int64_t n);
+
   std::vector<std::thread> workers_;
+  std::vector<std::int64_t> bounds_;  // size() + 1: the chunks of the current / last job
+  std::vector<double> weight_;        // per thread: its share of a balanced job (sum 1)
+  std::vector<double> took_;          // per thread: seconds its chunk of the last job took
+  std::vector<double> speed_;         // scratch of the weights' update
   std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable done_;
