@@ -87,7 +87,11 @@ void separable_blur(Image& img, double sigma, ThreadPool* pool, RowDone&& row_do
     std::vector<const float*> src, vsrc;
   };
   std::vector<Scratch> scratch(static_cast<std::size_t>(chunks));
-  auto bounds = [&](int c) { return std::pair<int, int>{int(std::int64_t(H) * c / chunks), int(std::int64_t(H) * (c + 1) / chunks)}; };
+  // Chunk c of the rows runs on thread c: as many rows as the pool would give it now (it follows
+  // the threads' measured speeds).
+  std::vector<int> first_row(static_cast<std::size_t>(chunks) + 1, H);
+  for (int c = 0; c < chunks; ++c) first_row[std::size_t(c)] = chunks == 1 ? 0 : int(pool->planned_begin(H, c));
+  auto bounds = [&](int c) { return std::pair<int, int>{first_row[std::size_t(c)], first_row[std::size_t(c) + 1]}; };
   auto setup = [&](int c) {
     Scratch& sc = scratch[std::size_t(c)];
     sc.pad.resize(std::size_t(W + 2 * r) * C);

@@ -60,7 +60,7 @@ void flatten(const Path& path, double sx, double sy, double blur_scale, double t
 // finds it by itself).
 void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
   const std::size_t stride = std::size_t(sys.stride);
-  const int y0 = b * band_rows_, y1 = std::min(sys.height, y0 + band_rows_);
+  const int y0 = band_start_[std::size_t(b)], y1 = band_start_[std::size_t(b) + 1];
   const std::size_t base = std::size_t(y0 + 1) * stride;  // bit 0 of the band's bitmap
   const std::size_t end = std::size_t(y1 + 1) * stride;
   band.mark.resize((end - base + 63) / 64, 0);  // all zero between calls
@@ -91,7 +91,7 @@ void CurveRasterizer::merge_band(Band& band, int b, GridSystem& sys) {
 // the band's bitmap; the bitmap then counts the band's pixels next to a cut link.
 std::size_t CurveRasterizer::count_band(Band& band, int b, const GridSystem& sys) {
   const std::size_t stride = std::size_t(sys.stride);
-  const int y0 = b * band_rows_;
+  const int y0 = band_start_[std::size_t(b)];
   const std::size_t base = std::size_t(y0 + 1) * stride;
   if (y0 > 0)
     for (int x = 0; x < sys.width; ++x) {
@@ -112,7 +112,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
                                     EdgeCoverage& cov, std::size_t first) {
   const std::size_t stride = std::size_t(sys.stride);
   const float min_theta = float(opt.min_theta);
-  const int y0 = b * band_rows_;
+  const int y0 = band_start_[std::size_t(b)];
   const std::vector<Crossing>& own = band.crossings;
   const std::vector<Crossing>& above =
       b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
@@ -297,8 +297,15 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   // Paths are flattened and crossed in parallel, each chunk's crossings sorted into row bands;
   // each band then merges its crossings in chunk (= path) order and assembles its pixels.
   const int threads = pool != nullptr ? pool->size() : 1;
-  band_rows_ = std::max(1, (H + threads - 1) / threads);
-  const int nbands = std::max(1, (H + band_rows_ - 1) / band_rows_);  // none empty
+  // One band of rows per thread, as many rows as the pool would give each thread now (it
+  // follows their measured speeds), none empty.
+  const int nbands = std::max(1, std::min(threads, H));
+  band_start_.resize(std::size_t(nbands) + 1);
+  for (int b = 0; b <= nbands; ++b)
+    band_start_[std::size_t(b)] = nbands == threads && pool != nullptr ? int(pool->planned_begin(H, b)) : int(std::int64_t(H) * b / nbands);
+  row_band_.resize(std::size_t(H));
+  for (int b = 0; b < nbands; ++b)
+    for (int y = band_start_[std::size_t(b)]; y < band_start_[std::size_t(b) + 1]; ++y) row_band_[std::size_t(y)] = b;
   if (bands_.size() != std::size_t(nbands)) bands_.resize(std::size_t(nbands));
   const std::size_t np = doc.paths.size();
   const int chunks = (threads > 1 && np >= 64) ? threads : 1;

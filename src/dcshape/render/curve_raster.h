@@ -95,7 +95,7 @@ class CurveRasterizer {
     std::vector<std::uint64_t> mark;  // bitmap of those pixels (merge to assembly), zero between calls
     void set_mark(std::size_t bit) { mark[bit >> 6] |= std::uint64_t(1) << (bit & 63); }
   };
-  int band_of_row(int y) const { return y / band_rows_; }
+  int band_of_row(int y) const { return row_band_[std::size_t(y)]; }
   void merge_band(Band& band, int b, GridSystem& sys);
   // Marks the band's first-row pixels below the band above's cut links; returns the number of
   // the band's pixels next to a cut link (each gets one edge sample).
@@ -111,7 +111,8 @@ class CurveRasterizer {
   };
   std::vector<std::vector<PendingList>> pending_;  // [path chunk][band], kept between calls
   std::vector<Band> bands_;
-  int band_rows_ = 1;
+  std::vector<int> band_start_;  // first row of each band, then the height
+  std::vector<int> row_band_;    // per row: its band
   std::size_t crossing_count_ = 0;
   // Per pixel (padded index): the best crossing of each side of its east (x) and south (y)
   // links, as an index into the link's band's crossings, −1 if none. Side a is the pixel's own

@@ -54,21 +54,23 @@ ThreadPool::~ThreadPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void ThreadPool::split(std::int64_t n) {
-  const int k = size();
-  bounds_[0] = 0;
-  if (n < kBalanceFrom) {
-    for (int c = 1; c <= k; ++c) bounds_[std::size_t(c)] = n * c / k;
-    return;
-  }
+std::int64_t ThreadPool::planned_begin(std::int64_t n, int k) const {
+  const int K = size();
+  if (k <= 0) return 0;
+  if (k >= K) return n;
+  if (n < kBalanceFrom || n < K) return n * k / K;
   double at = 0.0;
+  std::int64_t b = 0;
   for (int c = 1; c <= k; ++c) {
     at += weight_[std::size_t(c - 1)];
-    std::int64_t b = c == k ? n : static_cast<std::int64_t>(std::llround(at * double(n)));
     // Every chunk at least one item, in order.
-    b = std::clamp(b, bounds_[std::size_t(c - 1)] + 1, n - (k - c));
-    bounds_[std::size_t(c)] = b;
+    b = std::clamp(static_cast<std::int64_t>(std::llround(at * double(n))), b + 1, n - (K - c));
   }
+  return b;
+}
+
+void ThreadPool::split(std::int64_t n) {
+  for (int c = 0; c <= size(); ++c) bounds_[std::size_t(c)] = planned_begin(n, c);
 }
 
 void ThreadPool::parallel_for(std::int64_t n,

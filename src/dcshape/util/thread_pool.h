@@ -50,6 +50,10 @@ class ThreadPool {
     return 0;
   }
 
+  /// Where chunk k (0 … size()) of a job of n items would begin if it started now (k = size():
+  /// n): for callers that split work of their own the same way, one piece per thread.
+  std::int64_t planned_begin(std::int64_t n, int k) const;
+
   /// [begin, end) of chunk k of the last parallel_for that ran on the threads.
   std::pair<std::int64_t, std::int64_t> chunk(int k) const {
     return {bounds_[std::size_t(k)], bounds_[std::size_t(k) + 1]};
