@@ -9,6 +9,7 @@
 #include <random>
 
 #include "common/shapes.h"
+#include "dcshape/formats/document_io.h"
 #include "dcshape/render/direct_solver.h"
 
 namespace dcshape {
@@ -323,6 +324,38 @@ TEST(Renderer, RefusesNonFiniteOrHugeCoordinatesAndNamesThePoint) {
     EXPECT_NE(s.error().message.find("path 2, control point 3"), std::string::npos) << s.error().message;
   }
   EXPECT_TRUE(r.render(doc, {}).ok());
+}
+
+// The image is bit for bit the same on one, two or three threads (raster bands, solver and blur
+// split their rows by the threads' measured speeds, and sums are formed per row), cold, warm,
+// and through the cascade of a large render.
+TEST(Renderer, SameImageOnAnyNumberOfThreads) {
+  Result<LoadedDocument> loaded = load_document(DCSHAPE_DATA_DIR "/examples/poivron.xml");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  Document doc = loaded->document;
+  RenderOptions o;
+  o.width = 256;
+  o.height = 256;
+  o.cascade_above_pixels = 30000;  // the cascade too
+  std::vector<Image> first;
+  for (int threads : {1, 2, 3}) {
+    Renderer r(threads);
+    Document d = doc;
+    std::vector<Image> frames;
+    for (int f = 0; f < 3; ++f) {
+      Result<Image> img = r.render(d, o);
+      ASSERT_TRUE(img.ok()) << img.error().message;
+      frames.push_back(*img);
+      for (Path& p : d.paths)
+        for (Vec2& q : p.points) q += Vec2{0.9, -0.6};
+    }
+    if (first.empty()) {
+      first = frames;
+      continue;
+    }
+    for (int f = 0; f < 3; ++f)
+      EXPECT_EQ(first[std::size_t(f)].data, frames[std::size_t(f)].data) << threads << " threads, frame " << f;
+  }
 }
 
 TEST(Renderer, EmptyDocumentRendersBlack) {
