@@ -223,12 +223,12 @@ struct LevelOps {
     }
   }
 
-  // restricted_residual after a smoothing pair whose last half was black: every black pixel's
-  // equation then holds (it was solved with its red neighbours final), so only the two red
-  // pixels of each aggregate, (2I, 2J) and (2I + 1, 2J + 1), are summed: half the work.
-  static void restricted_red_residual(const float* wx, const float* wy, const float* dir, const f4* b,
-                                      const f4* x, int nx, int ny, int stride, f4* cb, int cnx,
-                                      int cstride, int J0, int J1) {
+  // For coarse rows [J0, J1): cb(I, J) = red(a) + red(d) over the two red pixels of each
+  // aggregate, a = (2I, 2J) and d = (2I + 1, 2J + 1) (d where it lies on the grid); red(p) is
+  // the residual of the red pixel at padded index p.
+  template <class Red>
+  static void restrict_red(int nx, int ny, int stride, f4* cb, int cnx, int cstride, int J0, int J1,
+                           Red&& red) {
     const std::size_t st = std::size_t(stride);
     for (int J = J0; J < J1; ++J) {
       f4* out = cb + std::size_t(J + 1) * cstride + 1;
@@ -236,36 +236,35 @@ struct LevelOps {
       const bool has_second_row = 2 * J + 1 < ny;
       for (int I = 0; I < cnx; ++I) {
         const std::size_t p = top + std::size_t(2 * I);
-        f4 r = b[p] - apply_one(wx, wy, dir, x, p, st);
-        if (has_second_row && 2 * I + 1 < nx) r += b[p + st + 1] - apply_one(wx, wy, dir, x, p + st + 1, st);
+        f4 r = red(p);
+        if (has_second_row && 2 * I + 1 < nx) r += red(p + st + 1);
         out[I] = r;
       }
     }
   }
 
+  // restricted_residual after a smoothing pair whose last half was black: every black pixel's
+  // equation then holds (it was solved with its red neighbours final), so only the two red
+  // pixels of each aggregate are summed: half the work.
+  static void restricted_red_residual(const float* wx, const float* wy, const float* dir, const f4* b,
+                                      const f4* x, int nx, int ny, int stride, f4* cb, int cnx,
+                                      int cstride, int J0, int J1) {
+    const std::size_t st = std::size_t(stride);
+    restrict_red(nx, ny, stride, cb, cnx, cstride, J0, J1,
+                 [=](std::size_t p) { return b[p] - apply_one(wx, wy, dir, x, p, st); });
+  }
+
   // restricted_red_residual after the pair that starts from zero (red x = b / diag, then the
   // black half): a red pixel's b − diag · x is then 0 and its residual is the pull of its four
-  // black neighbours alone, Σ w · x (the same up to round-off, with fewer loads: the two red
-  // pixels of an aggregate share its two black pixels).
+  // black neighbours alone, Σ w · x (the same up to round-off, with fewer loads: no b, no
+  // diagonal, no value of its own).
   static void restricted_residual_after_zero_pair(const float* wx, const float* wy, const f4* x,
                                                   int nx, int ny, int stride, f4* cb, int cnx,
                                                   int cstride, int J0, int J1) {
     const std::size_t st = std::size_t(stride);
-    for (int J = J0; J < J1; ++J) {
-      f4* out = cb + std::size_t(J + 1) * cstride + 1;
-      const std::size_t top = std::size_t(2 * J + 1) * st + 1;  // fine pixel (0, 2J)
-      const bool has_second_row = 2 * J + 1 < ny;
-      for (int I = 0; I < cnx; ++I) {
-        // a = (2I, 2J) and d = (2I + 1, 2J + 1) red; b east of a, c south of a, black.
-        const std::size_t a = top + std::size_t(2 * I), b = a + 1, c = a + st;
-        f4 r = wx[a - 1] * x[a - 1] + wy[a - st] * x[a - st] + wx[a] * x[b] + wy[a] * x[c];
-        if (has_second_row && 2 * I + 1 < nx) {
-          const std::size_t d = c + 1;
-          r += wy[b] * x[b] + wx[c] * x[c] + wx[d] * x[d + 1] + wy[d] * x[d + st];
-        }
-        out[I] = r;
-      }
-    }
+    restrict_red(nx, ny, stride, cb, cnx, cstride, J0, J1, [=](std::size_t p) {
+      return wx[p - 1] * x[p - 1] + wy[p - st] * x[p - st] + wx[p] * x[p + 1] + wy[p] * x[p + st];
+    });
   }
 
   // r = b − A x on rows [j0, j1).
