@@ -301,8 +301,10 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   // follows their measured speeds), none empty.
   const int nbands = std::max(1, std::min(threads, H));
   band_start_.resize(std::size_t(nbands) + 1);
+  const bool one_per_thread = pool != nullptr && nbands == threads;
   for (int b = 0; b <= nbands; ++b)
-    band_start_[std::size_t(b)] = nbands == threads && pool != nullptr ? int(pool->planned_begin(H, b)) : int(std::int64_t(H) * b / nbands);
+    band_start_[std::size_t(b)] =
+        one_per_thread ? int(pool->planned_begin(H, b)) : int(std::int64_t(H) * b / nbands);
   row_band_.resize(std::size_t(H));
   for (int b = 0; b < nbands; ++b)
     for (int y = band_start_[std::size_t(b)]; y < band_start_[std::size_t(b) + 1]; ++y) row_band_[std::size_t(y)] = b;

@@ -86,7 +86,6 @@ void ThreadPool::parallel_for(std::int64_t n,
     std::lock_guard<std::mutex> lock(mutex_);
     split(n);
     body_ = &body;
-    n_ = n;
     pending_.store(k - 1);
     generation_.fetch_add(1);
   }
@@ -129,14 +128,11 @@ void ThreadPool::worker_loop(int index) {
     }
     if (stop_.load()) return;
     const std::function<void(std::int64_t, std::int64_t)>* body;
-    std::int64_t n;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       seen = generation_.load();
       body = body_;
-      n = n_;
     }
-    (void)n;
     const auto t0 = std::chrono::steady_clock::now();
     (*body)(bounds_[std::size_t(index)], bounds_[std::size_t(index) + 1]);
     took_[std::size_t(index)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,8 +1,9 @@
 // ThreadPool: a small fixed pool for data-parallel loops.
 //
-// Workers sleep on a condition variable between jobs; after a job they spin for a few tens of
-// microseconds first, since a solver issues its jobs back to back (no long busy waiting: on a
-// shared 2-core machine spinning threads steal the cores they wait for). The calling thread
+// Workers sleep on a condition variable between jobs; after a job they spin for 100 µs first,
+// since a solver issues its jobs back to back (no long busy waiting: on a shared 2-core machine
+// spinning threads steal the cores they wait for). A large job is cut by the threads' measured
+// speeds (parallel_for). The calling thread
 // takes part in every job, so a pool of N threads starts N−1 workers.
 #pragma once
 
@@ -42,7 +43,8 @@ class ThreadPool {
   static constexpr std::int64_t kBalanceFrom = 64;
 
   /// The index k of the chunk of the current (or last) parallel_for(n, ...) that begins at
-  /// `begin` (for per-chunk scratch); 0 when it ran inline.
+  /// `begin` (for per-chunk scratch); 0 when it ran inline. `n` is not needed any more (the
+  /// pool keeps the job's bounds); it stays for the callers.
   int chunk_index(std::int64_t n, std::int64_t begin) const {
     (void)n;
     for (int c = 0; c < size(); ++c)
@@ -74,7 +76,6 @@ class ThreadPool {
   std::condition_variable wake_;
   std::condition_variable done_;
   const std::function<void(std::int64_t, std::int64_t)>* body_ = nullptr;
-  std::int64_t n_ = 0;
   std::atomic<std::uint64_t> generation_{0};
   std::atomic<int> pending_{0};
   std::atomic<bool> stop_{false};
