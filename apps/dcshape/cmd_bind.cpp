@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 #include "dcshape/command.h"
 #include "dcshape/formats/atomic_file.h"
@@ -15,8 +16,24 @@ namespace dcshape::cli {
 void add_bind_options(CLI::App* cmd, BindOptions& options) {
   cmd->add_option("--samples", options.mesh.samples_per_segment, "Samples per curve segment")
       ->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--merge-tolerance", options.mesh.merge_tolerance,
-                  "Samples closer than this (pixels) to a mesh vertex are interpolated, not meshed")
+  // --merge-tolerance alone fixes the tolerance everywhere (0: every sample a vertex, the
+  // paper's mesh); with --merge-growth it is the tolerance at the handles. CLI11 runs the
+  // callbacks in the order the options are defined, so a given --merge-growth comes last.
+  cmd->add_option_function<double>(
+         "--merge-tolerance",
+         [&options](double v) {
+           options.mesh.merge_tolerance = v;
+           options.mesh.merge_growth = 0.0;
+         },
+         "Samples closer than this (pixels) to a mesh vertex are interpolated, not meshed; alone, it holds "
+         "everywhere (0: every sample is a vertex)")
+      ->default_str(std::to_string(options.mesh.merge_tolerance))->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--merge-growth", options.mesh.merge_growth,
+                  "The merge tolerance grows by this many pixels per pixel of distance to the nearest handle "
+                  "(0: the same tolerance everywhere)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e3));
+  cmd->add_option("--merge-max", options.mesh.merge_max,
+                  "Largest merge tolerance, pixels (0: half the longest edge)")
       ->capture_default_str()->check(CLI::Range(0.0, 1e6));
   cmd->add_option("--min-angle", options.mesh.min_angle_deg, "Minimum triangle angle, degrees")
       ->capture_default_str()->check(CLI::Range(0.0, 30.0));
@@ -25,6 +42,13 @@ void add_bind_options(CLI::App* cmd, BindOptions& options) {
   cmd->add_option("--margin", options.mesh.domain.margin,
                   "Point handles: margin around the paths, pixels")->capture_default_str();
   cmd->add_option("--threads", options.solver.threads, "Handles solved in parallel")->capture_default_str();
+  cmd->add_option("--partition-of-unity", options.partition,
+                  "normalize: each handle's weights alone, rows scaled to sum to one (default); joint: one QP "
+                  "over all handles with the sum as a constraint (slower)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, PartitionOfUnity>{{"normalize", PartitionOfUnity::kNormalize},
+                                                  {"joint", PartitionOfUnity::kJoint}},
+          CLI::ignore_case));
   cmd->add_flag("--at-control-points", options.mesh.at_control_points,
                "Bind the control points instead of curve samples (the paper's Fig. 8 comparison; no refit)");
 }
@@ -68,7 +92,9 @@ Runner add_bind_command(CLI::App& app) {
     getrusage(RUSAGE_SELF, &u);
     const double peak_mb = double(u.ru_maxrss) / 1024.0;
     const int m = b->handle_count();
-    const double per_handle = rep.weights_seconds / m;
+    // Binding time per handle means meshing and weights together, as in `bench table1`.
+    const double bind_seconds = rep.mesh_seconds + rep.weights_seconds;
+    const double per_handle = bind_seconds / m;
     if (args->json) {
       nlohmann::json j;
       j["file"] = args->file;
@@ -81,7 +107,13 @@ Runner add_bind_command(CLI::App& app) {
       j["handles"] = m;
       j["mesh_seconds"] = rep.mesh_seconds;
       j["weights_seconds"] = rep.weights_seconds;
+      j["bind_seconds"] = bind_seconds;
       j["seconds_per_handle"] = per_handle;
+      j["weights_seconds_per_handle"] = rep.weights_seconds / m;
+      j["coarse_vertices"] = rep.coarse_vertices;
+      j["fallback_handles"] = rep.fallback_handles;
+      j["partition_of_unity"] = args->options.partition == PartitionOfUnity::kJoint ? "joint" : "normalize";
+      j["joint_iterations"] = rep.joint_iterations;
       j["peak_rss_mb"] = peak_mb;
       j["kkt_residual"] = rep.kkt.max();
       j["kkt_tolerance"] = kKktTolerance;
@@ -97,7 +129,8 @@ Runner add_bind_command(CLI::App& app) {
                 rep.inserted_samples, b->samples.size());
     std::printf("handles       %d\n", m);
     std::printf("meshing       %.3f s\n", rep.mesh_seconds);
-    std::printf("weights       %.3f s (%.4f s per handle)\n", rep.weights_seconds, per_handle);
+    std::printf("weights       %.3f s\n", rep.weights_seconds);
+    std::printf("binding       %.3f s (%.4f s per handle)\n", bind_seconds, per_handle);
     std::printf("peak memory   %.0f MiB\n", peak_mb);
     std::printf("KKT residual  %.2e (tolerance %.0e)\n", rep.kkt.max(), kKktTolerance);
     std::printf("weights       %.3g .. %.3g; row sums within %.2e of 1 before normalizing\n", rep.min_weight,

@@ -478,8 +478,8 @@ void EditorApp::handle_canvas_input() {
   if (!io.WantCaptureMouse && io.MouseWheel != 0.0f) {
     const int hovered = session_->handle_at(cm, handle_pick);
     const int h = hovered >= 0 ? hovered : selected_handle_;
-    if (tool_ == Tool::kHandles && (io.KeyAlt || io.KeyShift) && h >= 0 &&
-        session_->bind_state() == BindState::kReady && session_->begin_handle_drag(h)) {
+    if (tool_ == Tool::kHandles && (io.KeyAlt || io.KeyShift) && h >= 0 && session_->can_drag_handle(h) &&
+        session_->begin_handle_drag(h)) {
       // Alt + wheel turns the handle by 5° a step; Shift + wheel scales it by 5 % a step.
       const PointHandle& ph = session_->handles()[std::size_t(h)];
       const double rot = ph.rotate_deg + (io.KeyAlt ? 5.0 * io.MouseWheel : 0.0);
@@ -512,7 +512,7 @@ void EditorApp::handle_canvas_input() {
     if (h >= 0) {
       selected_handle_ = h;
       selected_cage_vertex_ = -1;
-      if (!session_->begin_handle_drag(h)) message_ = std::string("cannot move the handle yet: ") + state_name(session_->bind_state());
+      if (!session_->begin_handle_drag(h)) message_ = not_draggable("handle " + std::to_string(h));
     } else if (cm.x >= 0 && cm.y >= 0 && cm.x <= session_->document().width && cm.y <= session_->document().height) {
       selected_handle_ = session_->add_handle(cm);
       message_ = "added handle " + std::to_string(selected_handle_);
@@ -567,6 +567,14 @@ void EditorApp::close_draft() {
   selected_cage_vertex_ = -1;
 }
 
+std::string EditorApp::not_draggable(const std::string& what) const {
+  switch (session_->bind_state()) {
+    case BindState::kRunning: return what + " waits for the binding that is running";
+    case BindState::kFailed: return "cannot move " + what + ": the bind failed: " + session_->bind_error();
+    default: return "cannot move " + what + " yet: " + state_name(session_->bind_state());
+  }
+}
+
 void EditorApp::cage_tool_input(Vec2 cm, double pick_radius) {
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse && ImGui::IsMouseClicked(0)) {
@@ -574,8 +582,7 @@ void EditorApp::cage_tool_input(Vec2 cm, double pick_radius) {
     if (v >= 0) {
       selected_cage_vertex_ = v;
       selected_handle_ = -1;
-      if (!session_->begin_cage_drag(v))
-        message_ = std::string("cannot move the cage yet: ") + state_name(session_->bind_state());
+      if (!session_->begin_cage_drag(v)) message_ = not_draggable("the cage");
     } else {
       // A click away from the cage places a vertex of a new cage (it replaces the old one
       // when closed; Escape cancels it).
@@ -595,7 +602,7 @@ int EditorApp::selected_function() const {
 
 const Eigen::MatrixX2d& EditorApp::deformed_mesh(const Deformer& def) {
   if (mesh_dirty_ || mesh_vertices_.rows() != def.binding().mesh.V.rows()) {
-    mesh_vertices_ = def.deform_vertices(handle_transforms(session_->rig()));
+    mesh_vertices_ = def.deform_vertices(session_->live_transforms());
     mesh_dirty_ = false;
   }
   return mesh_vertices_;

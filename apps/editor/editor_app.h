@@ -128,6 +128,8 @@ class EditorApp {
   std::pair<Vec2, Vec2> weights_box_;  // canvas pixels the texture covers (top left, bottom right)
   bool quit_ = false;
   std::string message_;
+  // Why `what` ("handle 3", "the cage") cannot be dragged now, for the status bar.
+  std::string not_draggable(const std::string& what) const;
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
   enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording };
   Prompt prompt_ = Prompt::kNone;

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <condition_variable>
+#include <mutex>
+
 #include "common/shapes.h"
 
 #include "dcshape/edit/view.h"
@@ -156,14 +159,90 @@ TEST(EditorSession, BindErrorsAndCancellation) {
   s.cancel_bind();
   EXPECT_EQ(s.bind_state(), BindState::kStale);
   EXPECT_EQ(s.document(), original);
-  // An edit made while a bind runs makes its result stale.
+}
+
+TEST(EditorSession, AHandleAddedWhileABindRunsRestartsItAtOnce) {
+  // The first bind is held at its start until the handle is added: it is running then.
+  std::mutex m;
+  std::condition_variable cv;
+  bool release = false;
+  std::vector<int> started;
+  SessionOptions o = quick();
+  o.on_bind_start = [&](int handles) {
+    std::unique_lock<std::mutex> lock(m);
+    started.push_back(handles);
+    if (handles == 2) cv.wait(lock, [&] { return release; });
+  };
+  EditorSession s(testing::load_example("poivron.xml"), o);
+  s.add_handle({200, 200});
+  s.add_handle({300, 300});
   s.start_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kRunning);
+  EXPECT_EQ(s.pending_handles(), 2);
   s.add_handle({250, 350});
+  // Restarted with the new rig, not queued behind the old bind.
+  EXPECT_EQ(s.bind_state(), BindState::kRunning);
+  EXPECT_EQ(s.pending_handles(), 3);
+  {
+    std::lock_guard<std::mutex> lock(m);
+    release = true;
+  }
+  cv.notify_all();
   s.wait_for_bind();
-  EXPECT_EQ(s.bind_state(), BindState::kStale);
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  ASSERT_NE(s.deformer(), nullptr);
+  EXPECT_EQ(s.deformer()->handle_count(), 3);
+  s.cancel_bind();  // joins the cancelled first bind too
+  std::lock_guard<std::mutex> lock(m);
+  EXPECT_EQ(started, (std::vector<int>{2, 3}));
+}
+
+TEST(EditorSession, KnownHandlesStayDraggableUntilTheNewBindingLands) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  s.add_handle({150, 150});
+  const int h = s.add_handle({360, 370});
   s.start_bind();
   s.wait_for_bind();
-  EXPECT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  std::shared_ptr<const Binding> two = std::make_shared<const Binding>(s.deformer()->binding());
+
+  const int added = s.add_handle({360, 150});
+  EXPECT_EQ(s.bind_state(), BindState::kStale);
+  EXPECT_EQ(s.bound_handles(), 2);
+  EXPECT_TRUE(s.can_drag_handle(h));
+  EXPECT_FALSE(s.can_drag_handle(added));
+  EXPECT_FALSE(s.begin_handle_drag(added));
+  // The known handle moves through the two-handle binding, exactly as a deformer of it would.
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  s.move_handle_drag({380, 380});
+  ASSERT_TRUE(s.end_handle_drag());
+  Result<Deformer> d = Deformer::build(original, two);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  std::vector<Affine2> t = handle_transforms(s.rig());
+  t.resize(2);
+  Result<Document> expected = d->deform(t);
+  ASSERT_TRUE(expected.ok());
+  EXPECT_EQ(s.document(), *expected);
+
+  // The bind of three handles makes the new one draggable, where everything now rests.
+  const Document moved = s.document();
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  EXPECT_EQ(s.bound_handles(), 3);
+  EXPECT_TRUE(s.can_drag_handle(added));
+  EXPECT_EQ(s.document(), moved);
+  EXPECT_EQ(s.handle_position(h), (Vec2{380, 380}));
+
+  // Removing a bound handle leaves nothing draggable until the next bind.
+  s.remove_handle(0);
+  EXPECT_EQ(s.bound_handles(), 0);
+  EXPECT_FALSE(s.can_drag_handle(0));
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  EXPECT_EQ(s.bound_handles(), 2);
 }
 
 TEST(EditorSession, SavedStateFollowsUndo) {

@@ -132,7 +132,8 @@ TEST(Bbw, PoivronWithEightHandlesMeetsTheKktTolerance) {
     rig.handles.push_back(PointHandle{p, {}, 0, 1});
   BindOptions o;
   o.mesh.samples_per_segment = 20;
-  o.mesh.merge_tolerance = 6;  // ~1400 vertices: realistic, and quick under the sanitizers
+  o.mesh.merge_tolerance = 6;  // fixed (no growth): ~1400 vertices, realistic and quick under the sanitizers
+  o.mesh.merge_growth = 0;
   BindReport rep;
   Result<Binding> b = bind(doc->document, rig, o, &rep);
   ASSERT_TRUE(b.ok()) << b.error().message;

@@ -55,6 +55,7 @@ class Deformer {
   const DeformerStats& stats() const { return stats_; }
   const Document& rest() const { return rest_; }
   const Binding& binding() const { return *binding_; }
+  const std::shared_ptr<const Binding>& shared_binding() const { return binding_; }
   /// The refit (null for a binding at the control points).
   const RefitSystem* refit() const { return refit_.get(); }
 

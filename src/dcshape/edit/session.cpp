@@ -59,6 +59,7 @@ struct EditorSession::Job {
   std::vector<PointHandle> rests;  // the handles bound, at rest with identity transforms
   Cage cage;                       // the cage bound, target == rest
   std::uint64_t version = 0;
+  std::shared_ptr<const Binding> previous;  // the last binding, the weights' start
   std::shared_ptr<const Deformer> result;
   std::string error;
   double seconds = 0;
@@ -70,6 +71,18 @@ EditorSession::EditorSession(Document doc, const SessionOptions& options)
 }
 
 EditorSession::~EditorSession() { cancel_bind(); }
+
+namespace {
+
+// The handles at rest where they are now, identity transforms: what a bind binds.
+std::vector<PointHandle> rebased(const std::vector<PointHandle>& handles) {
+  std::vector<PointHandle> r;
+  r.reserve(handles.size());
+  for (const PointHandle& h : handles) r.push_back(PointHandle{h.rest + h.translate, {}, 0.0, 1.0});
+  return r;
+}
+
+}  // namespace
 
 Vec2 EditorSession::handle_position(int i) const {
   const PointHandle& h = handles_[std::size_t(i)];
@@ -108,6 +121,7 @@ void EditorSession::commit_step(SessionStep s) {
   push(std::move(s));
   stale_ = true;
   bind_error_.clear();
+  restart_if_running();
 }
 
 int EditorSession::add_handle(Vec2 p) {
@@ -121,6 +135,8 @@ int EditorSession::add_handle(Vec2 p) {
 void EditorSession::remove_handle(int i) {
   if (i < 0 || i >= int(handles_.size())) return;
   cancel_handle_drag();
+  // The live deformer cannot do without a handle it knows (a handle added since it can go).
+  if (i < bound_handles()) live_ = false;
   SessionStep s = begin_step("remove handle");
   handles_.erase(handles_.begin() + i);
   commit_step(std::move(s));
@@ -129,6 +145,7 @@ void EditorSession::remove_handle(int i) {
 Status EditorSession::set_cage(const std::vector<Vec2>& polygon) {
   if (Status ok = check_cage(polygon, "cage"); !ok) return ok;
   cancel_handle_drag();
+  live_ = false;
   SessionStep s = begin_step(has_cage() ? "replace cage" : "add cage");
   cage_.rest = polygon;
   cage_.target = polygon;
@@ -144,6 +161,7 @@ Status EditorSession::set_default_cage(int n, double margin) {
 void EditorSession::remove_cage() {
   if (!has_cage()) return;
   cancel_handle_drag();
+  live_ = false;
   SessionStep s = begin_step("remove cage");
   cage_ = {};
   commit_step(std::move(s));
@@ -154,6 +172,7 @@ Status EditorSession::replace_document(const Document& doc, const std::string& l
     return Error{"the document has another canvas size or number of paths"};
   cancel_handle_drag();
   if (local_->dragging()) local_->cancel_drag();
+  live_ = false;
   SessionStep s = begin_step(label.c_str());
   s.paths = make_step(doc_, doc, label);
   doc_ = doc;
@@ -170,6 +189,7 @@ Status EditorSession::set_rig(const Rig& rig) {
       return ok;
   }
   cancel_handle_drag();
+  live_ = false;
   SessionStep s = begin_step("load rig");
   handles_.clear();
   for (const PointHandle& h : rig.handles) handles_.push_back(PointHandle{h.rest + h.translate, {}, 0.0, 1.0});
@@ -181,7 +201,7 @@ Status EditorSession::set_rig(const Rig& rig) {
 BindState EditorSession::bind_state() const {
   if (handles_.empty() && !has_cage()) return BindState::kNoHandles;
   if (job_ && !job_->done.load()) return BindState::kRunning;
-  if (!stale_ && deformer_) return BindState::kReady;
+  if (!stale_ && live_) return BindState::kReady;
   return bind_error_.empty() ? BindState::kStale : BindState::kFailed;
 }
 
@@ -191,27 +211,72 @@ BindStage EditorSession::bind_progress() const {
   return job_->stage;
 }
 
+int EditorSession::pending_handles() const {
+  if (!job_ || job_->done.load()) return 0;
+  return int(job_->rests.size() + job_->cage.rest.size());
+}
+
+int EditorSession::bound_handles() const {
+  if (!live_ || !deformer_) return 0;
+  return deformer_->handle_count() - int(cage_.rest.size());
+}
+
+std::vector<Affine2> EditorSession::live_transforms() const {
+  std::vector<Affine2> t = handle_transforms(rig());
+  if (live_ && deformer_) t.resize(std::size_t(deformer_->handle_count()));
+  return t;
+}
+
+bool EditorSession::can_drag_handle(int i) const { return i >= 0 && i < bound_handles(); }
+
+bool EditorSession::can_drag_cage() const { return live_ && deformer_ && has_cage(); }
+
 void EditorSession::rebase() {
   for (PointHandle& h : handles_) h = PointHandle{h.rest + h.translate, {}, 0.0, 1.0};
   cage_.rest = cage_.target;
 }
 
+void EditorSession::retire_job() {
+  if (!job_) return;
+  job_->cancel.store(true);
+  retired_.emplace_back(std::move(job_), std::move(worker_));
+  job_.reset();
+}
+
+void EditorSession::reap_retired(bool wait) {
+  for (auto it = retired_.begin(); it != retired_.end();) {
+    if (wait || it->first->done.load()) {
+      if (it->second.joinable()) it->second.join();
+      it = retired_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void EditorSession::restart_if_running() {
+  if (job_ && !job_->done.load()) start_bind();
+}
+
 void EditorSession::start_bind() {
-  cancel_bind();
+  if (dragging_handle() || dragging_local()) return;
+  retire_job();
+  reap_retired(false);
   if (handles_.empty() && !has_cage()) return;
-  cancel_handle_drag();
-  // The binding is made on the shape as it is now; the handles rest where they are. This
-  // changes how the handles are written (not where they are), so it is not a step.
-  rebase();
   bind_error_.clear();
   auto job = std::make_shared<Job>();
   job->doc = doc_;
-  job->rests = handles_;
-  job->cage = cage_;
+  // The binding is made on the shape as it is now, the handles resting where they are; the
+  // session's handles are rebased when its result lands (poll), so that until then the live
+  // deformer keeps their transforms.
+  job->rests = rebased(handles_);
+  job->cage = Cage{cage_.target, cage_.target};
   job->version = generation_;
+  if (deformer_) job->previous = deformer_->shared_binding();
   job_ = job;
   const SessionOptions options = options_;
   worker_ = std::thread([job, options] {
+    if (options.on_bind_start) options.on_bind_start(int(job->rests.size() + job->cage.rest.size()));
     const auto t0 = std::chrono::steady_clock::now();
     BindProgress progress = [&job](const BindStage& s) {
       {
@@ -220,9 +285,13 @@ void EditorSession::start_bind() {
       }
       return !job->cancel.load();
     };
-    Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests, job->cage), options.bind, nullptr, progress, "handles");
+    Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests, job->cage), options.bind, nullptr, progress,
+                                      "handles", job->previous.get());
+    job->previous.reset();
     if (!b) {
       job->error = b.error().message;
+    } else if (job->cancel.load()) {
+      job->error = "cancelled";
     } else {
       Result<Deformer> d = Deformer::build(job->doc, std::make_shared<const Binding>(std::move(*b)), options.deform);
       if (!d)
@@ -236,26 +305,28 @@ void EditorSession::start_bind() {
 }
 
 void EditorSession::cancel_bind() {
-  if (job_) job_->cancel.store(true);
-  if (worker_.joinable()) worker_.join();
-  if (job_ && !job_->done.load()) job_->done.store(true);
-  job_.reset();
+  retire_job();
+  reap_retired(true);
 }
 
 bool EditorSession::poll() {
-  if (!job_ || !job_->done.load()) return false;
+  reap_retired(false);
+  // A result landing mid-drag waits for the drag's end (it rebases the handles).
+  if (!job_ || !job_->done.load() || dragging_handle() || dragging_local()) return false;
   if (worker_.joinable()) worker_.join();
   std::shared_ptr<Job> job = std::move(job_);
   job_.reset();
   bind_seconds_ = job->seconds;
   // Edits made while the bind ran make its result stale: keep it only if nothing changed.
-  const bool current = job->version == generation_ && same(job->rests, handles_) &&
-                       same(job->cage, cage_) && job->doc == doc_;
+  const bool current = job->version == generation_ && same(job->rests, rebased(handles_)) &&
+                       job->cage.rest == cage_.target && job->doc == doc_;
   if (!job->error.empty()) {
     if (job->error != "cancelled") bind_error_ = job->error;
     stale_ = true;
   } else if (current) {
     deformer_ = job->result;
+    rebase();
+    live_ = true;
     stale_ = false;
     bind_error_.clear();
   } else {
@@ -270,8 +341,7 @@ void EditorSession::wait_for_bind() {
 }
 
 bool EditorSession::start_rig_drag(int index, int count) {
-  if (bind_state() != BindState::kReady || index < 0 || index >= count || dragging_local() || dragging_handle())
-    return false;
+  if (!live_ || !deformer_ || index < 0 || index >= count || dragging_local() || dragging_handle()) return false;
   drag_start_doc_ = doc_;
   drag_start_handles_ = handles_;
   drag_start_cage_ = cage_;
@@ -279,7 +349,7 @@ bool EditorSession::start_rig_drag(int index, int count) {
 }
 
 bool EditorSession::begin_handle_drag(int i) {
-  if (!start_rig_drag(i, int(handles_.size()))) return false;
+  if (!start_rig_drag(i, bound_handles())) return false;
   drag_handle_ = i;
   return true;
 }
@@ -303,7 +373,7 @@ void EditorSession::move_handle_drag(Vec2 position) {
 void EditorSession::update_document() {
   const auto t0 = std::chrono::steady_clock::now();
   thread_local std::vector<Vec2> points;
-  if (!deformer_->update(handle_transforms(rig()), points)) return;
+  if (!deformer_->update(live_transforms(), points)) return;
   for (Vec2 p : points)
     if (!is_finite(p)) return;
   deformer_->apply(points, doc_);
@@ -339,6 +409,7 @@ bool EditorSession::end_handle_drag() {
       !s.paths.empty() || !same(s.handles_before, s.handles_after) || !same(s.cage_before, s.cage_after);
   push(std::move(s));
   local_->document_changed();
+  if (changed) restart_if_running();
   return changed;
 }
 
@@ -370,6 +441,8 @@ bool EditorSession::end_local_drag() {
   if (s.paths.empty()) return false;
   push(std::move(s));
   stale_ = true;  // the shape changed in a way the binding did not make
+  live_ = false;
+  restart_if_running();
   return true;
 }
 
@@ -383,19 +456,27 @@ void EditorSession::set_local_mode(EditMode mode) {
   options_.local = o;
 }
 
-bool EditorSession::deformation_reproduces_document() const {
+bool EditorSession::deformer_is_live() const {
+  if (!deformer_) return false;
   const std::size_t nc = cage_.rest.size();
-  if (!deformer_ || nc + handles_.size() != std::size_t(deformer_->handle_count())) return false;
-  // The handles and cage must rest where the binding put them (its handle vertices, cage
-  // first), and their transforms must deform the binding's document into this one.
   const BindMesh& mesh = deformer_->binding().mesh;
-  for (std::size_t i = 0; i < nc + handles_.size(); ++i) {
+  const std::size_t bound_nc = mesh.domain.is_cage ? mesh.domain.boundary.size() : 0;
+  const std::size_t k = std::size_t(deformer_->handle_count());
+  if (bound_nc != nc || k < nc || k - nc > handles_.size()) return false;
+  // The cage and the first handles rest where the binding put them (its handle vertices, cage
+  // first); handles added since are at rest; and the transforms deform the binding's document
+  // into this one.
+  for (std::size_t i = 0; i < k; ++i) {
     const int v = mesh.handle_vertex[i];
     const Vec2 rest = i < nc ? cage_.rest[i] : handles_[i - nc].rest;
     if (!(rest == Vec2{mesh.V(v, 0), mesh.V(v, 1)})) return false;
   }
+  for (std::size_t i = k - nc; i < handles_.size(); ++i)
+    if (!same(handles_[i], PointHandle{handles_[i].rest, {}, 0.0, 1.0})) return false;
+  std::vector<Affine2> t = handle_transforms(rig());
+  t.resize(k);
   std::vector<Vec2> points;
-  if (!deformer_->update(handle_transforms(rig()), points)) return false;
+  if (!deformer_->update(t, points)) return false;
   Document d = deformer_->rest();
   deformer_->apply(points, d);
   return d == doc_;
@@ -405,8 +486,10 @@ void EditorSession::apply_step(const SessionStep& s, bool forward) {
   for (const PathChange& c : s.paths.changes) doc_.paths[std::size_t(c.path)] = forward ? c.after : c.before;
   if (!same(s.handles_before, s.handles_after)) handles_ = forward ? s.handles_after : s.handles_before;
   if (!same(s.cage_before, s.cage_after)) cage_ = forward ? s.cage_after : s.cage_before;
-  stale_ = !deformation_reproduces_document();
+  live_ = deformer_is_live();
+  stale_ = !(live_ && std::size_t(deformer_->handle_count()) == cage_.rest.size() + handles_.size());
   local_->document_changed();
+  restart_if_running();
 }
 
 bool EditorSession::undo() {

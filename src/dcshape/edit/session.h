@@ -7,11 +7,18 @@
 // Global and local editing combine like this. A binding is made for the document as it is
 // (the "base") and the handles' rest positions; a handle drag sets that handle's transform and
 // the document becomes the deformation of the base. A local drag (or an undo that changes
-// geometry the deformation did not make) rebases: the current document becomes the new base,
-// every handle rests where it now is with an identity transform, and the binding is stale until
-// bind() runs again on the current shape. Adding or removing a handle also makes it stale.
-// Every completed drag, added or removed handle, cage set or removed is one step; undo restores
-// document, handles and cage together, bit for bit.
+// geometry the deformation did not make) makes the binding stale: the next bind is made on the
+// current shape, and when it lands every handle rests where it then is with an identity
+// transform (the "rebase"). Adding or removing a handle also makes it stale. Every completed
+// drag, added or removed handle, cage set or removed is one step; undo restores document,
+// handles and cage together, bit for bit.
+//
+// Binding keeps up with the editing: a change to the rig or the shape while a bind runs
+// restarts it at once with the new rig (the old one is cancelled, not waited for); a bind
+// starts from the last binding's weights (bind(..., previous)); and while it runs, the
+// handles the last finished binding knows stay draggable through its deformer ("live"), the
+// handles added since wait (can_drag_handle). Removing a bound handle, a cage change or a local
+// edit ends the live deformer: everything waits for the next bind.
 //
 // The cage (at most one) is a closed polygon whose vertices are translation-only handles; with a
 // cage the binding's domain is the cage (deform/rig.h: cage vertices come first in the weights'
@@ -19,6 +26,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -35,13 +43,16 @@ struct SessionOptions {
   BindOptions bind;
   DeformOptions deform;
   LocalEditor::Options local;
+  /// Called on the worker thread as each bind starts, with its number of weight functions
+  /// (instrumentation; the tests hold a bind there to edit while it runs).
+  std::function<void(int handles)> on_bind_start;
 };
 
 enum class BindState {
   kNoHandles,  ///< nothing to bind
   kStale,      ///< handles exist, the binding is missing or out of date
-  kRunning,    ///< a bind is running on the worker thread
-  kReady,      ///< handle drags deform the document
+  kRunning,    ///< a bind is running on the worker thread (known handles may still move)
+  kReady,      ///< every handle's drags deform the document
   kFailed,     ///< the last bind failed (bind_error() says why); editing the rig retries
 };
 
@@ -92,12 +103,18 @@ class EditorSession {
 
   // --- Binding.
   BindState bind_state() const;
+  /// Why the last bind failed, in full ("handles: handles[3].rest (412, 80): outside the
+  /// domain (the cage)"); empty once a bind succeeds or the rig changes.
   const std::string& bind_error() const { return bind_error_; }
   /// Stage and progress of the running bind ("meshing", "weights" k of n).
   BindStage bind_progress() const;
-  /// Starts binding the current document and handles on a worker thread (cancelling one that
-  /// runs). No-op without handles.
+  /// Weight functions (cage vertices + point handles) of the running bind, 0 if none.
+  int pending_handles() const;
+  /// Starts binding the current document and handles on a worker thread; one that runs is
+  /// cancelled and left to end on its own (it is not waited for). No-op without handles or
+  /// during a drag (the drag's end restarts a bind that its change made out of date).
   void start_bind();
+  /// Cancels the running bind and waits for its thread (a few milliseconds).
   void cancel_bind();
   /// Call once per frame: takes a finished bind's result (the deformer is built on the worker
   /// too). Returns true when the state changed.
@@ -105,9 +122,19 @@ class EditorSession {
   /// Blocks until the running bind finishes, then polls (scripts and tests).
   void wait_for_bind();
   double last_bind_seconds() const { return bind_seconds_; }
-  /// The deformer of the current binding (null unless bind_state() is kReady): its binding's
-  /// mesh and weights are what the editor's overlays draw.
-  const Deformer* deformer() const { return bind_state() == BindState::kReady ? deformer_.get() : nullptr; }
+  /// The live deformer (see above; null when there is none): its binding's mesh and weights
+  /// are what the editor's overlays draw. It may know fewer handles than the session has:
+  /// bound_handles().
+  const Deformer* deformer() const { return live_ ? deformer_.get() : nullptr; }
+  /// Point handles the live deformer knows: handles 0 … bound_handles() − 1 (0 without one).
+  int bound_handles() const;
+  /// The transforms of the live deformer's weight functions (its rig order), for its
+  /// deform_vertices and the overlays.
+  std::vector<Affine2> live_transforms() const;
+  /// True when handle i can be dragged now: the live deformer knows it.
+  bool can_drag_handle(int i) const;
+  /// True when the cage's vertices can be dragged now.
+  bool can_drag_cage() const;
 
   // --- Global: dragging a handle or a cage vertex (needs BindState::kReady).
   /// Starts a drag of handle i. False if the binding is not ready or i is out of range.
@@ -177,6 +204,10 @@ class EditorSession {
 
  private:
   void rebase();  // the handles and cage rest where they are now, identity transforms
+  void retire_job();         // cancels the running bind without waiting for it
+  void reap_retired(bool wait);  // joins retired workers (all of them when `wait`)
+  void restart_if_running();     // a change made the running bind out of date
+  bool deformer_is_live() const;
   void push(SessionStep step);
   SessionStep begin_step(const char* label) const;  // handles and cage before
   void commit_step(SessionStep s);                   // handles and cage after; binding stale
@@ -185,7 +216,6 @@ class EditorSession {
   // that the drag's undo step restores; the caller then sets which element is dragged.
   bool start_rig_drag(int index, int count);
   void apply_step(const SessionStep& s, bool forward);
-  bool deformation_reproduces_document() const;
 
   SessionOptions options_;
   Document doc_;
@@ -195,13 +225,15 @@ class EditorSession {
   std::unique_ptr<LocalEditor> local_;
 
   std::shared_ptr<const Deformer> deformer_;
-  bool stale_ = true;
+  bool stale_ = true;   // the binding does not fit the current rig exactly
+  bool live_ = false;   // deformer_ still deforms the document for the handles it knows
   std::string bind_error_;
   double bind_seconds_ = 0;
 
   struct Job;
   std::shared_ptr<Job> job_;
   std::thread worker_;
+  std::vector<std::pair<std::shared_ptr<Job>, std::thread>> retired_;  // cancelled, still ending
 
   int drag_handle_ = -1, drag_cage_ = -1;
   Document drag_start_doc_;

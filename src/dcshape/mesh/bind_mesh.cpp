@@ -71,42 +71,83 @@ Error cancelled() { return Error{"cancelled"}; }
 }  // namespace
 
 void rebuild_sample_matrix(SampleMap& map, int vertex_count, const Eigen::MatrixX3i& F) {
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(map.position.size() * 3);
-  for (std::size_t s = 0; s < map.position.size(); ++s)
+  // Row s holds at most three entries: written straight into compressed rows, columns sorted.
+  const std::size_t S = map.position.size();
+  std::size_t nnz = 0;
+  for (std::size_t s = 0; s < S; ++s)
+    for (int c = 0; c < 3; ++c) nnz += map.bary[s][c] != 0.0;
+  Eigen::SparseMatrix<double, Eigen::RowMajor>& M = map.matrix;
+  M.resize(Eigen::Index(S), vertex_count);
+  M.resizeNonZeros(Eigen::Index(nnz));
+  int* outer = M.outerIndexPtr();
+  int* inner = M.innerIndexPtr();
+  double* value = M.valuePtr();
+  int at = 0;
+  outer[0] = 0;
+  for (std::size_t s = 0; s < S; ++s) {
+    std::array<std::pair<int, double>, 3> e;
+    int k = 0;
     for (int c = 0; c < 3; ++c)
-      if (map.bary[s][c] != 0.0) trip.emplace_back(int(s), F(map.triangle[s], c), map.bary[s][c]);
-  map.matrix.resize(int(map.position.size()), vertex_count);
-  map.matrix.setFromTriplets(trip.begin(), trip.end());
+      if (map.bary[s][c] != 0.0) e[std::size_t(k++)] = {F(map.triangle[s], c), map.bary[s][c]};
+    for (int i = 1; i < k; ++i)  // at most three: insertion sort by column
+      for (int j = i; j > 0 && e[std::size_t(j)].first < e[std::size_t(j - 1)].first; --j)
+        std::swap(e[std::size_t(j)], e[std::size_t(j - 1)]);
+    for (int c = 0; c < k; ++c, ++at) {
+      inner[at] = e[std::size_t(c)].first;
+      value[at] = e[std::size_t(c)].second;
+    }
+    outer[s + 1] = at;
+  }
 }
 
-Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const MeshOptions& opt,
-                                   const std::string& name, const CancelCheck& keep_going) {
-  if (opt.samples_per_segment < 1 || opt.samples_per_segment > 100000)
-    return Error{name + ": samples per segment must be in 1..100000, got " + std::to_string(opt.samples_per_segment)};
-  if (!(opt.merge_tolerance >= 0) || !std::isfinite(opt.merge_tolerance))
-    return Error{name + ": merge tolerance must be a finite number ≥ 0"};
-  if (!(opt.min_angle_deg >= 0 && opt.min_angle_deg <= 30))
-    return Error{name + ": minimum angle must be in [0, 30] degrees (refinement may not end beyond)"};
-  Result<Domain> dom = make_domain(doc, rig, opt.domain, name);
-  if (!dom) return dom.error();
-  auto stop = [&] { return keep_going && !keep_going(); };
+namespace {
 
+// The triangulation under construction and what the steps below share.
+struct Builder {
+  const Document& doc;
+  const Rig& rig;
+  const MeshOptions& opt;
+  const std::function<bool()>& stop;
   MeshResult out;
-  BindMesh& mesh = out.mesh;
-  SampleMap& map = out.samples;
-  mesh.domain = *dom;
-  const std::vector<Vec2>& boundary = mesh.domain.boundary;
+  Cdt cdt;
+  double diag = 0, max_edge = 0, tol_cap = 0;
   Box2 box;
-  for (Vec2 p : boundary) box.add(p);
-  const double diag = std::hypot(box.width(), box.height());
-  const double max_edge = opt.max_edge > 0 ? opt.max_edge : diag / 20.0;
-  const double tol = opt.merge_tolerance;
+  std::vector<Cdt::Vertex_handle> handle_vh, sample_vh;
+  std::unordered_map<const void*, int> findex;  // CGAL face → row of F
+  std::vector<int> sample_vid;                  // #S: the vertex a sample became, −1 if merged
+  std::string error;                            // map_samples' internal error, if any
 
-  // Samples, numbered path by path, segment by segment.
+  Builder(const Document& d, const Rig& r, const MeshOptions& o, const std::function<bool()>& s)
+      : doc(d), rig(r), opt(o), stop(s) {}
+
+  const std::vector<Vec2>& boundary() const { return out.mesh.domain.boundary; }
+
+  // The merge tolerance at p: merge_tolerance + merge_growth · (distance to the nearest
+  // handle or cage vertex), at most tol_cap.
+  double tolerance_at(Vec2 p) const {
+    if (opt.merge_growth <= 0) return opt.merge_tolerance;
+    double d = 1e300;
+    for (int i = 0; i < rig.handle_count(); ++i) d = std::min(d, distance(p, rig.handle_rest(i)));
+    return std::min(tol_cap, opt.merge_tolerance + opt.merge_growth * d);
+  }
+
+  void sample_curves();
+  void place_handles_and_boundary(PointGrid& grid);
+  bool insert_samples(PointGrid& grid);
+  bool refine();
+  void extract_mesh();
+  bool map_samples();
+};
+
+// Samples, numbered path by path, segment by segment (a joint appears twice).
+void Builder::sample_curves() {
+  SampleMap& map = out.samples;
   const int n = opt.at_control_points ? 3 : opt.samples_per_segment;
   map.samples_per_segment = n;
   map.segment_offset.resize(doc.paths.size());
+  std::size_t total = 0;
+  for (const Path& path : doc.paths) total += std::size_t(path.segment_count()) * std::size_t(n + 1);
+  map.position.reserve(total);
   for (std::size_t p = 0; p < doc.paths.size(); ++p) {
     const Path& path = doc.paths[p];
     for (int s = 0; s < path.segment_count(); ++s) {
@@ -114,7 +155,8 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
       if (opt.at_control_points) {
         for (int k = 0; k < 4; ++k) map.position.push_back(path.points[std::size_t(3 * s + k)]);
       } else {
-        for (Vec2 q : path.segment(s).sample(n)) map.position.push_back(q);
+        const Cubic c = path.segment(s);
+        for (int k = 0; k <= n; ++k) map.position.push_back(c.eval(double(k) / n));
       }
     }
   }
@@ -122,64 +164,80 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
   map.triangle.assign(S, -1);
   map.bary.assign(S, {0, 0, 0});
   map.outside.assign(S, 0);
-  if (stop()) return cancelled();
+}
 
-  // Constrained points: handles and cage vertices exactly, then every sample that is inside the
-  // domain, not within `tol` of its boundary and not within `tol` of a point already placed.
-  Cdt cdt;
-  PointGrid grid(box, std::max(tol, diag * 1e-4));
+// Handles and cage vertices exactly; for point handles, the rectangle's corners and its edges
+// as constraints; for a cage, its edges.
+void Builder::place_handles_and_boundary(PointGrid& grid) {
   const int m = rig.handle_count();
-  std::vector<Cdt::Vertex_handle> handle_vh(static_cast<std::size_t>(m));
+  handle_vh.resize(std::size_t(m));
   for (int i = 0; i < m; ++i) {
     const Vec2 p = rig.handle_rest(i);
-    handle_vh[i] = cdt.insert(Point(p.x, p.y));
+    handle_vh[std::size_t(i)] = cdt.insert(Point(p.x, p.y));
     grid.add(p);
   }
   std::vector<Cdt::Vertex_handle> corner_vh;
-  if (mesh.domain.is_cage) {
+  if (out.mesh.domain.is_cage) {
     corner_vh.assign(handle_vh.begin(), handle_vh.begin() + std::ptrdiff_t(rig.cage.rest.size()));
   } else {
-    for (Vec2 p : boundary) {
+    for (Vec2 p : boundary()) {
       corner_vh.push_back(cdt.insert(Point(p.x, p.y)));
       grid.add(p);
     }
   }
   for (std::size_t i = 0; i < corner_vh.size(); ++i)
     cdt.insert_constraint(corner_vh[i], corner_vh[(i + 1) % corner_vh.size()]);
+}
 
-  std::vector<Cdt::Vertex_handle> sample_vh(S);
-  const bool check_inside = mesh.domain.is_cage;
+// Every sample inside the domain, farther than its merge tolerance from the boundary and from
+// every point placed before it, becomes a vertex. False: cancelled.
+bool Builder::insert_samples(PointGrid& grid) {
+  SampleMap& map = out.samples;
+  const std::size_t S = map.position.size();
+  sample_vh.assign(S, Cdt::Vertex_handle());
+  const bool check_inside = out.mesh.domain.is_cage;
+  const double tol_min = opt.merge_tolerance;
   for (std::size_t s = 0; s < S; ++s) {
-    if ((s & 4095) == 0 && stop()) return cancelled();
+    if ((s & 4095) == 0 && stop()) return false;
     const Vec2 p = map.position[s];
-    if (check_inside && !point_in_polygon(boundary, p)) {
+    if (check_inside && !point_in_polygon(boundary(), p)) {
       map.outside[s] = 1;
       continue;
     }
-    if (grid.near(p, tol) || distance_to_boundary(boundary, p) <= std::max(tol, 1e-9 * diag)) continue;
+    // Most samples lie within the smallest tolerance of the one before: no distance to the
+    // handles needed for them.
+    if (grid.near(p, tol_min)) continue;
+    const double tol = tolerance_at(p);
+    if (grid.near(p, tol) || distance_to_boundary(boundary(), p) <= std::max(tol, 1e-9 * diag)) continue;
+    const std::size_t before = cdt.number_of_vertices();
     sample_vh[s] = cdt.insert(Point(p.x, p.y));
     grid.add(p);
-    ++out.inserted_samples;
+    // A joint's second sample (or any repeated point) lands on the vertex already there.
+    if (cdt.number_of_vertices() > before) ++out.inserted_samples;
   }
-  if (stop()) return cancelled();
+  return true;
+}
 
-  // Quality refinement (B = sin² of the minimum angle, edge length bound).
+// Quality refinement (B = sin² of the minimum angle, edge length bound), step by step so that
+// a cancel takes effect within a few hundred insertions. False: cancelled.
+bool Builder::refine() {
   const double sa = std::sin(opt.min_angle_deg * M_PI / 180.0);
   Mesher mesher(cdt, Criteria(sa * sa, max_edge));
-  // Step by step, so that a cancel takes effect within a few hundred insertions.
   mesher.init();
   for (long k = 1; mesher.step_by_step_refine_mesh(); ++k)
-    if ((k & 255) == 0 && stop()) return cancelled();
-  if (stop()) return cancelled();
+    if ((k & 255) == 0 && stop()) return false;
+  return !stop();
+}
 
-  // Vertices and triangles of the domain.
+// Vertices and triangles of the domain; vertex kinds, cage edges and handle vertices.
+void Builder::extract_mesh() {
+  BindMesh& mesh = out.mesh;
   std::unordered_map<const void*, int> vindex;
   std::vector<Vec2> verts;
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     vindex.emplace(&*v, int(verts.size()));
     verts.emplace_back(v->point().x(), v->point().y());
   }
-  std::unordered_map<const void*, int> findex;
   std::vector<std::array<int, 3>> tris;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (!f->is_in_domain()) continue;
@@ -189,7 +247,7 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
   // Drop vertices outside the domain (none are expected: every inserted point is inside).
   std::vector<int> used(verts.size(), 0);
   for (const auto& t : tris)
-    for (int c : t) used[c] = 1;
+    for (int c : t) used[std::size_t(c)] = 1;
   std::vector<int> remap(verts.size(), -1);
   int nv = 0;
   for (std::size_t i = 0; i < verts.size(); ++i)
@@ -199,37 +257,54 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
     if (remap[i] >= 0) mesh.V.row(remap[i]) << verts[i].x, verts[i].y;
   mesh.F.resize(int(tris.size()), 3);
   for (std::size_t f = 0; f < tris.size(); ++f)
-    for (int c = 0; c < 3; ++c) mesh.F(int(f), c) = remap[tris[f][c]];
-  auto vid = [&](Cdt::Vertex_handle vh) { return remap[vindex.at(&*vh)]; };
+    for (int c = 0; c < 3; ++c) mesh.F(int(f), c) = remap[std::size_t(tris[f][std::size_t(c)])];
+  auto vid = [&](Cdt::Vertex_handle vh) { return remap[std::size_t(vindex.at(&*vh))]; };
 
   mesh.kind.assign(std::size_t(nv), VertexKind::kSteiner);
   mesh.cage_edge.assign(std::size_t(nv), -1);
   mesh.cage_t.assign(std::size_t(nv), 0.0);
-  for (std::size_t s = 0; s < S; ++s)
-    if (sample_vh[s] != Cdt::Vertex_handle()) mesh.kind[vid(sample_vh[s])] = VertexKind::kSample;
+  sample_vid.assign(sample_vh.size(), -1);
+  for (std::size_t s = 0; s < sample_vh.size(); ++s)
+    if (sample_vh[s] != Cdt::Vertex_handle()) {
+      sample_vid[s] = vid(sample_vh[s]);
+      mesh.kind[std::size_t(sample_vid[s])] = VertexKind::kSample;
+    }
   // Vertices on the boundary: the cage's edges constrain the weights there.
+  const std::vector<Vec2>& b = boundary();
   const double on_tol = 1e-9 * diag;
   for (int v = 0; v < nv; ++v) {
     const Vec2 p{mesh.V(v, 0), mesh.V(v, 1)};
-    const BoundaryPoint b = closest_on_boundary(boundary, p);
-    if (distance(b.point, p) > on_tol) continue;
-    mesh.kind[v] = mesh.domain.is_cage ? VertexKind::kCage : VertexKind::kBoundary;
+    const BoundaryPoint bp = closest_on_boundary(b, p);
+    if (distance(bp.point, p) > on_tol) continue;
+    mesh.kind[std::size_t(v)] = mesh.domain.is_cage ? VertexKind::kCage : VertexKind::kBoundary;
     if (mesh.domain.is_cage) {
-      mesh.cage_edge[v] = b.t >= 1.0 ? (b.edge + 1) % int(boundary.size()) : b.edge;
-      mesh.cage_t[v] = b.t >= 1.0 ? 0.0 : b.t;
+      mesh.cage_edge[std::size_t(v)] = bp.t >= 1.0 ? (bp.edge + 1) % int(b.size()) : bp.edge;
+      mesh.cage_t[std::size_t(v)] = bp.t >= 1.0 ? 0.0 : bp.t;
     }
   }
+  const int m = rig.handle_count();
   mesh.handle_vertex.resize(std::size_t(m));
   for (int i = 0; i < m; ++i) {
-    const int v = vid(handle_vh[i]);
-    mesh.handle_vertex[i] = v;
-    mesh.kind[v] = VertexKind::kHandle;
+    const int v = vid(handle_vh[std::size_t(i)]);
+    mesh.handle_vertex[std::size_t(i)] = v;
+    mesh.kind[std::size_t(v)] = VertexKind::kHandle;
     if (mesh.domain.is_cage && i < int(rig.cage.rest.size())) {
-      mesh.cage_edge[v] = i;
-      mesh.cage_t[v] = 0.0;
+      mesh.cage_edge[std::size_t(v)] = i;
+      mesh.cage_t[std::size_t(v)] = 0.0;
     }
   }
-  if (stop()) return cancelled();
+}
+
+// Every sample gets a triangle and barycentric coordinates. Samples that were merged are
+// interpolated linearly in the triangle that contains them: the weights are smooth (biharmonic
+// away from the handles), so moving a sample's "vertex" by ≤ the merge tolerance changes its
+// weights by O(tol·|∇w|) ≈ tol / (distance between handles): the growth with the distance to
+// the handles keeps that ratio bounded. False: cancelled; an Error: a sample outside the mesh.
+bool Builder::map_samples() {
+  BindMesh& mesh = out.mesh;
+  SampleMap& map = out.samples;
+  const std::size_t S = map.position.size();
+  const int nv = int(mesh.V.rows());
 
   // Boundary edges of the mesh, by the cage edge they lie on, for samples outside the cage.
   std::unordered_map<std::uint64_t, int> boundary_edge_tri;
@@ -238,31 +313,27 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
     for (int f = 0; f < mesh.F.rows(); ++f)
       for (int c = 0; c < 3; ++c) {
         const int a = mesh.F(f, c), b = mesh.F(f, (c + 1) % 3);
-        if (mesh.cage_edge[a] >= 0 && mesh.cage_edge[b] >= 0) boundary_edge_tri[edge_key(a, b)] = f;
+        if (mesh.cage_edge[std::size_t(a)] >= 0 && mesh.cage_edge[std::size_t(b)] >= 0) boundary_edge_tri[edge_key(a, b)] = f;
       }
-    const int nc = int(boundary.size());
+    const int nc = int(boundary().size());
     on_edge.resize(std::size_t(nc));
     for (int v = 0; v < nv; ++v)
-      if (mesh.cage_edge[v] >= 0) on_edge[mesh.cage_edge[v]].emplace_back(mesh.cage_t[v], v);
+      if (mesh.cage_edge[std::size_t(v)] >= 0) on_edge[std::size_t(mesh.cage_edge[std::size_t(v)])].emplace_back(mesh.cage_t[std::size_t(v)], v);
     for (int e = 0; e < nc; ++e) {
-      on_edge[e].emplace_back(1.0, mesh.handle_vertex[(e + 1) % nc]);
-      std::sort(on_edge[e].begin(), on_edge[e].end());
+      on_edge[std::size_t(e)].emplace_back(1.0, mesh.handle_vertex[std::size_t((e + 1) % nc)]);
+      std::sort(on_edge[std::size_t(e)].begin(), on_edge[std::size_t(e)].end());
     }
   }
 
-  // Every sample gets a triangle and barycentric coordinates. Samples that were merged are
-  // interpolated linearly in the triangle that contains them: the weights are smooth (biharmonic
-  // away from the handles), so moving a sample's "vertex" by ≤ the merge tolerance (≈ a pixel)
-  // changes its weights by O(tol·|∇w|) ≈ tol / (distance between handles), far below what the
-  // refit tolerance of the deformation can see.
+  Cdt::Face_handle hint;
   for (std::size_t s = 0; s < S; ++s) {
-    if ((s & 4095) == 0 && stop()) return cancelled();
+    if ((s & 4095) == 0 && stop()) return false;
     const Vec2 p = map.position[s];
     if (map.outside[s]) {
       // Outside the cage: the weights of the nearest boundary point (constant along the
       // normal), which the cage-edge constraints make linear in the cage vertices.
-      const BoundaryPoint b = closest_on_boundary(boundary, p);
-      const auto& list = on_edge[b.edge];
+      const BoundaryPoint b = closest_on_boundary(boundary(), p);
+      const auto& list = on_edge[std::size_t(b.edge)];
       std::size_t k = 1;
       while (k + 1 < list.size() && list[k].first < b.t) ++k;
       const auto [t0, v0] = list[k - 1];
@@ -272,13 +343,13 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
       map.triangle[s] = f;
       for (int c = 0; c < 3; ++c) {
         const int v = mesh.F(f, c);
-        map.bary[s][c] = v == v0 ? 1.0 - u : v == v1 ? u : 0.0;
+        map.bary[s][std::size_t(c)] = v == v0 ? 1.0 - u : v == v1 ? u : 0.0;
       }
       continue;
     }
-    if (sample_vh[s] != Cdt::Vertex_handle()) {
-      const int v = vid(sample_vh[s]);
-      // Any triangle incident to the vertex.
+    if (sample_vid[s] >= 0) {
+      const int v = sample_vid[s];
+      // Any triangle of the domain incident to the vertex.
       Cdt::Face_handle fh = sample_vh[s]->face();
       auto circ = cdt.incident_faces(sample_vh[s]), end = circ;
       do {
@@ -289,10 +360,12 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
       } while (++circ != end);
       const int f = findex.at(&*fh);
       map.triangle[s] = f;
-      for (int c = 0; c < 3; ++c) map.bary[s][c] = mesh.F(f, c) == v ? 1.0 : 0.0;
+      for (int c = 0; c < 3; ++c) map.bary[s][std::size_t(c)] = mesh.F(f, c) == v ? 1.0 : 0.0;
       continue;
     }
-    Cdt::Face_handle fh = cdt.locate(Point(p.x, p.y));
+    // Consecutive samples of a segment are close: walk from the last one's face.
+    Cdt::Face_handle fh = cdt.locate(Point(p.x, p.y), hint);
+    hint = fh;
     auto it = cdt.is_infinite(fh) ? findex.end() : findex.find(&*fh);
     if (it == findex.end()) {
       // On the boundary of the domain, seen from outside: take a domain neighbour.
@@ -300,8 +373,10 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
         Cdt::Face_handle nb = fh->neighbor(c);
         if (!cdt.is_infinite(nb)) it = findex.find(&*nb);
       }
-      if (it == findex.end())
-        return Error{name + ": sample " + std::to_string(s) + " lies outside the mesh (internal error)"};
+      if (it == findex.end()) {
+        error = "sample " + std::to_string(s) + " lies outside the mesh (internal error)";
+        return false;
+      }
     }
     const int f = it->second;
     const Vec2 a{mesh.V(mesh.F(f, 0), 0), mesh.V(mesh.F(f, 0), 1)};
@@ -316,7 +391,69 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
     map.bary[s] = l;
   }
   rebuild_sample_matrix(map, nv, mesh.F);
-  return out;
+  return true;
+}
+
+}  // namespace
+
+namespace {
+
+// build_bind_mesh and build_mesh_only: the checks, then the steps up to the triangulation;
+// `with_samples` adds the sample map.
+Result<MeshResult> build(const Document& doc, const Rig& rig, const MeshOptions& opt, const std::string& name,
+                         const CancelCheck& keep_going, bool with_samples) {
+  if (opt.samples_per_segment < 1 || opt.samples_per_segment > 100000)
+    return Error{name + ": samples per segment must be in 1..100000, got " + std::to_string(opt.samples_per_segment)};
+  if (!(opt.merge_tolerance >= 0) || !std::isfinite(opt.merge_tolerance))
+    return Error{name + ": merge tolerance must be a finite number ≥ 0"};
+  if (!(opt.merge_growth >= 0) || !std::isfinite(opt.merge_growth))
+    return Error{name + ": merge growth must be a finite number ≥ 0"};
+  if (!(opt.merge_max >= 0) || !std::isfinite(opt.merge_max))
+    return Error{name + ": largest merge tolerance must be a finite number ≥ 0 (0: half the longest edge)"};
+  if (!(opt.min_angle_deg >= 0 && opt.min_angle_deg <= 30))
+    return Error{name + ": minimum angle must be in [0, 30] degrees (refinement may not end beyond)"};
+  if (!(opt.max_edge >= 0) || !std::isfinite(opt.max_edge))
+    return Error{name + ": longest edge must be a finite number ≥ 0 (0: the domain's diagonal / 20)"};
+  Result<Domain> dom = make_domain(doc, rig, opt.domain, name);
+  if (!dom) return dom.error();
+  const std::function<bool()> stop = [&] { return keep_going && !keep_going(); };
+
+  Builder b(doc, rig, opt, stop);
+  b.out.mesh.domain = *dom;
+  for (Vec2 p : b.boundary()) b.box.add(p);
+  b.diag = std::hypot(b.box.width(), b.box.height());
+  b.max_edge = opt.max_edge > 0 ? opt.max_edge : b.diag / 20.0;
+  b.tol_cap = std::max(opt.merge_tolerance, opt.merge_max > 0 ? opt.merge_max : b.max_edge / 2.0);
+
+  b.sample_curves();
+  if (stop()) return cancelled();
+  // A grid of accepted points for "anything within the tolerance" queries; its cells are at
+  // least the largest tolerance, so that a query looks at 3 × 3 cells.
+  PointGrid grid(b.box, std::max(opt.merge_growth > 0 ? b.tol_cap : opt.merge_tolerance, b.diag / 512.0));
+  b.place_handles_and_boundary(grid);
+  if (!b.insert_samples(grid) || !b.refine()) return cancelled();
+  b.extract_mesh();
+  if (stop()) return cancelled();
+  if (with_samples && !b.map_samples()) {
+    if (!b.error.empty()) return Error{name + ": " + b.error};
+    return cancelled();
+  }
+  if (!with_samples) b.out.samples = SampleMap{};
+  return std::move(b.out);
+}
+
+}  // namespace
+
+Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const MeshOptions& opt,
+                                   const std::string& name, const CancelCheck& keep_going) {
+  return build(doc, rig, opt, name, keep_going, true);
+}
+
+Result<BindMesh> build_mesh_only(const Document& doc, const Rig& rig, const MeshOptions& opt,
+                                 const std::string& name, const CancelCheck& keep_going) {
+  Result<MeshResult> r = build(doc, rig, opt, name, keep_going, false);
+  if (!r) return r.error();
+  return std::move(r->mesh);
 }
 
 }  // namespace dcshape

@@ -29,11 +29,17 @@ struct MeshOptions {
   /// The "samples" are then each segment's four control points (samples_per_segment is 3 in
   /// the SampleMap) and the deformation skins them directly, without a refit.
   bool at_control_points = false;
-  /// A sample closer than this to a vertex already placed (or to the cage boundary) is not made
-  /// a vertex; it still gets weights by interpolation in its triangle. Pixels. 5 px: see the
-  /// README (binding) for the measurement behind it (the deformed curves move by about as much
-  /// between 3 and 5 px as between 1.5 and 3 px; binding is 3–5× faster).
-  double merge_tolerance = 5.0;
+  /// A sample closer than its merge tolerance to a vertex already placed (or to the cage
+  /// boundary) is not made a vertex; it still gets weights by interpolation in its triangle.
+  /// The tolerance of a sample at distance d (pixels) from the nearest handle or cage vertex is
+  /// merge_tolerance + merge_growth · d, at most merge_max: the weights vary fastest near the
+  /// handles and slowly far from them, so the mesh is fine where they need it and coarse where
+  /// they do not. merge_growth = 0: merge_tolerance everywhere; merge_tolerance = 0 with
+  /// merge_growth = 0: every sample is a vertex (the paper's mesh, Section III-A2). Defaults:
+  /// see the README (binding) and bench/bind_bench --accuracy for the measurement behind them.
+  double merge_tolerance = 2.0;  ///< pixels
+  double merge_growth = 0.2;     ///< pixels of tolerance per pixel of distance, ≥ 0
+  double merge_max = 0.0;        ///< pixels; 0: half the longest edge (max_edge / 2)
   double min_angle_deg = 20.0;  ///< quality bound, degrees (CGAL's B = sin²; ≤ 30 terminates)
   /// Longest edge allowed, pixels; ≤ 0: the domain's bounding-box diagonal / 20.
   double max_edge = 0.0;
@@ -90,6 +96,11 @@ using CancelCheck = std::function<bool()>;
 /// bad options, "cancelled" if `keep_going` returned false.
 Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const MeshOptions& options,
                                    const std::string& name = "rig", const CancelCheck& keep_going = {});
+
+/// The same triangulation without the sample map (cheaper by the point location of every
+/// sample): a coarser level whose weights start the solver on the fine one.
+Result<BindMesh> build_mesh_only(const Document& doc, const Rig& rig, const MeshOptions& options,
+                                 const std::string& name = "rig", const CancelCheck& keep_going = {});
 
 /// Rebuilds SampleMap::matrix from triangle and bary (after loading).
 void rebuild_sample_matrix(SampleMap& map, int vertex_count, const Eigen::MatrixX3i& F);

@@ -1,163 +1,201 @@
 #include "dcshape/weights/bbw_solver.h"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/OrderingMethods>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <mutex>
 #include <string>
+#include <string_view>
+#include <unordered_set>
 
 #include "dcshape/util/thread_pool.h"
+#include "dcshape/weights/sparse_ldl.h"
 
 namespace dcshape {
 
 namespace {
 
-using Cholmod = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
+// Q_ff in one AMD order: position q holds free vertex order[q]. Every handle's iterations work
+// in this order, so that the principal submatrices factor without an ordering of their own.
+struct OrderedQp {
+  int n = 0;
+  std::vector<int> order;             // #n: free index at each position
+  Eigen::SparseMatrix<double> full;   // #n by #n, both triangles (matrix–vector products)
+  Eigen::SparseMatrix<double> upper;  // its upper triangle (factorizations)
+};
 
-// One AMD ordering; METIS trials cost more than they save at these sizes. Each solver object
-// owns its cholmod_common, so threads never share one.
-void configure(Cholmod& c) {
-  c.cholmod().nmethods = 1;
-  c.cholmod().method[0].ordering = CHOLMOD_AMD;
-  c.cholmod().postorder = 1;
-}
-
-// The active-set systems are principal submatrices of Q_ff: ordered by one AMD ordering of the
-// whole Q_ff (rows sorted by their rank in it), they factor with CHOLMOD's natural ordering, so
-// no iteration pays for a fill-reducing ordering of its own (AMD was the largest part of an
-// iteration on poivron), and with the simplicial method: on these systems (a few thousand rows)
-// the supernodal one spent most of its time waking BLAS and OpenMP threads, and poivron's
-// weights took 2.0–2.8 s against 1.3 s simplicial (same run, 2 handles in parallel).
-void configure_natural(Cholmod& c) {
-  c.cholmod().supernodal = CHOLMOD_SIMPLICIAL;
-  c.cholmod().nmethods = 1;
-  c.cholmod().method[0].ordering = CHOLMOD_NATURAL;
-  c.cholmod().postorder = 1;
+OrderedQp order_problem(const BbwProblem& P) {
+  OrderedQp o;
+  o.n = int(P.free.size());
+  Eigen::AMDOrdering<int> amd;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
+  amd(P.Q_ff, perm);
+  o.order.assign(perm.indices().data(), perm.indices().data() + o.n);
+  std::vector<int> rank(std::size_t(o.n));
+  for (int q = 0; q < o.n; ++q) rank[std::size_t(o.order[std::size_t(q)])] = q;
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(std::size_t(P.Q_ff.nonZeros()));
+  for (int c = 0; c < o.n; ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator e(P.Q_ff, c); e; ++e)
+      t.emplace_back(rank[std::size_t(e.row())], rank[std::size_t(c)], e.value());
+  o.full.resize(o.n, o.n);
+  o.full.setFromTriplets(t.begin(), t.end());
+  o.upper = upper_triangle(o.full);
+  return o;
 }
 
 struct HandleResult {
-  Eigen::VectorXd x;
+  Eigen::VectorXd x;  // #free, in the problem's order (not the AMD order)
   int iterations = 0;
+  bool fallback = false;
   std::string error;
 };
 
-HandleResult solve_one(const BbwProblem& P, int h, const Eigen::VectorXd& warm, bool warm_is_unconstrained,
-                       const std::vector<int>& order, int max_iterations, const std::atomic<bool>& cancel) {
+// Stop when the clamped iterate satisfies the KKT conditions to this (weight units): two
+// orders of magnitude inside kKktTolerance, for the rounding of an independent check.
+constexpr double kStopResidual = 1e-11;
+
+// max |x − clamp(x − k g, 0, 1)| with g = Q x + c: zero exactly at a KKT point.
+double natural_residual(const Eigen::VectorXd& x, const Eigen::VectorXd& g, double k) {
+  double r = 0.0;
+  for (Eigen::Index j = 0; j < x.size(); ++j) r = std::max(r, std::abs(x[j] - std::clamp(x[j] - k * g[j], 0.0, 1.0)));
+  return r;
+}
+
+std::size_t hash_state(const std::vector<signed char>& state) {
+  return std::hash<std::string_view>{}(std::string_view(reinterpret_cast<const char*>(state.data()), state.size()));
+}
+
+// One handle's QP in the AMD order: c, x (the start) are #n in that order. x is overwritten
+// with the optimum (in [0, 1]).
+HandleResult solve_one(const BbwProblem& P, const OrderedQp& O, int h, Eigen::VectorXd x, int max_iterations,
+                       const std::atomic<bool>& cancel) {
   HandleResult out;
-  const int n = int(P.free.size());
-  const Eigen::VectorXd c = P.linear.col(h);
-  Eigen::VectorXd x = warm;
-  // Gradient Q x + c: zero at the unconstrained minimizer; computed for any other guess.
-  Eigen::VectorXd g = warm_is_unconstrained ? Eigen::VectorXd::Zero(n) : Eigen::VectorXd(P.Q_ff * x + c);
-  // HIK's constant: c·(x − l) compared with the multiplier; gradients are scaled to weights.
-  const double k = 1.0 / P.scale;
-  std::vector<signed char> state(std::size_t(n), 0), prev;
-  std::vector<int> where(std::size_t(n), -1);
-  Cholmod chol;
-  configure_natural(chol);
-  for (int it = 0; it < max_iterations; ++it) {
+  const int n = O.n;
+  const double k = 1.0 / P.scale;  // gradients in weight units
+  Eigen::VectorXd c(n);
+  for (int q = 0; q < n; ++q) c[q] = P.linear(O.order[std::size_t(q)], h);
+
+  std::vector<signed char> state(std::size_t(n), 0);  // −1 at 0, +1 at 1, 0 inactive
+  std::unordered_set<std::size_t> seen;
+  std::vector<int> I;
+  PrincipalLdl ldl;
+  // The first active set is where x is at or beyond a bound, its gradient taken as 0: exact for
+  // the unconstrained minimizer (g = 0 there, up to rounding); for a guess (a coarser mesh's or an earlier binding's weights, in [0, 1]),
+  // where it is at a bound. The gradient of an interpolated guess is noise that the
+  // iterations would follow: released far in the zero region, its vertices flipped back and
+  // forth for tens of iterations (poivron, 9,700 vertices: 87 → 30 iterations for one handle).
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(n), xc(n), gc(n), rhs, upper_pull(n);
+  bool done = false;
+  int it = 0;
+  for (; it < max_iterations && !done; ++it) {
     if (cancel.load(std::memory_order_relaxed)) return out;
-    // −1 lower bound active, +1 upper bound active, 0 inactive.
     for (int j = 0; j < n; ++j) {
       const double z = x[j] - k * g[j];
-      state[j] = z < 0.0 ? -1 : z > 1.0 ? 1 : 0;
+      state[std::size_t(j)] = z <= 0.0 ? -1 : z >= 1.0 ? 1 : 0;
     }
-    if (it > 0 && state == prev) {
-      out.x = x.cwiseMax(0.0).cwiseMin(1.0);
-      out.iterations = it;
-      return out;
+    if (!seen.insert(hash_state(state)).second) break;  // a cycle: finish with the primal method
+    I.clear();
+    upper_pull.setZero();
+    for (int j = 0; j < n; ++j) {
+      if (state[std::size_t(j)] == 0) {
+        I.push_back(j);
+        continue;
+      }
+      x[j] = state[std::size_t(j)] < 0 ? 0.0 : 1.0;
+      if (state[std::size_t(j)] > 0)
+        for (Eigen::SparseMatrix<double>::InnerIterator e(O.full, j); e; ++e) upper_pull[e.row()] += e.value();
     }
-    prev = state;
-    std::vector<int> I;  // inactive, in the fill-reducing order
-    for (int q = 0; q < n; ++q) {
-      const int j = order[std::size_t(q)];
-      if (state[j] == 0) I.push_back(j);
-      else x[j] = state[j] < 0 ? 0.0 : 1.0;
-    }
-    Eigen::VectorXd xa = x;
-    for (int j : I) xa[j] = 0.0;
-    const Eigen::VectorXd rhs_full = -(c + P.Q_ff * xa);
     if (!I.empty()) {
-      for (std::size_t q = 0; q < I.size(); ++q) where[I[q]] = int(q);
-      std::vector<Eigen::Triplet<double>> t;
-      t.reserve(I.size() * 20);
-      for (std::size_t q = 0; q < I.size(); ++q)
-        for (Eigen::SparseMatrix<double>::InnerIterator e(P.Q_ff, I[q]); e; ++e)
-          if (where[e.row()] >= int(q)) t.emplace_back(where[e.row()], int(q), e.value());
-      Eigen::SparseMatrix<double> QII(Eigen::Index(I.size()), Eigen::Index(I.size()));
-      QII.setFromTriplets(t.begin(), t.end());
-      Eigen::VectorXd rhs(Eigen::Index(I.size()));
-      for (std::size_t q = 0; q < I.size(); ++q) rhs[Eigen::Index(q)] = rhs_full[I[q]];
-      chol.compute(QII);
-      if (chol.info() != Eigen::Success) {
-        out.error = "the reduced Hessian could not be factored";
+      if (!ldl.factor(O.upper, I)) {
+        out.error = "the reduced Hessian is not positive definite";
         return out;
       }
-      const Eigen::VectorXd xi = chol.solve(rhs);
-      for (std::size_t q = 0; q < I.size(); ++q) {
-        x[I[q]] = xi[Eigen::Index(q)];
-        where[I[q]] = -1;
-      }
+      rhs.resize(Eigen::Index(I.size()));
+      for (std::size_t q = 0; q < I.size(); ++q) rhs[Eigen::Index(q)] = -c[I[q]] - upper_pull[I[q]];
+      ldl.solve(rhs.data());
+      for (std::size_t q = 0; q < I.size(); ++q) x[I[q]] = rhs[Eigen::Index(q)];
     }
-    g = P.Q_ff * x + c;
+    g = O.full * x + c;
     for (int j : I) g[j] = 0.0;  // zero by construction, up to rounding
+    xc = x.cwiseMax(0.0).cwiseMin(1.0);
+    gc = O.full * xc + c;
+    if (natural_residual(xc, gc, k) <= kStopResidual) done = true;
   }
-  // The primal-dual method cycles on rare meshes (Q is not an M-matrix): finish from where it
-  // is with the primal active-set method, which cannot cycle.
-  int more = 0;
-  Result<Eigen::VectorXd> primal = solve_bbw_primal_active_set(P, h, x, 200000, &more);
-  if (!primal) {
-    out.error = primal.error().message;
+  out.iterations = it;
+  if (!done) {
+    // Cycled or out of iterations: the primal active-set method from the clamped iterate.
+    Eigen::VectorXd start(n);
+    for (int q = 0; q < n; ++q) start[O.order[std::size_t(q)]] = x[q];
+    int more = 0;
+    Result<Eigen::VectorXd> primal = solve_bbw_primal_active_set(P, h, start, 200000, &more);
+    if (!primal) {
+      out.error = primal.error().message;
+      return out;
+    }
+    out.x = *primal;
+    out.iterations += more;
+    out.fallback = true;
     return out;
   }
-  out.x = *primal;
-  out.iterations = max_iterations + more;
+  out.x.resize(n);
+  for (int q = 0; q < n; ++q) out.x[O.order[std::size_t(q)]] = xc[q];
   return out;
 }
 
 }  // namespace
 
-Result<BbwSolution> solve_bbw(const BbwProblem& P, const BbwSolverOptions& options,
-                              const WeightsProgress& progress, const Eigen::MatrixXd* initial) {
+Result<BbwSolution> solve_bbw(const BbwProblem& P, const BbwSolverOptions& options, const WeightsProgress& progress,
+                              const Eigen::MatrixXd* initial) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = int(P.free.size()), m = P.handle_count;
   BbwSolution sol;
   sol.iterations.assign(std::size_t(m), 0);
+  sol.fallback.assign(std::size_t(m), 0);
   Eigen::MatrixXd X(n, m);
-  if (n > 0) {
-    // All handles' unconstrained minimizers from one factorization, m right-hand sides, unless
-    // a guess is given.
-    const bool guessed = initial && initial->rows() == n && initial->cols() == m;
-    Eigen::MatrixXd unconstrained;
-    if (guessed) {
-      unconstrained = initial->cwiseMax(0.0).cwiseMin(1.0);
-    } else {
-      Cholmod chol;
-      configure(chol);
-      chol.compute(P.Q_ff);
-      if (chol.info() != Eigen::Success) return Error{"weights: the biharmonic Hessian could not be factored"};
-      const Eigen::MatrixXd rhs = -P.linear;
-      unconstrained = chol.solve(rhs);
+  if (n > 0 && m == 1) {
+    // One point handle: the constant 1 (Q 1 = 0 since L 1 = 0), exactly.
+    X.setOnes();
+    if (progress && (!progress(0, 1) || !progress(1, 1))) return Error{"cancelled"};
+  } else if (n > 0) {
+    const OrderedQp O = order_problem(P);
+    // Starts, in the AMD order: the guess where there is one (a column without NaN), else the
+    // unconstrained minimizer, all of them from one factorization of Q_ff.
+    const bool sized = initial && initial->rows() == n && initial->cols() == m;
+    Eigen::MatrixXd start(n, m);
+    std::vector<int> unguessed;
+    for (int h = 0; h < m; ++h) {
+      if (sized && !initial->col(h).hasNaN()) {
+        for (int q = 0; q < n; ++q) start(q, h) = std::clamp((*initial)(O.order[std::size_t(q)], h), 0.0, 1.0);
+      } else {
+        unguessed.push_back(h);
+      }
     }
-    // One fill-reducing ordering of Q_ff for every active-set system.
-    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
-    Eigen::AMDOrdering<int> amd;
-    amd(P.Q_ff, perm);
-    std::vector<int> order(static_cast<std::size_t>(n));
-    for (int j = 0; j < n; ++j) order[std::size_t(j)] = perm.indices()[j];
+    if (!unguessed.empty()) {
+      std::vector<int> all(static_cast<std::size_t>(n));
+      for (int q = 0; q < n; ++q) all[std::size_t(q)] = q;
+      PrincipalLdl full;
+      if (!full.factor(O.upper, all)) return Error{"weights: the biharmonic Hessian is not positive definite"};
+      for (int h : unguessed) {
+        for (int q = 0; q < n; ++q) start(q, h) = -P.linear(O.order[std::size_t(q)], h);
+        full.solve(start.col(h).data());
+      }
+    }
     sol.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
     std::mutex progress_mutex;
     std::atomic<bool> cancel{false};
-    std::atomic<int> done{0};
+    std::atomic<int> next{0}, done{0};
     if (progress && !progress(0, m)) return Error{"cancelled"};
     std::vector<HandleResult> results(static_cast<std::size_t>(m));
+    // Handles differ in cost by an order of magnitude (their supports, their iterations): each
+    // thread takes the next unsolved handle when it finishes one.
     ThreadPool pool(std::max(1, std::min(options.threads, m)));
-    pool.parallel_for(m, [&](std::int64_t b, std::int64_t e) {
-      for (std::int64_t h = b; h < e; ++h) {
-        if (cancel.load()) return;
-        results[std::size_t(h)] = solve_one(P, int(h), unconstrained.col(h), !guessed, order, options.max_iterations, cancel);
+    pool.parallel_for(pool.size(), [&](std::int64_t, std::int64_t) {
+      for (int h = next++; h < m && !cancel.load(); h = next++) {
+        results[std::size_t(h)] = solve_one(P, O, h, start.col(h), options.max_iterations, cancel);
         const int d = ++done;
         if (progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);
@@ -170,6 +208,7 @@ Result<BbwSolution> solve_bbw(const BbwProblem& P, const BbwSolverOptions& optio
       if (!results[h].error.empty()) return Error{"weights: handle " + std::to_string(h) + ": " + results[h].error};
       X.col(h) = results[h].x;
       sol.iterations[h] = results[h].iterations;
+      sol.fallback[h] = results[h].fallback ? 1 : 0;
     }
   }
   sol.W = assemble_weights(P, X);

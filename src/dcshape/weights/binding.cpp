@@ -39,24 +39,32 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 nlohmann::json options_json(const BindOptions& o) {
   return {{"samples_per_segment", o.mesh.samples_per_segment},
           {"merge_tolerance", o.mesh.merge_tolerance},
+          {"merge_growth", o.mesh.merge_growth},
+          {"merge_max", o.mesh.merge_max},
           {"min_angle_deg", o.mesh.min_angle_deg},
           {"max_edge", o.mesh.max_edge},
           {"margin", o.mesh.domain.margin},
           {"coincident_tolerance", o.mesh.domain.coincident_tolerance},
           {"max_iterations", o.solver.max_iterations},
-          {"at_control_points", o.mesh.at_control_points}};
+          {"at_control_points", o.mesh.at_control_points},
+          {"partition_of_unity", o.partition == PartitionOfUnity::kJoint ? "joint" : "normalize"}};
 }
 
 BindOptions options_from_json(const nlohmann::json& j) {
   BindOptions o;
   o.mesh.samples_per_segment = j.at("samples_per_segment").get<int>();
   o.mesh.merge_tolerance = j.at("merge_tolerance").get<double>();
+  // Bindings written before the tolerance could grow (version 1 files without the keys).
+  o.mesh.merge_growth = j.value("merge_growth", 0.0);
+  o.mesh.merge_max = j.value("merge_max", 0.0);
   o.mesh.min_angle_deg = j.at("min_angle_deg").get<double>();
   o.mesh.max_edge = j.at("max_edge").get<double>();
   o.mesh.domain.margin = j.at("margin").get<double>();
   o.mesh.domain.coincident_tolerance = j.at("coincident_tolerance").get<double>();
   o.solver.max_iterations = j.at("max_iterations").get<int>();
   o.mesh.at_control_points = j.value("at_control_points", false);
+  o.partition = j.value("partition_of_unity", std::string("normalize")) == "joint" ? PartitionOfUnity::kJoint
+                                                                                   : PartitionOfUnity::kNormalize;
   return o;
 }
 
@@ -111,46 +119,115 @@ bool Binding::made_with(const BindOptions& o) const { return options_json(option
 
 namespace {
 
-// The weights of `problem` (on `mesh`, meshed with merge tolerance `tol`). Multilevel warm start:
-// on a large mesh, first solve on a coarser one (three times the merge tolerance, recursively)
-// and start every handle's active-set iterations from its weights interpolated; the optimum is
+// The weights of `problem` (on `mesh`). Multilevel start: on a large mesh, first solve on a
+// coarser one (every merge tolerance three times larger, meshed without the sample map) and
+// start every handle's active-set iterations from its weights interpolated; the optimum is
 // the same, reached in fewer iterations.
 Result<BbwSolution> solve_weights(const Document& doc, const Rig& rig, const BindMesh& mesh, const BbwProblem& problem,
-                                  const BindOptions& options, double tol, const std::string& name,
+                                  const BindOptions& options, const MeshOptions& level, const std::string& name,
                                   const CancelCheck& keep_going, const BindProgress& progress,
-                                  const WeightsProgress& wp) {
+                                  const WeightsProgress& wp, int* coarse_vertices) {
   Eigen::MatrixXd guess;
   if (options.multilevel_above_vertices > 0 && mesh.V.rows() > options.multilevel_above_vertices) {
-    MeshOptions coarse = options.mesh;
-    coarse.merge_tolerance = std::max(3.0 * tol, 12.0);
-    Result<MeshResult> cm = build_bind_mesh(doc, rig, coarse, name, keep_going);
+    MeshOptions coarse = level;
+    coarse.merge_tolerance = std::max(3.0 * level.merge_tolerance, 6.0);
+    coarse.merge_growth = 3.0 * level.merge_growth;
+    if (level.merge_max > 0) coarse.merge_max = 3.0 * level.merge_max;
+    Result<BindMesh> cm = build_mesh_only(doc, rig, coarse, name, keep_going);
     if (!cm) return cm.error();
-    if (cm->mesh.V.rows() < mesh.V.rows() * 3 / 5) {
-      Result<BbwProblem> cp = make_bbw_problem(cm->mesh);
+    if (cm->V.rows() < mesh.V.rows() * 3 / 5) {
+      if (coarse_vertices) *coarse_vertices = int(cm->V.rows());
+      Result<BbwProblem> cp = make_bbw_problem(*cm);
       if (!cp) return cp.error();
       WeightsProgress cancel_only;
       if (progress) cancel_only = [&](int, int total) { return progress({"weights", 0, total}); };
-      Result<BbwSolution> cs = solve_weights(doc, rig, cm->mesh, *cp, options, coarse.merge_tolerance, name,
-                                             keep_going, progress, cancel_only);
+      Result<BbwSolution> cs =
+          solve_weights(doc, rig, *cm, *cp, options, coarse, name, keep_going, progress, cancel_only, nullptr);
       if (!cs) return cs.error();
-      const PointLocator locate(cm->mesh.V, cm->mesh.F);
+      const PointLocator locate(cm->V, cm->F);
       guess.resize(Eigen::Index(problem.free.size()), problem.handle_count);
       for (std::size_t k = 0; k < problem.free.size(); ++k) {
         const int v = problem.free[k];
         const PointLocator::Location at = locate.locate(Vec2{mesh.V(v, 0), mesh.V(v, 1)});
         guess.row(Eigen::Index(k)).setZero();
         for (int c = 0; c < 3; ++c)
-          guess.row(Eigen::Index(k)) += at.bary[std::size_t(c)] * cs->W.row(cm->mesh.F(at.triangle, c));
+          guess.row(Eigen::Index(k)) += at.bary[std::size_t(c)] * cs->W.row(cm->F(at.triangle, c));
       }
     }
   }
   return solve_bbw(problem, options.solver, wp, guess.size() ? &guess : nullptr);
 }
 
+// #samples by #handles: row s = Σ_c bary(s, c) · W(vertex c of s's triangle), exact zeros
+// dropped, built row by row (a dense product would hold #samples × #handles doubles: 640 MB
+// for 2 million samples and 40 handles).
+Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights_of(const SampleMap& map, const Eigen::MatrixXd& W) {
+  const int S = map.size(), m = int(W.cols());
+  const Eigen::SparseMatrix<double, Eigen::RowMajor>& B = map.matrix;
+  std::vector<int> outer(static_cast<std::size_t>(S) + 1, 0), inner;
+  std::vector<double> value;
+  inner.reserve(std::size_t(S) * 4);
+  value.reserve(std::size_t(S) * 4);
+  Eigen::VectorXd row(m);
+  for (int s = 0; s < S; ++s) {
+    row.setZero();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(B, s); it; ++it) row += it.value() * W.row(it.col()).transpose();
+    for (int i = 0; i < m; ++i)
+      if (row[i] != 0.0) {
+        inner.push_back(i);
+        value.push_back(row[i]);
+      }
+    outer[std::size_t(s) + 1] = int(inner.size());
+  }
+  return Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>(S, m, Eigen::Index(inner.size()), outer.data(),
+                                                                        inner.data(), value.data());
+}
+
+}  // namespace
+
+namespace {
+
+// The guess for `problem` (#free by #handles, NaN columns for handles without one) from an
+// earlier binding over the same domain: its weights interpolated at the new mesh's vertices,
+// for every handle resting (within 1e-6 px) where one of the earlier handles rested. Empty
+// when the domains differ or no handle matches.
+Eigen::MatrixXd guess_from(const Binding& previous, const BindMesh& mesh, const BbwProblem& problem, int* matched) {
+  *matched = 0;
+  const Domain& a = previous.mesh.domain;
+  const Domain& b = mesh.domain;
+  if (a.is_cage != b.is_cage || (a.is_cage && a.boundary != b.boundary)) return {};
+  const int m = problem.handle_count, mp = previous.handle_count();
+  std::vector<int> from(static_cast<std::size_t>(m), -1);
+  for (int i = 0; i < m; ++i) {
+    const Eigen::RowVector2d p = mesh.V.row(mesh.handle_vertex[std::size_t(i)]);
+    for (int j = 0; j < mp; ++j)
+      if ((previous.mesh.V.row(previous.mesh.handle_vertex[std::size_t(j)]) - p).norm() <= 1e-6) {
+        from[std::size_t(i)] = j;
+        ++*matched;
+        break;
+      }
+  }
+  if (*matched == 0) return {};
+  const PointLocator locate(previous.mesh.V, previous.mesh.F);
+  Eigen::MatrixXd guess = Eigen::MatrixXd::Constant(Eigen::Index(problem.free.size()), m, std::nan(""));
+  for (std::size_t k = 0; k < problem.free.size(); ++k) {
+    const int v = problem.free[k];
+    const PointLocator::Location at = locate.locate(Vec2{mesh.V(v, 0), mesh.V(v, 1)});
+    for (int i = 0; i < m; ++i) {
+      const int j = from[std::size_t(i)];
+      if (j < 0) continue;
+      double w = 0.0;
+      for (int c = 0; c < 3; ++c) w += at.bary[std::size_t(c)] * previous.vertex_weights(previous.mesh.F(at.triangle, c), j);
+      guess(Eigen::Index(k), i) = w;
+    }
+  }
+  return guess;
+}
+
 }  // namespace
 
 Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& options, BindReport* report,
-                     const BindProgress& progress, const std::string& name) {
+                     const BindProgress& progress, const std::string& name, const Binding* previous) {
   BindReport rep;
   const auto t0 = std::chrono::steady_clock::now();
   if (progress && !progress({"meshing", 0, 0})) return Error{"cancelled"};
@@ -166,22 +243,42 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
   if (!problem) return problem.error();
   WeightsProgress wp;
   if (progress) wp = [&](int done, int total) { return progress({"weights", done, total}); };
-  Result<BbwSolution> sol = solve_weights(doc, rig, mesh->mesh, *problem, options, options.mesh.merge_tolerance, name,
-                                          keep_going, progress, wp);
+  Eigen::MatrixXd warm;
+  if (previous) warm = guess_from(*previous, mesh->mesh, *problem, &rep.warm_handles);
+  Result<BbwSolution> sol =
+      warm.size() ? solve_bbw(*problem, options.solver, wp, &warm)
+                  : solve_weights(doc, rig, mesh->mesh, *problem, options, options.mesh, name, keep_going, progress,
+                                  wp, &rep.coarse_vertices);
   if (!sol) return sol.error();
   rep.weights_seconds = seconds_since(t1);
   rep.factor_seconds = sol->factor_seconds;
   rep.iterations = sol->iterations;
-  rep.kkt = kkt_residual(*problem, sol->W);
+  for (int f : sol->fallback) rep.fallback_handles += f;
+  Eigen::MatrixXd W = std::move(sol->W);
+  if (options.partition == PartitionOfUnity::kJoint) {
+    // From the normalized per-handle weights, whose zeros are the first guess of the held pairs.
+    Eigen::MatrixXd start = W;
+    normalize_rows(start);
+    WeightsProgress jp;
+    if (progress) jp = [&](int, int total) { return progress({"weights", total, total}); };
+    Result<BbwSolution> joint = solve_bbw_joint(*problem, start, jp);
+    if (!joint) return joint.error();
+    W = std::move(joint->W);
+    rep.joint_iterations = joint->iterations.empty() ? 0 : joint->iterations[0];
+    rep.weights_seconds = seconds_since(t1);
+    rep.kkt = kkt_residual_joint(*problem, W);
+  } else {
+    rep.kkt = kkt_residual(*problem, W);
+  }
 
   Binding b;
   b.mesh = std::move(mesh->mesh);
   b.samples = std::move(mesh->samples);
-  b.vertex_weights = std::move(sol->W);
+  b.vertex_weights = std::move(W);
   rep.max_row_sum_error = normalize_rows(b.vertex_weights);
   rep.min_weight = b.vertex_weights.minCoeff();
   rep.max_weight = b.vertex_weights.maxCoeff();
-  b.sample_weights = (b.samples.matrix * b.vertex_weights).sparseView(0.0, 0.0);
+  b.sample_weights = sample_weights_of(b.samples, b.vertex_weights);
   b.options = options;
   b.fingerprint = geometry_fingerprint(doc, rig);
   if (report) *report = std::move(rep);
@@ -298,7 +395,7 @@ Result<Binding> load_binding(const std::string& path) {
   b.mesh.F = F;
   b.vertex_weights = W;
   rebuild_sample_matrix(b.samples, nv, b.mesh.F);
-  b.sample_weights = (b.samples.matrix * b.vertex_weights).sparseView(0.0, 0.0);
+  b.sample_weights = sample_weights_of(b.samples, b.vertex_weights);
   return b;
 }
 

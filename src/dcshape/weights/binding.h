@@ -15,16 +15,26 @@
 #include "dcshape/deform/rig.h"
 #include "dcshape/mesh/bind_mesh.h"
 #include "dcshape/weights/bbw.h"
+#include "dcshape/weights/bbw_joint.h"
 #include "dcshape/weights/bbw_solver.h"
 
 namespace dcshape {
 
+/// How the weights come to sum to one at every vertex.
+enum class PartitionOfUnity {
+  kNormalize,  ///< each handle's QP alone, rows scaled to sum to one afterwards (the default)
+  kJoint,      ///< one QP over all handles with Σ w = 1 as a constraint (weights/bbw_joint.h)
+};
+
 struct BindOptions {
   MeshOptions mesh;
   BbwSolverOptions solver;
-  /// Start the weights from a coarser mesh's solution (three times the merge tolerance) when
-  /// the mesh has more than this many vertices: the same optimum in fewer active-set
-  /// iterations (roses, 40 handles: 942 → 490 iterations, weights 1.8× faster). ≤ 0: never.
+  /// Normalize (default) or solve jointly: see the README (binding) for the measured difference
+  /// in the deformed curves and the cost of the joint solve.
+  PartitionOfUnity partition = PartitionOfUnity::kNormalize;
+  /// Start the weights from a coarser mesh's solution (merge tolerances three times larger)
+  /// when the mesh has more than this many vertices: the same optimum in fewer active-set
+  /// iterations (see bench/bind_bench). ≤ 0: never.
   int multilevel_above_vertices = 2500;
 };
 
@@ -42,11 +52,19 @@ struct BindReport {
   double mesh_seconds = 0;
   double weights_seconds = 0;
   double factor_seconds = 0;
-  KktReport kkt;                   ///< of the un-normalized QP solutions
-  double max_row_sum_error = 0;    ///< max |Σ_i w_i − 1| over vertices before normalizing
+  /// Of the weights the deformation uses: the per-handle QPs' solutions before normalizing
+  /// (kNormalize), or the joint QP (kJoint, kkt_residual_joint).
+  KktReport kkt;
+  /// max |Σ_i w_i − 1| over vertices before normalizing (kNormalize); after the joint solve,
+  /// rounding only.
+  double max_row_sum_error = 0;
+  int joint_iterations = 0;        ///< kJoint: active-set iterations of the joint QP
   double min_weight = 0, max_weight = 0;  ///< after normalizing
-  int inserted_samples = 0;
-  std::vector<int> iterations;     ///< #handles active-set iterations
+  int inserted_samples = 0;        ///< distinct mesh vertices made from samples
+  std::vector<int> iterations;     ///< #handles active-set iterations (the fine mesh)
+  int coarse_vertices = 0;         ///< vertices of the multilevel start's mesh, 0 if none
+  int warm_handles = 0;            ///< handles started from the previous binding's weights
+  int fallback_handles = 0;        ///< handles the primal active-set method finished
 };
 
 struct Binding {
@@ -73,10 +91,15 @@ struct Binding {
 std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig);
 
 /// Meshes the domain and computes the weights. `name` (the rig file) prefixes input errors.
-/// Cancellation returns Error{"cancelled"}; nothing is kept.
+/// Cancellation returns Error{"cancelled"}; nothing is kept. `previous` (optional): an earlier
+/// binding over the same domain (no cage, or the same cage), e.g. before a handle was added,
+/// removed or moved: the weights of every handle that rests where one of its handles rested
+/// start from that handle's weights interpolated (the optimum is the same, reached in fewer
+/// iterations), the others from their unconstrained minimizers; it is used instead of the
+/// multilevel start.
 Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& options = {},
                      BindReport* report = nullptr, const BindProgress& progress = {},
-                     const std::string& name = "rig");
+                     const std::string& name = "rig", const Binding* previous = nullptr);
 
 /// The .dcbind file: the 8 bytes "DCBIND01", a little-endian uint64 length and that many bytes
 /// of JSON header ({"version": 1, "fingerprint": "<16 hex digits>", "options": {...},
