@@ -32,7 +32,8 @@ Runner add_rig_command(CLI::App& app) {
     std::vector<std::string> points, cage;
     bool default_cage = false;
     double margin = 10.0;
-    int grid = 0, ellipse = 0;
+    int grid = 0, ellipse = 0, random = 0, cluster = 0;
+    unsigned seed = 42;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("FILE", args->file, "The document the rig is for")->required();
@@ -40,19 +41,31 @@ Runner add_rig_command(CLI::App& app) {
   auto* cage = cmd->add_option("--cage", args->cage, "Cage vertices x,y (pixels) ..., in order");
   auto* def = cmd->add_flag("--default-cage", args->default_cage, "A rectangle around all paths");
   auto* grid = cmd->add_option("--grid", args->grid,
-                               "N point handles on a jittered grid over the paths (deterministic, seed 42)")
+                               "N point handles on a jittered grid over the paths (deterministic, --seed)")
                    ->check(CLI::Range(1, 10000));
   auto* ell = cmd->add_option("--ellipse-cage", args->ellipse, "A cage of N vertices on an ellipse around the paths")
                   ->check(CLI::Range(3, 10000));
+  auto* rnd = cmd->add_option("--random", args->random,
+                              "N point handles uniform over the paths' box (deterministic, --seed)")
+                  ->check(CLI::Range(1, 10000));
+  auto* clu = cmd->add_option("--cluster", args->cluster,
+                              "N point handles uniform over a box of a tenth of the paths' box's area, centred "
+                              "(deterministic, --seed)")
+                  ->check(CLI::Range(1, 10000));
+  cmd->add_option("--seed", args->seed, "Seed of --grid's jitter, --random and --cluster")->capture_default_str();
   cmd->add_option("--margin", args->margin, "Default cage: margin around the paths, pixels")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Rig file to write")->required();
-  pts->excludes(cage)->excludes(def)->excludes(grid)->excludes(ell);
+  pts->excludes(cage)->excludes(def)->excludes(grid)->excludes(ell)->excludes(rnd)->excludes(clu);
   cage->excludes(def)->excludes(grid)->excludes(ell);
   def->excludes(grid)->excludes(ell);
-  grid->excludes(ell);
+  grid->excludes(ell)->excludes(rnd)->excludes(clu);
+  rnd->excludes(clu);
   return [args]() -> int {
-    if (args->points.empty() && args->cage.empty() && !args->default_cage && args->grid == 0 && args->ellipse == 0) {
-      std::fprintf(stderr, "dcshape: error: rig init: give --points, --cage, --default-cage, --grid or --ellipse-cage\n");
+    if (args->points.empty() && args->cage.empty() && !args->default_cage && args->grid == 0 && args->ellipse == 0 &&
+        args->random == 0 && args->cluster == 0) {
+      std::fprintf(stderr,
+                   "dcshape: error: rig init: give --points, --cage, --default-cage, --grid, --random, --cluster or "
+                   "--ellipse-cage\n");
       return kExitUsage;
     }
     Result<LoadedDocument> loaded = load_and_warn(args->file);
@@ -85,7 +98,9 @@ Runner add_rig_command(CLI::App& app) {
       rig.cage.rest = {box.min - Vec2{g, g}, {box.max.x + g, box.min.y - g}, box.max + Vec2{g, g},
                        {box.min.x - g, box.max.y + g}};
     }
-    if (args->grid > 0) rig.handles = grid_handles(doc, args->grid).handles;
+    if (args->grid > 0) rig.handles = grid_handles(doc, args->grid, args->seed).handles;
+    if (args->random > 0) rig.handles = random_handles(doc, args->random, args->seed).handles;
+    if (args->cluster > 0) rig.handles = cluster_handles(doc, args->cluster, args->seed).handles;
     if (args->ellipse > 0) rig.cage = ellipse_cage(doc, args->ellipse, args->margin).cage;
     rig.cage.target = rig.cage.rest;
     DomainOptions dopt;

@@ -836,6 +836,18 @@ void EditorApp::draw_status(int window_w, int window_h) {
     if (ImGui::SmallButton("Cancel export")) cancel_export();
     ImGui::SameLine();
   }
+  if (bs == BindState::kRunning && session_->bound_handles() > 0 &&
+      session_->bound_handles() < int(session_->handles().size())) {
+    ImGui::Text("| handles 0–%d can move, %d–%d wait |", session_->bound_handles() - 1, session_->bound_handles(),
+                int(session_->handles().size()) - 1);
+    ImGui::SameLine();
+  }
+  if (bs == BindState::kFailed) {
+    // The reason in full: "rig: handle 3 (handles[3].rest) at (412, 80) is outside the cage".
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.45f, 1.0f), "| %s |", session_->bind_error().c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", session_->bind_error().c_str());
+    ImGui::SameLine();
+  }
   ImGui::Text("| bind %.2f s | update %.3f ms | render %.1f ms%s | %.0f FPS | %s%s", session_->last_bind_seconds(),
               session_->last_update_ms(), render_ms_, image_preview_ ? " (preview)" : "", fps_,
               session_->modified() ? "modified | " : "", message_.c_str());

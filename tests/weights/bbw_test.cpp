@@ -4,6 +4,7 @@
 #include "dcshape/formats/document_io.h"
 #include "dcshape/mesh/bind_mesh.h"
 #include "dcshape/weights/bbw.h"
+#include "dcshape/weights/bbw_joint.h"
 #include "dcshape/weights/bbw_solver.h"
 #include "dcshape/weights/binding.h"
 
@@ -163,6 +164,111 @@ TEST(Bbw, ProgressAndCancellation) {
                            [&](const BindStage& s) { return std::string(s.stage) != "weights" || s.index < 1; });
   ASSERT_FALSE(c.ok());
   EXPECT_EQ(c.error().message, "cancelled");
+}
+
+
+// Handles crowded in one corner: large supports, many bounds active (the case that used to
+// run out of primal-dual iterations).
+Rig crowded_rig() {
+  Rig r;
+  for (Vec2 p : {Vec2{20, 20}, Vec2{28, 22}, Vec2{24, 30}, Vec2{33, 31}, Vec2{18, 36}})
+    r.handles.push_back(PointHandle{p, {}, 0, 1});
+  return r;
+}
+
+TEST(BbwSolver, OneHandleGivesOneEverywhereExactly) {
+  Rig one;
+  one.handles.push_back(PointHandle{{70, 30}, {}, 0, 1});
+  const Solved s = solve(one, small_mesh());
+  EXPECT_EQ(s.W.minCoeff(), 1.0);
+  EXPECT_EQ(s.W.maxCoeff(), 1.0);
+  EXPECT_LT(kkt_residual(s.problem, s.W).max(), kKktTolerance);
+}
+
+TEST(BbwSolver, CrowdedHandlesMeetTheKktToleranceAndTheReference) {
+  const Solved s = solve(crowded_rig(), small_mesh());
+  EXPECT_LT(kkt_residual(s.problem, s.W).max(), kKktTolerance);
+  Result<Eigen::MatrixXd> ref = solve_bbw_reference(s.problem);
+  ASSERT_TRUE(ref.ok()) << ref.error().message;
+  EXPECT_LT((*ref - s.W).cwiseAbs().maxCoeff(), 1e-6);
+  // One thread and two give the same weights (each handle is solved alone).
+  BbwSolverOptions one;
+  one.threads = 1;
+  Result<BbwSolution> w1 = solve_bbw(s.problem, one);
+  ASSERT_TRUE(w1.ok());
+  EXPECT_EQ(w1->W, s.W);
+}
+
+TEST(BbwSolver, WarmAndColdStartsReachTheSameOptimum) {
+  const Solved s = solve(point_rig(), small_mesh());
+  const int nf = int(s.problem.free.size());
+  // Starts far from the optimum (its complement), and no start for handle 2 (a NaN column).
+  Eigen::MatrixXd guess(nf, 4);
+  for (int k = 0; k < nf; ++k) guess.row(k) = Eigen::RowVector4d::Ones() - s.W.row(s.problem.free[std::size_t(k)]);
+  guess.col(2).setConstant(std::nan(""));
+  Result<BbwSolution> warm = solve_bbw(s.problem, {}, {}, &guess);
+  ASSERT_TRUE(warm.ok()) << warm.error().message;
+  EXPECT_LT(kkt_residual(s.problem, warm->W).max(), kKktTolerance);
+  EXPECT_LT((warm->W - s.W).cwiseAbs().maxCoeff(), 1e-9);
+  // From the optimum itself: the active set is right at once.
+  Eigen::MatrixXd at(nf, 4);
+  for (int k = 0; k < nf; ++k) at.row(k) = s.W.row(s.problem.free[std::size_t(k)]);
+  Result<BbwSolution> exact = solve_bbw(s.problem, {}, {}, &at);
+  ASSERT_TRUE(exact.ok());
+  for (int it : exact->iterations) EXPECT_LE(it, 2);
+  EXPECT_LT((exact->W - s.W).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(BbwSolver, OutOfIterationsFinishesWithThePrimalMethod) {
+  const Solved s = solve(crowded_rig(), small_mesh());
+  BbwSolverOptions o;
+  o.max_iterations = 2;
+  Result<BbwSolution> w = solve_bbw(s.problem, o);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  int fell_back = 0;
+  for (int f : w->fallback) fell_back += f;
+  EXPECT_GT(fell_back, 0);
+  EXPECT_LT(kkt_residual(s.problem, w->W).max(), kKktTolerance);
+  EXPECT_LT((w->W - s.W).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// ½ Σ_i w_iᵀ Q w_i + c_iᵀ w_i over the free rows: the objective both QPs minimize.
+double objective(const BbwProblem& p, const Eigen::MatrixXd& W) {
+  Eigen::MatrixXd X(Eigen::Index(p.free.size()), p.handle_count);
+  for (std::size_t k = 0; k < p.free.size(); ++k) X.row(Eigen::Index(k)) = W.row(p.free[k]);
+  return 0.5 * (X.transpose() * (p.Q_ff * X)).trace() + (p.linear.transpose() * X).trace();
+}
+
+TEST(BbwJoint, PartitionOfUnityAsAConstraint) {
+  const Solved s = solve(point_rig(), small_mesh());
+  Eigen::MatrixXd normalized = s.W;
+  normalize_rows(normalized);
+  // The normalized weights are feasible for the joint QP but not its optimum...
+  EXPECT_GT(kkt_residual_joint(s.problem, normalized).max(), 1e-4);
+  Result<BbwSolution> j = solve_bbw_joint(s.problem, normalized);
+  ASSERT_TRUE(j.ok()) << j.error().message;
+  // ...the joint solution is (certified from the problem alone), sums to one, lies in [0, 1]
+  // and interpolates the handles; and no feasible point does better, the normalized one included.
+  const KktReport kkt = kkt_residual_joint(s.problem, j->W);
+  EXPECT_LT(kkt.max(), kKktTolerance);
+  EXPECT_LT((j->W.rowwise().sum().array() - 1.0).abs().maxCoeff(), 1e-12);
+  EXPECT_GE(j->W.minCoeff(), 0.0);
+  EXPECT_LE(j->W.maxCoeff(), 1.0 + 1e-12);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(j->W(s.mesh.mesh.handle_vertex[std::size_t(i)], i), 1.0);
+  EXPECT_LT(objective(s.problem, j->W), objective(s.problem, normalized) - 1e-9);
+}
+
+TEST(BbwJoint, TwoHandlesSumToOneAlreadySoBothWaysAgree) {
+  // With two handles w₁ = 1 − w₀ solves both per-handle QPs (Q 1 = 0): the rows already sum
+  // to one, and the joint optimum is the same weights.
+  Rig two;
+  two.handles = {PointHandle{{30, 30}, {}, 0, 1}, PointHandle{{90, 50}, {}, 0, 1}};
+  const Solved s = solve(two, small_mesh());
+  EXPECT_LT((s.W.rowwise().sum().array() - 1.0).abs().maxCoeff(), 1e-9);
+  Result<BbwSolution> j = solve_bbw_joint(s.problem, s.W);
+  ASSERT_TRUE(j.ok()) << j.error().message;
+  EXPECT_LT((j->W - s.W).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT(kkt_residual_joint(s.problem, j->W).max(), kKktTolerance);
 }
 
 }  // namespace

@@ -40,12 +40,17 @@ TEST(Binding, MultilevelWarmStartReachesTheSameOptimum) {
   const Rig r = grid_handles(d, 5);
   BindOptions plain, multi;
   plain.mesh.samples_per_segment = multi.mesh.samples_per_segment = 30;
+  plain.mesh.merge_tolerance = multi.mesh.merge_tolerance = 1;  // fine, so that the coarse level is much smaller
+  plain.mesh.merge_growth = multi.mesh.merge_growth = 0;
   plain.multilevel_above_vertices = 0;
   multi.multilevel_above_vertices = 1;  // always, whatever the mesh size
   BindReport rp, rm;
   Result<Binding> a = bind(d, r, plain, &rp), b = bind(d, r, multi, &rm);
   ASSERT_TRUE(a.ok() && b.ok());
   ASSERT_EQ(a->mesh.V.rows(), b->mesh.V.rows());
+  EXPECT_EQ(rp.coarse_vertices, 0);
+  EXPECT_GT(rm.coarse_vertices, 0);
+  EXPECT_LT(rm.coarse_vertices, b->mesh.V.rows());
   EXPECT_LT(rm.kkt.max(), kKktTolerance);
   EXPECT_LT((a->vertex_weights - b->vertex_weights).cwiseAbs().maxCoeff(), 1e-9);
   int ia = 0, ib = 0;
@@ -53,6 +58,34 @@ TEST(Binding, MultilevelWarmStartReachesTheSameOptimum) {
   for (int x : rm.iterations) ib += x;
   std::printf("active-set iterations: %d from the unconstrained minimizer, %d from the coarse mesh\n", ia, ib);
   EXPECT_LE(ib, ia);
+}
+
+TEST(Binding, StartingFromAnEarlierBindingReachesTheSameOptimum) {
+  const Document d = testing::random_document(300, 300, 40, 11);
+  const Rig nine = grid_handles(d, 9);
+  Rig eight = nine;
+  eight.handles.pop_back();
+  Result<Binding> before = bind(d, eight);
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  BindReport cold, warm;
+  Result<Binding> a = bind(d, nine, {}, &cold);
+  Result<Binding> b = bind(d, nine, {}, &warm, {}, "rig", &*before);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(cold.warm_handles, 0);
+  EXPECT_EQ(warm.warm_handles, 8);  // the ninth handle is new: it starts from its unconstrained minimizer
+  EXPECT_LT(warm.kkt.max(), kKktTolerance);
+  EXPECT_LT((a->vertex_weights - b->vertex_weights).cwiseAbs().maxCoeff(), 1e-9);
+  int ia = 0, ib = 0;
+  for (int x : cold.iterations) ia += x;
+  for (int x : warm.iterations) ib += x;
+  std::printf("active-set iterations: %d cold, %d from the binding of eight handles\n", ia, ib);
+  EXPECT_LT(ib, ia);
+  // Another domain (a cage): nothing to start from.
+  Rig caged = ellipse_cage(d, 8);
+  BindReport other;
+  Result<Binding> c = bind(d, caged, {}, &other, {}, "rig", &*before);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(other.warm_handles, 0);
 }
 
 TEST(Binding, SaveLoadRoundTripAndFingerprint) {
@@ -138,7 +171,55 @@ TEST(BindCli, BadInputExits1AndUsageErrors2) {
   EXPECT_EQ(run_cli("bind " + xml).status, 2);
   EXPECT_EQ(run_cli("rig init " + xml + " -o '" + rig_path + "'").status, 2);
   EXPECT_EQ(run_cli("rig init " + xml + " --points 1,x -o '" + rig_path + "'").status, 2);
+  // The reason names the handle, where it is and what is wrong.
+  r = with_rig(R"({"version": 1, "handles": [{"rest": [100, 100]}, {"rest": [-900, 40]}]})");
+  EXPECT_NE(r.err.find("handle 1 (handles[1].rest) at (-900, 40) is outside the domain"), std::string::npos) << r.err;
   std::filesystem::remove(rig_path);
+}
+
+TEST(BindCli, FiguresMergeTolerancesAndPartitionOfUnity) {
+  const std::string xml = std::string("'") + DCSHAPE_DATA_DIR + "/examples/poivron.xml'";
+  const std::string rig_path = temp("grid.json");
+  ASSERT_EQ(run_cli("rig init " + xml + " --random 6 --seed 3 -o '" + rig_path + "'").status, 0);
+  auto bind_json = [&](const std::string& flags) {
+    CliRun r = run_cli("bind " + xml + " --rig '" + rig_path + "' --json " + (flags.find("--samples") == std::string::npos ? "--samples 20 " : "") + flags);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.status == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+  };
+  const nlohmann::json d = bind_json("");
+  ASSERT_TRUE(d.contains("bind_seconds"));
+  // One meaning: binding time per handle is meshing and weights together, as in bench table1.
+  EXPECT_DOUBLE_EQ(d["bind_seconds"].get<double>(), d["mesh_seconds"].get<double>() + d["weights_seconds"].get<double>());
+  EXPECT_DOUBLE_EQ(d["seconds_per_handle"].get<double>(), d["bind_seconds"].get<double>() / 6);
+  EXPECT_DOUBLE_EQ(d["weights_seconds_per_handle"].get<double>(), d["weights_seconds"].get<double>() / 6);
+  EXPECT_EQ(d["partition_of_unity"], "normalize");
+  EXPECT_GT(d["max_row_sum_error"].get<double>(), 1e-3);
+  // --merge-tolerance alone holds everywhere: the same mesh as with --merge-growth 0.
+  const nlohmann::json fixed = bind_json("--merge-tolerance 2");
+  const nlohmann::json zero = bind_json("--merge-tolerance 2 --merge-growth 0");
+  EXPECT_EQ(fixed["mesh_vertices"], zero["mesh_vertices"]);
+  EXPECT_GT(fixed["mesh_vertices"].get<int>(), d["mesh_vertices"].get<int>());  // the default grows away from the handles
+  const nlohmann::json grown = bind_json("--merge-tolerance 2 --merge-growth 0.2");
+  EXPECT_EQ(grown["mesh_vertices"], d["mesh_vertices"]);
+  // Every sample a vertex: each joint's two samples are one vertex, counted once.
+  const nlohmann::json all = bind_json("--merge-tolerance 0 --samples 4");
+  EXPECT_LT(all["sample_vertices"].get<int>(), all["samples"].get<int>());
+  // (at most one repeat per segment: its first sample, the last of the segment before)
+  EXPECT_GE(all["sample_vertices"].get<int>(), all["samples"].get<int>() - 109);
+  // The joint solve: rows sum to one without normalizing.
+  const nlohmann::json joint = bind_json("--partition-of-unity joint");
+  EXPECT_EQ(joint["partition_of_unity"], "joint");
+  EXPECT_LT(joint["max_row_sum_error"].get<double>(), 1e-12);
+  EXPECT_LT(joint["kkt_residual"].get<double>(), 1e-9);
+  EXPECT_GT(joint["joint_iterations"].get<int>(), 0);
+  EXPECT_EQ(run_cli("bind " + xml + " --rig '" + rig_path + "' --partition-of-unity sometimes").status, 2);
+  // rig init --random and --cluster are deterministic.
+  const std::string again = temp("grid2.json");
+  ASSERT_EQ(run_cli("rig init " + xml + " --random 6 --seed 3 -o '" + again + "'").status, 0);
+  std::ifstream a(rig_path), b(again);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
+  ASSERT_EQ(run_cli("rig init " + xml + " --cluster 5 -o '" + again + "'").status, 0);
+  for (const auto& f : {rig_path, again}) std::filesystem::remove(f);
 }
 }  // namespace
 }  // namespace dcshape

@@ -24,6 +24,33 @@ Rig grid_handles(const Document& doc, int m, unsigned seed) {
   return rig;
 }
 
+namespace {
+
+Rig uniform_in(Box2 b, int m, unsigned seed) {
+  Rig rig;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < m; ++k) {
+    const double x = u(rng), y = u(rng);
+    rig.handles.push_back(PointHandle{{b.min.x + x * b.width(), b.min.y + y * b.height()}, {}, 0, 1});
+  }
+  return rig;
+}
+
+}  // namespace
+
+Rig random_handles(const Document& doc, int m, unsigned seed) { return uniform_in(doc.control_bounds(), m, seed); }
+
+Rig cluster_handles(const Document& doc, int m, unsigned seed) {
+  const Box2 b = doc.control_bounds();
+  const Vec2 c = (b.min + b.max) * 0.5;
+  const Vec2 half{0.5 * std::sqrt(0.1) * b.width(), 0.5 * std::sqrt(0.1) * b.height()};
+  Box2 small;
+  small.add(c - half);
+  small.add(c + half);
+  return uniform_in(small, m, seed);
+}
+
 Rig ellipse_cage(const Document& doc, int n, double margin) {
   const Box2 b = doc.control_bounds();
   const Vec2 c = (b.min + b.max) * 0.5;

@@ -286,7 +286,7 @@ void EditorSession::start_bind() {
       return !job->cancel.load();
     };
     Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests, job->cage), options.bind, nullptr, progress,
-                                      "handles", job->previous.get());
+                                      "rig", job->previous.get());
     job->previous.reset();
     if (!b) {
       job->error = b.error().message;

@@ -150,11 +150,11 @@ Result<Domain> make_domain(const Document& doc, const Rig& rig, const DomainOpti
   }
   for (std::size_t i = 0; i < rig.handles.size(); ++i) {
     const Vec2 p = rig.handles[i].rest;
-    const std::string at = name + ": handles[" + std::to_string(i) + "].rest " + fmt(p);
+    const std::string at = name + ": handle " + std::to_string(i) + " (handles[" + std::to_string(i) + "].rest) at " + fmt(p);
     if (!point_in_polygon(dom.boundary, p))
-      return Error{at + ": outside the domain (" + (dom.is_cage ? "the cage" : "the canvas and the paths") + ")"};
+      return Error{at + " is outside " + (dom.is_cage ? "the cage" : "the domain (the canvas and the paths)")};
     if (dom.is_cage && distance_to_boundary(dom.boundary, p) <= options.coincident_tolerance)
-      return Error{at + ": on the cage boundary; a point handle must lie inside the cage"};
+      return Error{at + " is on the cage's boundary: a point handle must lie inside the cage"};
   }
   const int m = rig.handle_count();
   for (int i = 0; i < m; ++i)

@@ -188,7 +188,8 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights_of(const SampleMap& 
 namespace {
 
 // The guess for `problem` (#free by #handles, NaN columns for handles without one) from an
-// earlier binding over the same domain: its weights interpolated at the new mesh's vertices,
+// earlier binding over the same domain: its weights before normalizing (or after, read from a
+// file) interpolated at the new mesh's vertices,
 // for every handle resting (within 1e-6 px) where one of the earlier handles rested. Empty
 // when the domains differ or no handle matches.
 Eigen::MatrixXd guess_from(const Binding& previous, const BindMesh& mesh, const BbwProblem& problem, int* matched) {
@@ -209,6 +210,8 @@ Eigen::MatrixXd guess_from(const Binding& previous, const BindMesh& mesh, const 
   }
   if (*matched == 0) return {};
   const PointLocator locate(previous.mesh.V, previous.mesh.F);
+  const Eigen::MatrixXd& solved =
+      previous.solved_weights.size() ? previous.solved_weights : previous.vertex_weights;
   Eigen::MatrixXd guess = Eigen::MatrixXd::Constant(Eigen::Index(problem.free.size()), m, std::nan(""));
   for (std::size_t k = 0; k < problem.free.size(); ++k) {
     const int v = problem.free[k];
@@ -217,7 +220,7 @@ Eigen::MatrixXd guess_from(const Binding& previous, const BindMesh& mesh, const 
       const int j = from[std::size_t(i)];
       if (j < 0) continue;
       double w = 0.0;
-      for (int c = 0; c < 3; ++c) w += at.bary[std::size_t(c)] * previous.vertex_weights(previous.mesh.F(at.triangle, c), j);
+      for (int c = 0; c < 3; ++c) w += at.bary[std::size_t(c)] * solved(previous.mesh.F(at.triangle, c), j);
       guess(Eigen::Index(k), i) = w;
     }
   }
@@ -274,6 +277,7 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
   Binding b;
   b.mesh = std::move(mesh->mesh);
   b.samples = std::move(mesh->samples);
+  b.solved_weights = W;
   b.vertex_weights = std::move(W);
   rep.max_row_sum_error = normalize_rows(b.vertex_weights);
   rep.min_weight = b.vertex_weights.minCoeff();

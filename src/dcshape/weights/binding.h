@@ -72,6 +72,10 @@ struct Binding {
   SampleMap samples;
   /// #V by #handles, rows normalized to sum to one (partition of unity), in [0, 1].
   Eigen::MatrixXd vertex_weights;
+  /// #V by #handles: the QPs' solutions before normalizing (kNormalize; the same as
+  /// vertex_weights for kJoint), the best start for a later bind(..., previous). Not saved:
+  /// empty for a binding read from a file.
+  Eigen::MatrixXd solved_weights;
   /// #samples by #handles = samples.matrix · vertex_weights, exact zeros dropped.
   Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights;
   BindOptions options;
