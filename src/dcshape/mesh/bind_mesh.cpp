@@ -126,9 +126,9 @@ struct Builder {
   // handle or cage vertex), at most tol_cap.
   double tolerance_at(Vec2 p) const {
     if (opt.merge_growth <= 0) return opt.merge_tolerance;
-    double d = 1e300;
-    for (int i = 0; i < rig.handle_count(); ++i) d = std::min(d, distance(p, rig.handle_rest(i)));
-    return std::min(tol_cap, opt.merge_tolerance + opt.merge_growth * d);
+    double d2 = 1e300;
+    for (int i = 0; i < rig.handle_count(); ++i) d2 = std::min(d2, squared_norm(p - rig.handle_rest(i)));
+    return std::min(tol_cap, opt.merge_tolerance + opt.merge_growth * std::sqrt(d2));
   }
 
   void sample_curves();
@@ -425,7 +425,10 @@ Result<MeshResult> build(const Document& doc, const Rig& rig, const MeshOptions&
   b.max_edge = opt.max_edge > 0 ? opt.max_edge : b.diag / 20.0;
   b.tol_cap = std::max(opt.merge_tolerance, opt.merge_max > 0 ? opt.merge_max : b.max_edge / 2.0);
 
-  b.sample_curves();
+  // The mesh-only level (a coarse start for the solver) is made without curve samples: the
+  // weights' resolution comes from the handles and the refinement, and sampling and merging
+  // two million samples cost more than the level saved (the generated 20k document).
+  if (with_samples) b.sample_curves();
   if (stop()) return cancelled();
   // A grid of accepted points for "anything within the tolerance" queries; its cells are at
   // least the largest tolerance, so that a query looks at 3 × 3 cells.

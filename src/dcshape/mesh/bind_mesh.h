@@ -81,6 +81,25 @@ struct SampleMap {
 
   int size() const { return int(position.size()); }
   int index(int path, int segment, int k) const { return segment_offset[path][segment] + k; }
+
+  // Eigen 3.4's SparseMatrix has no move constructor or assignment: moving one copies it (with
+  // two million samples, a hundred megabytes every time a result was passed on). These move it
+  // by swapping.
+  SampleMap() = default;
+  SampleMap(const SampleMap&) = default;
+  SampleMap& operator=(const SampleMap&) = default;
+  SampleMap(SampleMap&& o) noexcept { *this = std::move(o); }
+  SampleMap& operator=(SampleMap&& o) noexcept {
+    samples_per_segment = o.samples_per_segment;
+    segment_offset = std::move(o.segment_offset);
+    position = std::move(o.position);
+    triangle = std::move(o.triangle);
+    bary = std::move(o.bary);
+    outside = std::move(o.outside);
+    matrix.swap(o.matrix);
+    o.matrix.resize(0, 0);
+    return *this;
+  }
 };
 
 struct MeshResult {
@@ -97,8 +116,9 @@ using CancelCheck = std::function<bool()>;
 Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const MeshOptions& options,
                                    const std::string& name = "rig", const CancelCheck& keep_going = {});
 
-/// The same triangulation without the sample map (cheaper by the point location of every
-/// sample): a coarser level whose weights start the solver on the fine one.
+/// The domain triangulated with the handles, the cage and the boundary only, no curve samples
+/// (so no sample map), refined as build_bind_mesh refines: a coarse level whose weights start
+/// the solver on the fine one (BindOptions::multilevel_above_vertices).
 Result<BindMesh> build_mesh_only(const Document& doc, const Rig& rig, const MeshOptions& options,
                                  const std::string& name = "rig", const CancelCheck& keep_going = {});
 

@@ -39,6 +39,24 @@ struct BbwProblem {
   Eigen::MatrixXd linear;            ///< #free by #handles: column i is c_i
   /// max diagonal entry of Q_ff: the scale that turns gradients into weight units.
   double scale = 1.0;
+
+  // Moves Q_ff by swapping (Eigen 3.4's SparseMatrix would be copied; see SampleMap).
+  BbwProblem() = default;
+  BbwProblem(const BbwProblem&) = default;
+  BbwProblem& operator=(const BbwProblem&) = default;
+  BbwProblem(BbwProblem&& o) noexcept { *this = std::move(o); }
+  BbwProblem& operator=(BbwProblem&& o) noexcept {
+    vertex_count = o.vertex_count;
+    handle_count = o.handle_count;
+    free = std::move(o.free);
+    fixed = std::move(o.fixed);
+    fixed_values = std::move(o.fixed_values);
+    Q_ff.swap(o.Q_ff);
+    o.Q_ff.resize(0, 0);
+    linear = std::move(o.linear);
+    scale = o.scale;
+    return *this;
+  }
 };
 
 /// The QP of `mesh` (handles and cage-edge vertices fixed). Errors: a mesh without triangles

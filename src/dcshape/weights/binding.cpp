@@ -120,19 +120,16 @@ bool Binding::made_with(const BindOptions& o) const { return options_json(option
 namespace {
 
 // The weights of `problem` (on `mesh`). Multilevel start: on a large mesh, first solve on a
-// coarser one (every merge tolerance three times larger, meshed without the sample map) and
-// start every handle's active-set iterations from its weights interpolated; the optimum is
-// the same, reached in fewer iterations.
+// coarse one (the domain meshed without curve samples, build_mesh_only) and start every
+// handle's active-set iterations from its weights interpolated; the optimum is the same,
+// reached in fewer iterations.
 Result<BbwSolution> solve_weights(const Document& doc, const Rig& rig, const BindMesh& mesh, const BbwProblem& problem,
                                   const BindOptions& options, const MeshOptions& level, const std::string& name,
                                   const CancelCheck& keep_going, const BindProgress& progress,
                                   const WeightsProgress& wp, int* coarse_vertices) {
   Eigen::MatrixXd guess;
   if (options.multilevel_above_vertices > 0 && mesh.V.rows() > options.multilevel_above_vertices) {
-    MeshOptions coarse = level;
-    coarse.merge_tolerance = std::max(3.0 * level.merge_tolerance, 6.0);
-    coarse.merge_growth = 3.0 * level.merge_growth;
-    if (level.merge_max > 0) coarse.merge_max = 3.0 * level.merge_max;
+    const MeshOptions& coarse = level;
     Result<BindMesh> cm = build_mesh_only(doc, rig, coarse, name, keep_going);
     if (!cm) return cm.error();
     if (cm->V.rows() < mesh.V.rows() * 3 / 5) {
@@ -162,25 +159,58 @@ Result<BbwSolution> solve_weights(const Document& doc, const Rig& rig, const Bin
 // dropped, built row by row (a dense product would hold #samples × #handles doubles: 640 MB
 // for 2 million samples and 40 handles).
 Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights_of(const SampleMap& map, const Eigen::MatrixXd& W) {
-  const int S = map.size(), m = int(W.cols());
+  const int S = map.size(), m = int(W.cols()), nv = int(W.rows());
   const Eigen::SparseMatrix<double, Eigen::RowMajor>& B = map.matrix;
-  std::vector<int> outer(static_cast<std::size_t>(S) + 1, 0), inner;
-  std::vector<double> value;
-  inner.reserve(std::size_t(S) * 4);
-  value.reserve(std::size_t(S) * 4);
-  Eigen::VectorXd row(m);
-  for (int s = 0; s < S; ++s) {
-    row.setZero();
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(B, s); it; ++it) row += it.value() * W.row(it.col()).transpose();
+  // Each vertex's non-zero weights (most are zero away from a handle), then each sample's row
+  // from its three vertices' lists: counted first, then written in place (no buffer grows).
+  std::vector<int> vstart(static_cast<std::size_t>(nv) + 1, 0), vhandle;
+  std::vector<double> vweight;
+  for (int v = 0; v < nv; ++v) {
     for (int i = 0; i < m; ++i)
-      if (row[i] != 0.0) {
-        inner.push_back(i);
-        value.push_back(row[i]);
+      if (W(v, i) != 0.0) {
+        vhandle.push_back(i);
+        vweight.push_back(W(v, i));
       }
-    outer[std::size_t(s) + 1] = int(inner.size());
+    vstart[std::size_t(v) + 1] = int(vhandle.size());
   }
-  return Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>>(S, m, Eigen::Index(inner.size()), outer.data(),
-                                                                        inner.data(), value.data());
+  std::vector<double> acc(static_cast<std::size_t>(m), 0.0);
+  std::vector<int> mark(static_cast<std::size_t>(m), -1), cols;
+  // Calls emit(column, value) for row s's non-zeros, in increasing column order.
+  auto row_of = [&](int s, auto&& emit) {
+    cols.clear();
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(B, s); it; ++it)
+      for (int k = vstart[std::size_t(it.col())]; k < vstart[std::size_t(it.col()) + 1]; ++k) {
+        const int i = vhandle[std::size_t(k)];
+        if (mark[std::size_t(i)] != s) {
+          mark[std::size_t(i)] = s;
+          acc[std::size_t(i)] = 0.0;
+          cols.push_back(i);
+        }
+        acc[std::size_t(i)] += it.value() * vweight[std::size_t(k)];
+      }
+    std::sort(cols.begin(), cols.end());
+    for (int i : cols)
+      if (acc[std::size_t(i)] != 0.0) emit(i, acc[std::size_t(i)]);
+  };
+  // Rows counted first, then written in place: the result is large (about 20 non-zeros a row
+  // with 40 handles), so no buffer may grow or be sized by a bound.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> out(S, m);
+  std::vector<int> counts(static_cast<std::size_t>(S) + 1, 0);
+  for (int s = 0; s < S; ++s) {
+    int c = 0;
+    row_of(s, [&](int, double) { ++c; });
+    counts[std::size_t(s) + 1] = counts[std::size_t(s)] + c;
+  }
+  std::fill(mark.begin(), mark.end(), -1);
+  out.resizeNonZeros(counts[std::size_t(S)]);
+  std::copy(counts.begin(), counts.end(), out.outerIndexPtr());
+  int at = 0;
+  for (int s = 0; s < S; ++s)
+    row_of(s, [&](int i, double w) {
+      out.innerIndexPtr()[at] = i;
+      out.valuePtr()[at++] = w;
+    });
+  return out;
 }
 
 }  // namespace

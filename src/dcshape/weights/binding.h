@@ -35,7 +35,7 @@ struct BindOptions {
   /// Start the weights from a coarser mesh's solution (merge tolerances three times larger)
   /// when the mesh has more than this many vertices: the same optimum in fewer active-set
   /// iterations (see bench/bind_bench). ≤ 0: never.
-  int multilevel_above_vertices = 2500;
+  int multilevel_above_vertices = 1000;
 };
 
 /// What bind is doing: stage "meshing" (index = total = 0) or "weights" (handle `index` of
@@ -87,6 +87,23 @@ struct Binding {
   bool made_with(const BindOptions& o) const;
   /// True when `doc` and `rig` have the geometry and rest positions this binding was made for.
   bool matches(const Document& doc, const Rig& rig) const;
+
+  // Moves the sparse sample weights by swapping (Eigen 3.4 would copy them; see SampleMap).
+  Binding() = default;
+  Binding(const Binding&) = default;
+  Binding& operator=(const Binding&) = default;
+  Binding(Binding&& o) noexcept { *this = std::move(o); }
+  Binding& operator=(Binding&& o) noexcept {
+    mesh = std::move(o.mesh);
+    samples = std::move(o.samples);
+    vertex_weights = std::move(o.vertex_weights);
+    solved_weights = std::move(o.solved_weights);
+    sample_weights.swap(o.sample_weights);
+    o.sample_weights.resize(0, 0);
+    options = std::move(o.options);
+    fingerprint = o.fingerprint;
+    return *this;
+  }
 };
 
 /// 64-bit FNV-1a over the canvas size, every control point of every path (path and segment
