@@ -29,6 +29,7 @@ add_library(dcshape_fuzz_core STATIC
   "${_src}/formats/atomic_file.cpp"
   "${_src}/formats/curveset_xml.cpp"
   "${_src}/formats/document_io.cpp"
+  "${_src}/formats/junction_attributes.cpp"
   "${_src}/formats/scene_xml.cpp"
   "${_src}/formats/json_depth.cpp"
   "${_src}/deform/rig.cpp"

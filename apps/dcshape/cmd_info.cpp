@@ -18,18 +18,25 @@ Runner add_info_command(CLI::App& app) {
   auto args = std::make_shared<Args>();
   cmd->add_option("FILE", args->file, "CurveSetXML or SceneXML file")->required();
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
-  cmd->add_option("--junction-tolerance", args->junction_tolerance,
-                  "Endpoints closer than this (pixels) form a junction")->capture_default_str();
-  cmd->add_option("--angle-tolerance", args->angle_tolerance,
-                  "Tangents within this angle (degrees) of collinear are smooth")->capture_default_str();
-  return [args]() -> int {
+  // Given, they find the junctions from the geometry again; otherwise the document's own
+  // structure is reported (stored in a file dcshape wrote, else found on load).
+  auto* jt = cmd->add_option("--junction-tolerance", args->junction_tolerance,
+                             "Find junctions again from the geometry: endpoints closer than this (pixels) meet")
+                 ->capture_default_str();
+  auto* at = cmd->add_option("--angle-tolerance", args->angle_tolerance,
+                             "Find junctions again from the geometry: tangents within this angle (degrees) of "
+                             "collinear are smooth")
+                 ->capture_default_str();
+  return [args, jt, at]() -> int {
     Result<LoadedDocument> loaded = load_and_warn(args->file);
     if (!loaded) return fail(loaded.error());
     const Document& doc = loaded->document;
     JunctionOptions jo;
     jo.distance_tolerance = args->junction_tolerance;
     jo.angle_tolerance_deg = args->angle_tolerance;
-    const Topology topo = find_topology(doc, jo);
+    const bool redetect = jt->count() > 0 || at->count() > 0;
+    const Topology topo = redetect ? find_topology(doc, jo) : topology_of(doc, jo);
+    const char* junctions_from = redetect ? "geometry" : loaded->junctions_stored ? "file" : "geometry on load";
     std::size_t left = 0, right = 0;
     for (const Path& p : doc.paths) {
       left += p.left.size();
@@ -52,6 +59,7 @@ Runner add_info_command(CLI::App& app) {
       j["corner_junctions"] = topo.corner_junction_count();
       j["joints"] = topo.joints.size();
       j["smooth_joints"] = topo.smooth_joint_count();
+      j["junctions_from"] = junctions_from;
       j["color_stops"] = left + right;
       j["left_color_stops"] = left;
       j["right_color_stops"] = right;
@@ -69,8 +77,8 @@ Runner add_info_command(CLI::App& app) {
     std::printf("canvas        %d x %d px\n", doc.width, doc.height);
     std::printf("paths         %zu (%d closed)\n", doc.paths.size(), closed);
     std::printf("segments      %d\n", doc.segment_count());
-    std::printf("junctions     %zu (%d smooth, %d corner)\n", topo.junctions.size(),
-                topo.smooth_junction_count(), topo.corner_junction_count());
+    std::printf("junctions     %zu (%d smooth, %d corner; from the %s)\n", topo.junctions.size(),
+                topo.smooth_junction_count(), topo.corner_junction_count(), junctions_from);
     std::printf("joints        %zu (%d smooth, %zu corner)\n", topo.joints.size(),
                 topo.smooth_joint_count(), topo.joints.size() - std::size_t(topo.smooth_joint_count()));
     std::printf("colour stops  %zu (%zu left, %zu right)\n", left + right, left, right);

@@ -4,6 +4,8 @@
 // through the same path.
 #pragma once
 
+#include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -64,6 +66,15 @@ class EditorApp {
   bool showing_preview() const { return image_preview_; }
   bool dragging() const { return session_->dragging_handle() || session_->dragging_local(); }
 
+  /// The clock messages fade and wheel gestures end by, seconds (default: the steady clock; a
+  /// replay passes one that advances 1/60 s a frame, so that it runs the same at any speed).
+  void set_clock(std::function<double()> clock) { clock_ = std::move(clock); }
+  /// The status bar's message as drawn this frame (empty once it has faded), for tests.
+  std::string status_message() const;
+  /// True when the next frame would differ from this one without any input (binding, an
+  /// export, a message to fade, an image to render, a gesture to end): the main loop waits
+  /// for events otherwise. `seconds` (if given) receives how long it may wait at most.
+  bool animating(double* seconds = nullptr) const;
  private:
   void handle_canvas_input();
   void handle_shortcuts();
@@ -109,9 +120,31 @@ class EditorApp {
   View view_;
   bool need_fit_ = true;
   int win_w_ = 0, win_h_ = 0;
-  Tool tool_ = Tool::kLocal;
+  Tool tool_ = Tool::kHandles;  // a first click adds a handle: it changes no curve
   int selected_handle_ = -1;
   int selected_cage_vertex_ = -1;
+  // The selected handle's gizmo: a ring to turn it (Shift snaps to 15°) and a square on the
+  // ring to scale it. What the drag in progress does with the handle.
+  enum class Gizmo { kNone, kMove, kRotate, kScale };
+  Gizmo gizmo_ = Gizmo::kNone;
+  double gizmo_angle0_ = 0, gizmo_rotate0_ = 0, gizmo_radius0_ = 1, gizmo_scale0_ = 1;
+  static constexpr float kGizmoRadius = 34.0f;  // screen pixels
+  Gizmo gizmo_part_at(Vec2 window_pos) const;   // which part of the gizmo is under the mouse
+  void handle_tool_input(Vec2 cm);
+  void gizmo_drag(Vec2 mouse);
+  // Alt / Shift + wheel over a handle turns / scales it; the notches of one gesture are one
+  // step, which ends when the modifier is released, the mouse moves off, or 0.6 s pass.
+  bool wheel_gesture_ = false;
+  double wheel_gesture_end_ = 0;
+  void wheel_input(Vec2 mouse, Vec2 cm);
+  void end_wheel_gesture();
+  int local_drag_path_ = -1;  // the path of the local drag in progress
+  Pick hover_;                // what a local drag would take now (drawn before the button goes down)
+  bool show_numbers_ = false; // handle and cage vertex numbers (N)
+  void draw_handles(ImDrawList* dl);
+  void draw_hover(ImDrawList* dl);
+  void draw_weights_legend(ImDrawList* dl);
+  bool canvas_mouse_ = false; // the mouse is over the canvas, not over a window or a popup
   CageDraft draft_;
   bool panning_ = false;
   bool show_paths_ = true, show_points_ = false, show_junctions_ = true, show_handles_ = true, show_help_ = false;
@@ -127,9 +160,28 @@ class EditorApp {
   bool weights_dirty_ = true;
   std::pair<Vec2, Vec2> weights_box_;  // canvas pixels the texture covers (top left, bottom right)
   bool quit_ = false;
-  std::string message_;
+  // Status messages: the last one shows in the status bar until it fades (info after
+  // kInfoSeconds, errors after kErrorSeconds), cut to the bar's width with the whole text on
+  // hover; View > Messages lists the last ones. What is going on now (a drag, a bind) is not a
+  // message: the bar says it from the state every frame.
+  struct Message {
+    std::string text;
+    bool error = false;
+    double at = 0;
+  };
+  static constexpr double kInfoSeconds = 4.0, kErrorSeconds = 10.0;
+  void say(const std::string& text);
+  void say_error(const std::string& text);
+  bool message_visible() const;
+  Message message_;
+  std::deque<Message> message_log_;
+  bool show_messages_ = false;
+  std::function<double()> clock_;
+  double clock() const;
   // Why `what` ("handle 3", "the cage") cannot be dragged now, for the status bar.
   std::string not_draggable(const std::string& what) const;
+  std::string activity() const;  // what is going on now, for the status bar ("" when idle)
+  void draw_messages();
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
   enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording };
   Prompt prompt_ = Prompt::kNone;
@@ -150,6 +202,7 @@ class EditorApp {
   // The PNG export running in the background.
   struct ExportJob;
   std::shared_ptr<ExportJob> export_;
+  std::string export_path_;
   double export_scale_ = 1.0;
 };
 

@@ -15,23 +15,40 @@ namespace {
 using testing::edit_scene;
 using testing::load_example;
 
-TEST(Picking, EndpointsWinOverNearerCurvePoints) {
+TEST(Picking, WhatIsUnderTheCursorWinsAnEndOnlyWhenNearerOrWithinItsRadius) {
   const Document doc = edit_scene();
   const Picker picker(doc);
-  // 1 px from path 3's curve, 3.2 px from its free start: the end wins.
+  // 1 px from path 3's curve, 3.2 px from its free start: the curve under the cursor wins (an
+  // end wins only when it is at least as near, or within the 3 px end radius).
   Pick p = picker.pick(doc, {23, 251});
+  EXPECT_EQ(p.kind, PickKind::kCurvePoint);
+  EXPECT_EQ(p.path, 3);
+  EXPECT_NEAR(p.t, 0.01, 1e-12);
+  EXPECT_NEAR(p.distance, 1.0, 1e-12);
+  // A larger end radius: the end.
+  PickOptions wide;
+  wide.end_radius = 4.0;
+  p = picker.pick(doc, {23, 251}, wide);
   EXPECT_EQ(p.kind, PickKind::kPathEnd);
   EXPECT_EQ(p.path, 3);
   EXPECT_EQ(p.point, 0);
   EXPECT_EQ(p.segment, 0);
   EXPECT_EQ(p.t, 0.0);
-  // Near the joint of path 0 at 100,100.
-  p = picker.pick(doc, {103, 101});
+  // Exactly on the curve, the end of the same path 7.8 px away: the curve point (the end
+  // used to win anywhere within the pick radius).
+  p = picker.pick(doc, {27.8, 250});
+  EXPECT_EQ(p.kind, PickKind::kCurvePoint);
+  EXPECT_NEAR(p.distance, 0.0, 1e-12);
+  // Beyond the curve's end the end is the nearest point of both: it wins.
+  p = picker.pick(doc, {15, 250});
+  EXPECT_EQ(p.kind, PickKind::kPathEnd);
+  // Near the joint of path 0 at 100,100, within the end radius: the joint.
+  p = picker.pick(doc, {101.5, 101});
   EXPECT_EQ(p.kind, PickKind::kJoint);
   EXPECT_EQ(p.path, 0);
   EXPECT_EQ(p.point, 3);
   EXPECT_EQ(p.segment, 1);
-  // Near the 3-end junction at 250,50: reported on the lowest (path, segment, point).
+  // Near the 3-end junction at 250,50 (2.8 px): reported on the lowest (path, segment, point).
   p = picker.pick(doc, {252, 52});
   EXPECT_EQ(p.kind, PickKind::kJunction);
   EXPECT_EQ(p.path, 0);
@@ -40,14 +57,12 @@ TEST(Picking, EndpointsWinOverNearerCurvePoints) {
   EXPECT_EQ(p.t, 1.0);
   ASSERT_GE(p.junction, 0);
   EXPECT_EQ(picker.topology().junctions[static_cast<std::size_t>(p.junction)].ends.size(), 3u);
-  // The same click in paper mode: endpoints still first.
+  // The same click in paper mode: the junction is nearer than any simulation point.
   EXPECT_EQ(picker.pick(doc, {252, 52}, {EditMode::kPaper, 8.0}).kind, PickKind::kJunction);
   // A smaller radius than the distance to the end: the curve point.
   p = picker.pick(doc, {23, 251}, {EditMode::kFollow, 2.0});
   EXPECT_EQ(p.kind, PickKind::kCurvePoint);
   EXPECT_EQ(p.path, 3);
-  EXPECT_NEAR(p.t, 0.01, 1e-12);
-  EXPECT_NEAR(p.distance, 1.0, 1e-12);
 }
 
 TEST(Picking, NothingWithinRadius) {

@@ -42,7 +42,7 @@ TEST(RecoveryStore, SavesAndFindsTheDocumentAndRigPerPath) {
 
   // A second save replaces the first.
   Document moved = doc;
-  moved.paths[0].points[0] += Vec2{5, 5};
+  moved.paths[0].points[1] += Vec2{5, 5};  // a tangent point: the junctions stay as they are
   ASSERT_TRUE(store.save("/some/where/poivron.xml", moved, Rig{}).ok());
   found = store.find("/some/where/poivron.xml");
   ASSERT_TRUE(found.ok() && found->has_value());

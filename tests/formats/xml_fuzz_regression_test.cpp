@@ -57,7 +57,7 @@ TEST(XmlFuzzRegression, SceneCurveSetCanvasAttributesAreNotWrittenTwice) {
   EXPECT_EQ(read->document.kept_attributes, (std::vector<KeptAttribute>{{"author", "me"}}));
   const std::string written = write_curveset_xml(read->document);
   EXPECT_NE(
-      written.find(R"(<curve_set image_width="100" image_height="90" nb_curves="1" author="me">)"),
+      written.find(R"(<curve_set image_width="100" image_height="90" nb_curves="1" author="me" dcshape_junctions="1">)"),
       std::string::npos)
       << written;
   const Document back = read_regression_case(written);

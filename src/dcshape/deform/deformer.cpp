@@ -102,7 +102,7 @@ Result<Deformer> Deformer::build(const Document& rest, std::shared_ptr<const Bin
       }
     }
   } else {
-    const Topology topo = find_topology(rest, options.junctions);
+    const Topology topo = topology_of(rest, options.junctions);
     Result<RefitSystem> r = RefitSystem::build(rest, topo, sm, options.refit);
     if (!r) return r.error();
     d.stats_.refit_build_seconds = seconds_since(t0);

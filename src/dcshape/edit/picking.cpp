@@ -42,7 +42,12 @@ bool better(const Pick& a, const Pick& b) {
 struct Candidates {
   Pick end;
   Pick curve;
-  Pick result() const { return end.found() ? end : curve; }
+  // The header's rule 2: the endpoint when as near as the curve point or within end_radius.
+  Pick result(const PickOptions& o) const {
+    if (!end.found()) return curve;
+    if (!curve.found() || end.distance <= curve.distance || end.distance <= o.end_radius) return end;
+    return curve;
+  }
 };
 
 // The endpoint at point index 3k of path p, in its one canonical form (a joint is reported on
@@ -120,11 +125,11 @@ Pick pick_brute_force(const Document& doc, const std::vector<int>& end_junctions
   for (int p = 0; p < static_cast<int>(doc.paths.size()); ++p)
     for (int s = 0; s < doc.paths[static_cast<std::size_t>(p)].segment_count(); ++s)
       consider_segment(doc, end_junctions, p, s, q, options, best);
-  return best.result();
+  return best.result(options);
 }
 
 void Picker::rebuild(const Document& doc, const JunctionOptions& junctions) {
-  topology_ = find_topology(doc, junctions);
+  topology_ = topology_of(doc, junctions);
   end_junction_ = end_junction_table(doc, topology_);
 
   seg_base_.assign(doc.paths.size() + 1, 0);
@@ -232,7 +237,7 @@ Pick Picker::pick(const Document& doc, Vec2 q, const PickOptions& options) const
       }
     }
   }
-  return best.result();
+  return best.result(options);
 }
 
 }  // namespace dcshape

@@ -3,13 +3,18 @@
 // Index: EditMode · PickKind · Pick · PickOptions · Picker (uniform grid of segment bounds,
 // kept between clicks) · pick_brute_force (the plain reference the grid is tested against).
 //
-// A click at q, with a pick radius r (canvas pixels; the editor converts its 8 screen pixels):
-//  1. Endpoints first. The nearest segment endpoint within r wins over every curve point: a
-//     joint (point 3k inside a path, 0 < k < m), a junction end (a path end that meets other
-//     ends, see find_topology; both ends of a closed path are one), or a free path end.
-//  2. Otherwise, in paper mode, the nearest simulation point: s1 = B(1/3) stands for c2 and
-//     s2 = B(2/3) for c3 of its segment. In follow mode, the nearest point on any curve
-//     (closest_point), with its segment and parameter t.
+// A click at q, with a pick radius r and an end radius e ≤ r (canvas pixels; the editor
+// converts its 8 and 3 screen pixels):
+//  1. The candidates within r: the nearest segment endpoint — a joint (point 3k inside a path,
+//     0 < k < m), a junction end (a path end that meets other ends, see find_topology; both
+//     ends of a closed path are one) or a free path end — and the nearest curve point: in
+//     paper mode the nearest simulation point (s1 = B(1/3) stands for c2 and s2 = B(2/3) for
+//     c3 of its segment), in follow mode the nearest point on any curve (closest_point), with
+//     its segment and parameter t.
+//  2. What is under the cursor wins: the endpoint when it is at least as near as the curve
+//     point, or within e of q (so that a joint can be grabbed without hitting it exactly);
+//     else the curve point. (An endpoint 7.8 px away used to beat a curve exactly under the
+//     cursor: ends had priority over the whole radius.)
 //  3. Nothing within r: a Pick of kind kNothing (not an error; the caller decides).
 // Ties (equal distances) go to the smallest (path, segment, point), so the grid and the brute
 // force agree exactly.
@@ -62,7 +67,8 @@ struct Pick {
 
 struct PickOptions {
   EditMode mode = EditMode::kFollow;
-  double radius = 8.0;  ///< pick radius, canvas pixels (> 0)
+  double radius = 8.0;      ///< pick radius, canvas pixels (> 0)
+  double end_radius = 3.0;  ///< an endpoint this near wins over a nearer curve point, canvas pixels
 };
 
 /// The pick index of one document state: a uniform grid over the tight bounds of every segment,

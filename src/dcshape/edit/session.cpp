@@ -102,6 +102,7 @@ int EditorSession::cage_vertex_at(Vec2 p, double radius) const {
 void EditorSession::push(SessionStep step) {
   if (step.paths.empty() && same(step.handles_before, step.handles_after) && same(step.cage_before, step.cage_after))
     return;
+  step.id = next_step_id_++;
   undo_.push_back(std::move(step));
   redo_.clear();
   ++generation_;
@@ -181,19 +182,45 @@ Status EditorSession::replace_document(const Document& doc, const std::string& l
   return {};
 }
 
+namespace {
+
+// The polygon a rig's cage stands at now (target, else rest), checked as set_cage checks.
+Result<std::vector<Vec2>> cage_polygon_of(const Rig& rig) {
+  if (!rig.has_cage()) return std::vector<Vec2>{};
+  const std::vector<Vec2>& polygon = rig.cage.target.empty() ? rig.cage.rest : rig.cage.target;
+  if (Status ok = check_cage(polygon, rig.cage.target.empty() ? "rig: cage.rest" : "rig: cage.target"); !ok)
+    return ok.error();
+  return polygon;
+}
+
+}  // namespace
+
 Status EditorSession::set_rig(const Rig& rig) {
-  std::vector<Vec2> polygon;
-  if (rig.has_cage()) {
-    polygon = rig.cage.target.empty() ? rig.cage.rest : rig.cage.target;
-    if (Status ok = check_cage(polygon, rig.cage.target.empty() ? "rig: cage.rest" : "rig: cage.target"); !ok)
-      return ok;
-  }
+  Result<std::vector<Vec2>> polygon = cage_polygon_of(rig);
+  if (!polygon) return polygon.error();
   cancel_handle_drag();
   live_ = false;
   SessionStep s = begin_step("load rig");
-  handles_.clear();
-  for (const PointHandle& h : rig.handles) handles_.push_back(PointHandle{h.rest + h.translate, {}, 0.0, 1.0});
-  cage_.rest = cage_.target = polygon;
+  handles_ = rebased(rig.handles);
+  cage_.rest = cage_.target = *polygon;
+  commit_step(std::move(s));
+  return {};
+}
+
+Status EditorSession::replace_all(const Document& doc, const Rig& rig, const std::string& label) {
+  if (doc.width != doc_.width || doc.height != doc_.height || doc.paths.size() != doc_.paths.size())
+    return Error{"the document has another canvas size or number of paths"};
+  Result<std::vector<Vec2>> polygon = cage_polygon_of(rig);
+  if (!polygon) return polygon.error();
+  cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  live_ = false;
+  SessionStep s = begin_step(label.c_str());
+  s.paths = make_step(doc_, doc, label);
+  doc_ = doc;
+  local_->document_changed();
+  handles_ = rebased(rig.handles);
+  cage_.rest = cage_.target = *polygon;
   commit_step(std::move(s));
   return {};
 }
@@ -447,6 +474,15 @@ bool EditorSession::end_local_drag() {
 }
 
 void EditorSession::cancel_local_drag() { local_->cancel_drag(); }
+
+void EditorSession::set_pick_radii(double radius, double end_radius) {
+  LocalEditor::Options o = local_->options();
+  if (!(radius > 0) || !(end_radius >= 0) || (o.pick.radius == radius && o.pick.end_radius == end_radius)) return;
+  o.pick.radius = radius;
+  o.pick.end_radius = std::min(end_radius, radius);
+  local_->set_options(o);
+  options_.local = o;
+}
 
 void EditorSession::set_local_mode(EditMode mode) {
   if (local_->dragging()) local_->cancel_drag();

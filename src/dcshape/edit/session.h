@@ -62,6 +62,7 @@ struct SessionStep {
   std::vector<PointHandle> handles_before, handles_after;
   Cage cage_before, cage_after;
   std::string label;
+  std::uint64_t id = 0;  ///< unique in the session, increasing (the saved state is a step id)
 };
 
 class EditorSession {
@@ -164,6 +165,9 @@ class EditorSession {
   Pick pick(Vec2 q) const { return local_->pick(q); }
   /// Follow (default) or paper mode for local drags (edit/picking.h EditMode); not a step.
   void set_local_mode(EditMode mode);
+  /// The pick radius and end radius of local drags and pick() (canvas pixels; the editor
+  /// passes its 8 and 3 screen pixels at the current zoom); not a step, no drag is cancelled.
+  void set_pick_radii(double radius, double end_radius);
   EditMode local_mode() const { return local_->options().pick.mode; }
 
   // --- History.
@@ -174,14 +178,19 @@ class EditorSession {
   bool undo();
   bool redo();
 
-  // --- Saved state: modified() is true when document or handles differ from the last mark.
-  bool modified() const { return generation_ != saved_generation_; }
+  // --- Saved state: modified() follows the history: false exactly when the steps applied are
+  // those applied at the last mark_saved (undoing back to the saved state is clean again).
+  bool modified() const { return unsaved_ || top_step() != saved_step_; }
   /// Counts every change of document, handles or cage (steps, undo, redo): the editor autosaves
   /// when it moves.
   std::uint64_t generation() const { return generation_; }
-  void mark_saved() { saved_generation_ = generation_; }
-  /// The document differs from its file even with no step (a recovered autosave).
-  void mark_unsaved() { saved_generation_ = ~generation_; }
+  void mark_saved() {
+    saved_step_ = top_step();
+    unsaved_ = false;
+  }
+  /// The document differs from its file even with no step (an autosave recovered over a file
+  /// that changed since), until the next mark_saved.
+  void mark_unsaved() { unsaved_ = true; }
 
   /// The rig of the current handles and cage (rest positions and transforms), for saving.
   Rig rig() const;
@@ -193,6 +202,9 @@ class EditorSession {
   /// transform; they rest there, with identity transforms): one step. Errors (nothing changes):
   /// a cage refused by set_cage.
   Status set_rig(const Rig& rig);
+  /// replace_document and set_rig together, as one undoable step labelled `label` (recovering
+  /// an autosave: undo shows the file as opened). The same errors; nothing changes on one.
+  Status replace_all(const Document& doc, const Rig& rig, const std::string& label = "recover");
 
   // --- Recovery: everything needed to continue after a crash.
   /// The current document, handles and cage (the history is not kept).
@@ -242,7 +254,9 @@ class EditorSession {
   double update_ms_ = 0;
 
   std::vector<SessionStep> undo_, redo_;
-  std::uint64_t generation_ = 0, saved_generation_ = 0;
+  std::uint64_t top_step() const { return undo_.empty() ? 0 : undo_.back().id; }
+  std::uint64_t generation_ = 0, next_step_id_ = 1, saved_step_ = 0;
+  bool unsaved_ = false;
 };
 
 }  // namespace dcshape

@@ -12,6 +12,9 @@
 // fuzz/curveset_xml_fuzz.cpp and fuzz/scene_xml_fuzz.cpp fuzz all of it (scripts/fuzz.sh).
 #include "dcshape/formats/curveset_xml.h"
 
+#include "dcshape/formats/junction_attributes.h"
+#include "dcshape/model/junctions.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -608,6 +611,11 @@ Result<CurveFile> parse_curve_file(std::string_view text, const std::string& nam
     if (!path) return path.error();
     doc.paths.push_back(std::move(path).value());
   }
+  // The junction structure dcshape stores (formats/junction_attributes.h) leaves the kept
+  // attributes; a malformed one is a note, not an error: the junctions can be found again.
+  Result<std::optional<JunctionStructure>> stored = take_junction_structure(doc);
+  if (!stored) out.junction_note = stored.error().message;
+  else out.junctions = std::move(*stored);
   return out;
 }
 
@@ -618,6 +626,8 @@ Result<Document> parse_curveset_xml(std::string_view text, const std::string& na
   Result<detail::CurveFile> file =
       detail::parse_curve_file(text, name, limits, detail::CurveFileLayout{});
   if (!file) return file.error();
+  if (file->junctions && check_structure(file->document, *file->junctions, kStoredJunctionTolerance))
+    file->document.junctions = std::move(file->junctions);
   return std::move(file->document);
 }
 
@@ -671,6 +681,7 @@ void append_kept(std::string& out, const std::vector<KeptAttribute>& kept,
                  std::initializer_list<std::string_view> reserved) {
   for (const auto& [name, value] : kept) {
     if (std::find(reserved.begin(), reserved.end(), name) != reserved.end()) continue;
+    if (name == kJunctionsAttribute || is_junction_attribute(name)) continue;  // written from the structure
     out += ' ';
     out += name;
     out += "=\"";
@@ -723,8 +734,16 @@ std::string write_curveset_xml(const Document& doc) {
   append_attr(out, "image_height", doc.height);
   append_attr(out, "nb_curves", static_cast<double>(doc.paths.size()));
   append_kept(out, doc.kept_attributes, {"image_width", "image_height", "nb_curves"});
+  // The junction structure, so that the file opens with the junctions the document has
+  // (formats/junction_attributes.h).
+  out += ' ';
+  out += kJunctionsAttribute;
+  out += "=\"1\"";
+  const std::vector<std::vector<KeptAttribute>> junction_attributes = curve_junction_attributes(
+      doc, doc.junctions ? *doc.junctions : structure_of(find_topology(doc)));
   out += ">\n";
-  for (const Path& p : doc.paths) {
+  for (std::size_t pi = 0; pi < doc.paths.size(); ++pi) {
+    const Path& p = doc.paths[pi];
     out += " <curve";
     append_attr(out, "nb_control_points", static_cast<double>(p.points.size()));
     append_attr(out, "nb_left_colors", static_cast<double>(p.left_neumann ? 0 : p.left.size()));
@@ -732,6 +751,13 @@ std::string write_curveset_xml(const Document& doc) {
     append_attr(out, "nb_blur_points", static_cast<double>(p.blur.size()));
     append_kept(out, p.kept_attributes,
                 {"nb_control_points", "nb_left_colors", "nb_right_colors", "nb_blur_points"});
+    for (const auto& [name, value] : junction_attributes[pi]) {
+      out += ' ';
+      out += name;
+      out += "=\"";
+      out += value;
+      out += '"';
+    }
     out += ">\n  <control_points_set>\n";
     for (const Vec2& q : p.points) {
       // x is the row (display y), y the column (display x).

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,8 +34,15 @@ struct ReadLimits {
   std::size_t max_file_bytes = std::size_t(1) << 30;  ///< load_document: size of the file read
 };
 
+/// The stored junctions' ends must lie this close (pixels) to their junction's mean to be
+/// taken (check_structure): a file edited elsewhere since dcshape wrote it gets its junctions
+/// found again.
+inline constexpr double kStoredJunctionTolerance = 2.0;
+
 /// Parses CurveSetXML text (UTF-8, LF or CRLF). `name` is the file name used in messages
-/// ("poivron.xml:12: ..."). Stops come back clamped to [0, m] and sorted stably by u. Elements
+/// ("poivron.xml:12: ..."). Stops come back clamped to [0, m] and sorted stably by u. The
+/// junction structure dcshape writes becomes Document::junctions when it fits the curves
+/// (parse_document finds it from the geometry otherwise; this function leaves it empty). Elements
 /// under <curve_set> other than <curve> are skipped silently (load_document reports them). An
 /// attribute repeated on any element is refused, as XML requires.
 Result<Document> parse_curveset_xml(std::string_view text, const std::string& name,
@@ -83,6 +91,10 @@ struct SkippedElement {
 struct CurveFile {
   Document document;
   std::vector<SkippedElement> skipped;  ///< in file order
+  /// The junction structure the file stores (formats/junction_attributes.h), unchecked;
+  /// junction_note says why a malformed one was left out.
+  std::optional<JunctionStructure> junctions;
+  std::string junction_note;
 };
 
 /// Parses a CurveSetXML-like file with the given layout and conventions.

@@ -3,6 +3,9 @@
 // Index: format sniffing · load_document / parse_document · check_writable · save_document.
 #include "dcshape/formats/document_io.h"
 
+#include "dcshape/formats/junction_attributes.h"
+#include "dcshape/model/junctions.h"
+
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -88,6 +91,22 @@ Result<LoadedDocument> parse_document(std::string_view bytes, const std::string&
       declared.doctype == "SceneXML" || (declared.doctype.empty() && declared.root == "scene");
 
   LoadedDocument out;
+  // Every loaded document carries its junction structure: the file's (checked against its
+  // curves) or the one its geometry shows now.
+  auto settle_junctions = [&](std::optional<JunctionStructure> stored, const std::string& note) {
+    if (!note.empty()) out.warnings.push_back(path + ": " + note + "; the junctions are found from the geometry");
+    if (stored) {
+      if (Status ok = check_structure(out.document, *stored, kStoredJunctionTolerance); ok) {
+        out.document.junctions = std::move(stored);
+        out.junctions_stored = true;
+        return;
+      } else {
+        out.warnings.push_back(path + ": the junctions stored in the file do not fit its curves (" +
+                               ok.error().message + "); found again from the geometry");
+      }
+    }
+    out.document.junctions = structure_of(find_topology(out.document));
+  };
   if (curve_set) {
     Result<detail::CurveFile> file =
         detail::parse_curve_file(bytes, path, limits, detail::CurveFileLayout{});
@@ -98,6 +117,7 @@ Result<LoadedDocument> parse_document(std::string_view bytes, const std::string&
       out.warnings.push_back(path + ":" + std::to_string(e.line) + ": skipped <" + e.name +
                              "> (unknown element)");
     }
+    settle_junctions(std::move(file->junctions), file->junction_note);
     return out;
   }
   if (scene) {
@@ -106,6 +126,7 @@ Result<LoadedDocument> parse_document(std::string_view bytes, const std::string&
     out.document = std::move(file->document);
     out.format = FileFormat::kSceneXml;
     for (const std::string& s : file->report.skipped) out.warnings.push_back(path + ": " + s);
+    settle_junctions(std::nullopt, "");
     return out;
   }
   return Error{path + ": not a diffusion-curve file: " + describe(declared) +

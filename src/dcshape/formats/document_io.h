@@ -14,9 +14,12 @@ namespace dcshape {
 enum class FileFormat { kCurveSetXml, kSceneXml };
 
 struct LoadedDocument {
-  Document document;
+  Document document;  ///< with its junction structure (Document::junctions) always set
   FileFormat format = FileFormat::kCurveSetXml;
   std::vector<std::string> warnings;  ///< what was skipped or repaired, one sentence each
+  /// True when the junction structure came from the file (dcshape wrote it), false when it was
+  /// found from the geometry on load.
+  bool junctions_stored = false;
 };
 
 /// Reads a file, detecting the format from its DOCTYPE (<!DOCTYPE CurveSetXML>,

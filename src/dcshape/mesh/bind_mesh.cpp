@@ -401,7 +401,7 @@ namespace {
 // build_bind_mesh and build_mesh_only: the checks, then the steps up to the triangulation;
 // `with_samples` adds the sample map.
 Result<MeshResult> build(const Document& doc, const Rig& rig, const MeshOptions& opt, const std::string& name,
-                         const CancelCheck& keep_going, bool with_samples) {
+                         const CancelCheck& keep_going, bool with_samples, bool with_map) {
   if (opt.samples_per_segment < 1 || opt.samples_per_segment > 100000)
     return Error{name + ": samples per segment must be in 1..100000, got " + std::to_string(opt.samples_per_segment)};
   if (!(opt.merge_tolerance >= 0) || !std::isfinite(opt.merge_tolerance))
@@ -437,11 +437,11 @@ Result<MeshResult> build(const Document& doc, const Rig& rig, const MeshOptions&
   if (!b.insert_samples(grid) || !b.refine()) return cancelled();
   b.extract_mesh();
   if (stop()) return cancelled();
-  if (with_samples && !b.map_samples()) {
+  if (with_map && !b.map_samples()) {
     if (!b.error.empty()) return Error{name + ": " + b.error};
     return cancelled();
   }
-  if (!with_samples) b.out.samples = SampleMap{};
+  if (!with_map) b.out.samples = SampleMap{};
   return std::move(b.out);
 }
 
@@ -449,12 +449,12 @@ Result<MeshResult> build(const Document& doc, const Rig& rig, const MeshOptions&
 
 Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const MeshOptions& opt,
                                    const std::string& name, const CancelCheck& keep_going) {
-  return build(doc, rig, opt, name, keep_going, true);
+  return build(doc, rig, opt, name, keep_going, true, true);
 }
 
 Result<BindMesh> build_mesh_only(const Document& doc, const Rig& rig, const MeshOptions& opt,
-                                 const std::string& name, const CancelCheck& keep_going) {
-  Result<MeshResult> r = build(doc, rig, opt, name, keep_going, false);
+                                 const std::string& name, const CancelCheck& keep_going, bool with_samples) {
+  Result<MeshResult> r = build(doc, rig, opt, name, keep_going, with_samples, false);
   if (!r) return r.error();
   return std::move(r->mesh);
 }

@@ -119,8 +119,11 @@ Result<MeshResult> build_bind_mesh(const Document& doc, const Rig& rig, const Me
 /// The domain triangulated with the handles, the cage and the boundary only, no curve samples
 /// (so no sample map), refined as build_bind_mesh refines: a coarse level whose weights start
 /// the solver on the fine one (BindOptions::multilevel_above_vertices).
+/// With `with_samples` the curve samples are merged into it as build_bind_mesh merges them
+/// (still without the sample map).
 Result<BindMesh> build_mesh_only(const Document& doc, const Rig& rig, const MeshOptions& options,
-                                 const std::string& name = "rig", const CancelCheck& keep_going = {});
+                                 const std::string& name = "rig", const CancelCheck& keep_going = {},
+                                 bool with_samples = false);
 
 /// Rebuilds SampleMap::matrix from triangle and bary (after loading).
 void rebuild_sample_matrix(SampleMap& map, int vertex_count, const Eigen::MatrixX3i& F);

@@ -2,9 +2,11 @@
 // the renderer, the rig and the editor read.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "dcshape/model/junction_structure.h"
 #include "dcshape/model/path.h"
 
 namespace dcshape {
@@ -15,6 +17,11 @@ struct Document {
   std::vector<Path> paths;
   /// Unknown attributes of the root / <curve_set> element, kept for a round trip.
   std::vector<KeptAttribute> kept_attributes;
+  /// The junction structure: set on load (from the file when dcshape wrote it, else found
+  /// from the geometry) and kept by every deformation and edit, so that the document saved
+  /// has the junctions it was opened with (model/junction_structure.h). Empty for a document
+  /// made in code: topology_of then finds it from the geometry.
+  std::optional<JunctionStructure> junctions;
 
   int segment_count() const;
   int closed_path_count(double tol = 0.5) const;

@@ -285,3 +285,84 @@ int Topology::smooth_joint_count() const {
 }
 
 }  // namespace dcshape
+
+namespace dcshape {
+
+JunctionStructure structure_of(const Topology& topology) {
+  JunctionStructure s;
+  s.junctions.reserve(topology.junctions.size());
+  for (const Junction& j : topology.junctions) {
+    // Pairs in one canonical order (each (lower, higher), sorted), as a file reads them back.
+    std::vector<std::pair<int, int>> pairs = j.smooth_pairs;
+    for (auto& [a, b] : pairs)
+      if (a > b) std::swap(a, b);
+    std::sort(pairs.begin(), pairs.end());
+    s.junctions.push_back({j.ends, std::move(pairs)});
+  }
+  s.joints = topology.joints;
+  return s;
+}
+
+Topology topology_of(const Document& doc, const JunctionOptions& options) {
+  if (!doc.junctions) return find_topology(doc, options);
+  Topology t;
+  t.junctions.reserve(doc.junctions->junctions.size());
+  for (const JunctionStructure::Meeting& m : doc.junctions->junctions) {
+    Junction j;
+    j.ends = m.ends;
+    j.smooth_pairs = m.smooth_pairs;
+    j.smooth = !m.smooth_pairs.empty() && 2 * m.smooth_pairs.size() == m.ends.size();
+    Vec2 sum{0, 0};
+    for (const PathEnd& e : m.ends) sum += end_position(doc, e);
+    j.position = m.ends.empty() ? sum : sum / double(m.ends.size());
+    t.junctions.push_back(std::move(j));
+  }
+  t.joints = doc.junctions->joints;
+  return t;
+}
+
+Status check_structure(const Document& doc, const JunctionStructure& s, double tolerance) {
+  const int np = int(doc.paths.size());
+  std::vector<char> used(2 * doc.paths.size(), 0);
+  for (std::size_t k = 0; k < s.junctions.size(); ++k) {
+    const JunctionStructure::Meeting& m = s.junctions[k];
+    const std::string at = "junction " + std::to_string(k) + ": ";
+    if (m.ends.size() < 2) return Error{at + "fewer than two ends"};
+    Vec2 sum{0, 0};
+    for (const PathEnd& e : m.ends) {
+      if (e.path < 0 || e.path >= np || doc.paths[std::size_t(e.path)].segment_count() < 1)
+        return Error{at + "names curve " + std::to_string(e.path + 1) + ", which is not a path"};
+      char& u = used[2 * std::size_t(e.path) + (e.at_end ? 1 : 0)];
+      if (u) return Error{at + "curve " + std::to_string(e.path + 1) + "'s " + (e.at_end ? "end" : "start") +
+                          " is in two junctions"};
+      u = 1;
+      sum += end_position(doc, e);
+    }
+    const Vec2 mean = sum / double(m.ends.size());
+    for (const PathEnd& e : m.ends)
+      if (distance(end_position(doc, e), mean) > tolerance)
+        return Error{at + "curve " + std::to_string(e.path + 1) + "'s " + (e.at_end ? "end" : "start") + " is " +
+                     std::to_string(distance(end_position(doc, e), mean)) + " px from the junction"};
+    std::vector<char> paired(m.ends.size(), 0);
+    for (const auto& [a, b] : m.smooth_pairs) {
+      if (a < 0 || b < 0 || a == b || std::size_t(a) >= m.ends.size() || std::size_t(b) >= m.ends.size() ||
+          paired[std::size_t(a)] || paired[std::size_t(b)])
+        return Error{at + "a smooth pair names ends it does not have"};
+      paired[std::size_t(a)] = paired[std::size_t(b)] = 1;
+    }
+  }
+  std::size_t expected = 0;
+  for (const Path& p : doc.paths) expected += std::size_t(std::max(0, p.segment_count() - 1));
+  if (s.joints.size() != expected)
+    return Error{"the joints: " + std::to_string(s.joints.size()) + " listed, the paths have " +
+                 std::to_string(expected)};
+  std::size_t k = 0;
+  for (int p = 0; p < np; ++p)
+    for (int i = 1; i < doc.paths[std::size_t(p)].segment_count(); ++i, ++k)
+      if (s.joints[k].path != p || s.joints[k].index != i)
+        return Error{"the joints: entry " + std::to_string(k) + " is not curve " + std::to_string(p + 1) + "'s joint " +
+                     std::to_string(i)};
+  return Status::success();
+}
+
+}  // namespace dcshape

@@ -5,24 +5,20 @@
 // different paths, and the two ends of a closed path. Each is classified smooth (the tangents
 // are collinear and opposite within an angle tolerance) or a corner. The refit of the global
 // deformation keeps C0 at all of them and C1 at the smooth ones; local editing keeps angles.
+// A loaded document carries its structure (junction_structure.h), which topology_of follows.
 #pragma once
 
 #include <vector>
 
 #include "dcshape/model/document.h"
+#include "dcshape/model/junction_structure.h"
+#include "dcshape/util/result.h"
 
 namespace dcshape {
 
 struct JunctionOptions {
   double distance_tolerance = 0.5;  ///< endpoints closer than this (pixels) form a junction
   double angle_tolerance_deg = 5.0; ///< tangents within this angle of collinear are smooth
-};
-
-/// One endpoint of a path.
-struct PathEnd {
-  int path = 0;
-  bool at_end = false;  ///< false: point 0 (u = 0); true: last point (u = m)
-  bool operator==(const PathEnd&) const = default;
 };
 
 /// Junctions with more ends than this (duplicated paths, in practice) are corners without
@@ -37,12 +33,6 @@ struct Junction {
   /// kMaxPairedEnds ends.
   std::vector<std::pair<int, int>> smooth_pairs;
   /// True when every end belongs to a smooth pair (two ends meeting smoothly, typically).
-  bool smooth = false;
-};
-
-struct Joint {
-  int path = 0;
-  int index = 0;  ///< the joint between segments index−1 and index; its point is points[3·index]
   bool smooth = false;
 };
 
@@ -61,5 +51,19 @@ Vec2 end_tangent(const Path& path, bool at_end);
 
 /// Finds junctions (spatial grid, O(n) expected) and classifies joints and junctions.
 Topology find_topology(const Document& doc, const JunctionOptions& options = {});
+
+/// The structure of a topology (its junctions' ends and smooth pairs, its joints).
+JunctionStructure structure_of(const Topology& topology);
+
+/// The topology of `doc` as everything that edits it should see it: its stored structure
+/// (Document::junctions), with positions and smooth flags from it and the current geometry,
+/// or, when it has none (a document made in code), find_topology(doc, options).
+Topology topology_of(const Document& doc, const JunctionOptions& options = {});
+
+/// Whether `s` can be the structure of `doc`: every end and joint names a path of it, each
+/// junction's ends lie within `tolerance` pixels of their mean, each end is in at most one
+/// junction and one smooth pair, and every joint of every path is listed once. Errors say
+/// which junction or joint does not fit.
+Status check_structure(const Document& doc, const JunctionStructure& s, double tolerance);
 
 }  // namespace dcshape

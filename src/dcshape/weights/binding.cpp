@@ -129,8 +129,12 @@ Result<BbwSolution> solve_weights(const Document& doc, const Rig& rig, const Bin
                                   const WeightsProgress& wp, int* coarse_vertices) {
   Eigen::MatrixXd guess;
   if (options.multilevel_above_vertices > 0 && mesh.V.rows() > options.multilevel_above_vertices) {
-    const MeshOptions& coarse = level;
-    Result<BindMesh> cm = build_mesh_only(doc, rig, coarse, name, keep_going);
+    // A much finer mesh than the default (the paper's, every sample a vertex) starts from the
+    // default mesh, samples and all: its supports are closer to the fine ones than the
+    // sample-free level's (poivron, every sample a vertex: 167 → 113 iterations at worst).
+    const bool ladder = mesh.V.rows() > 8000;
+    const MeshOptions coarse = ladder ? MeshOptions{} : level;
+    Result<BindMesh> cm = build_mesh_only(doc, rig, coarse, name, keep_going, ladder);
     if (!cm) return cm.error();
     if (cm->V.rows() < mesh.V.rows() * 3 / 5) {
       if (coarse_vertices) *coarse_vertices = int(cm->V.rows());
