@@ -309,7 +309,6 @@ std::string EditorApp::not_draggable(const std::string& what) const {
 }
 
 void EditorApp::cage_tool_input(Vec2 cm, double pick_radius) {
-  ImGuiIO& io = ImGui::GetIO();
   if (canvas_mouse_ && ImGui::IsMouseClicked(0)) {
     const int v = draft_.empty() ? session_->cage_vertex_at(cm, pick_radius) : -1;
     if (v >= 0) {

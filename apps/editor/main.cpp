@@ -1,6 +1,9 @@
 // dcshape-editor [FILE] [--rig RIG.json] [--replay EVENTS.json --screenshot OUT.png]
 // [--record EVENTS.json] [--frame-stats STATS.json] [--preview-scale S] [--recovery-dir DIR]
 // [--autosave-interval S]: the interactive editor (Dear ImGui over GLFW and OpenGL 3.3).
+//
+// Index: options · the window · fast key taps (KeyLatch) · a replay's devices · recording ·
+// frame statistics · screenshot · the loop (waiting for events when nothing moves) · main.
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
@@ -9,19 +12,26 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "dcshape/edit/replay.h"
 #include "dcshape/formats/atomic_file.h"
-#include <chrono>
-#include <nlohmann/json.hpp>
 #include "dcshape/render/image.h"
 #include "editor_app.h"
 
 namespace {
 
 using dcshape::ReplayEvent;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  std::string file, rig, replay, screenshot, record, stats, recovery_dir;
+  int width = 1280, height = 800;
+  double preview_scale = 0, autosave_interval = 30.0;
+};
 
 int key_code(const std::string& name) {
   if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
@@ -38,7 +48,6 @@ int key_code(const std::string& name) {
   return it == named.end() ? -1 : it->second;
 }
 
-// Input state a replay writes into ImGui's IO every frame, in place of the devices.
 // The keys a replay can name (the README's shortcut table), for recording.
 const std::vector<std::pair<std::string, int>>& named_keys() {
   static const std::vector<std::pair<std::string, int>> keys = [] {
@@ -58,11 +67,107 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
 }
 
-// Per-frame times for --frame-stats: the FPS-while-dragging benchmark.
+// Fast key taps. Dear ImGui 1.86 reads the keys' state once a frame, so a key pressed and
+// released between two frames (a fast typist at 15–25 frames a second, `xdotool key`) was seen
+// one time in three. The latch records every press and holds the key down for the frame after
+// it; modifiers the same way, so a quick Ctrl+S saves.
+struct KeyLatch {
+  GLFWkeyfun imgui_callback = nullptr;
+  std::vector<int> pressed;  // since the last frame
+  std::vector<int> held;     // held down by the latch in the current frame
+};
+KeyLatch g_latch;
+
+void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  if (g_latch.imgui_callback) g_latch.imgui_callback(w, key, scancode, action, mods);
+  if (action == GLFW_PRESS && key >= 0 && key < 512) g_latch.pressed.push_back(key);
+}
+
+void latch_keys(GLFWwindow* window) {
+  ImGuiIO& io = ImGui::GetIO();
+  for (int k : g_latch.held) io.KeysDown[k] = glfwGetKey(window, k) == GLFW_PRESS;
+  g_latch.held.clear();
+  for (int k : g_latch.pressed)
+    if (!io.KeysDown[k]) {
+      io.KeysDown[k] = true;
+      g_latch.held.push_back(k);
+    }
+  g_latch.pressed.clear();
+  io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
+  io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
+  io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
+  io.KeySuper = io.KeysDown[GLFW_KEY_LEFT_SUPER] || io.KeysDown[GLFW_KEY_RIGHT_SUPER];
+}
+
+// A replay's devices: its events of frame `frame`, written into ImGui's IO where the GLFW
+// backend writes the real devices' state. Returns the seconds of an idle event of this frame
+// (0 if none).
+struct ReplayInput {
+  dcshape::Vec2 mouse{-1, -1};
+  bool down[3] = {false, false, false};
+  std::vector<int> release;
+  bool ctrl = false, shift = false, alt = false;
+};
+
+double apply_replay_frame(const dcshape::Replay& replay, std::size_t& next, int frame, ReplayInput& in,
+                          const dcshape::editor::EditorApp& editor) {
+  ImGuiIO& io = ImGui::GetIO();
+  for (int k : in.release) io.KeysDown[k] = false;
+  in.release.clear();
+  float wheel = 0;
+  double idle = 0;
+  while (next < replay.events.size() && replay.events[next].frame == frame) {
+    const ReplayEvent& e = replay.events[next++];
+    if (e.has_pos) in.mouse = e.canvas ? editor.view().to_window(e.pos) : e.pos;
+    switch (e.type) {
+      case ReplayEvent::Type::kMouseMove: break;
+      case ReplayEvent::Type::kMouseDown: in.down[e.button] = true; break;
+      case ReplayEvent::Type::kMouseUp: in.down[e.button] = false; break;
+      case ReplayEvent::Type::kScroll: wheel += float(e.delta); break;
+      case ReplayEvent::Type::kIdle: idle += e.seconds; break;
+      case ReplayEvent::Type::kKey: {
+        const int k = key_code(e.key);
+        io.KeysDown[k] = true;
+        in.release.push_back(k);
+        break;
+      }
+    }
+    if (e.type != ReplayEvent::Type::kIdle) {
+      in.ctrl = e.ctrl;
+      in.shift = e.shift;
+      in.alt = e.alt;
+    }
+  }
+  io.MousePos = ImVec2(float(in.mouse.x), float(in.mouse.y));
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.down[b];
+  io.MouseWheel = wheel;
+  io.KeyCtrl = in.ctrl;
+  io.KeyShift = in.shift;
+  io.KeyAlt = in.alt;
+  return idle;
+}
+
+void record_frame(dcshape::editor::EditorApp& editor) {
+  const ImGuiIO& io = ImGui::GetIO();
+  dcshape::InputFrame rec;
+  rec.mouse = {io.MousePos.x, io.MousePos.y};
+  for (int b = 0; b < 3; ++b) rec.down[b] = io.MouseDown[b];
+  rec.wheel = io.MouseWheel;
+  for (const auto& [name, code] : named_keys())
+    if (ImGui::IsKeyPressed(code, false)) rec.keys.push_back(name);
+  rec.ctrl = io.KeyCtrl;
+  rec.shift = io.KeyShift;
+  rec.alt = io.KeyAlt;
+  editor.record(rec);
+}
+
+// Per-frame figures for --frame-stats: the FPS-while-dragging benchmark, and what the tests
+// read (the status message, frames drawn while idle).
 struct FrameStats {
   struct Frame {
-    double ms, render_ms, update_ms;
-    bool dragging, preview;
+    double t, ms, render_ms, update_ms;
+    bool dragging, preview, idle;
+    std::string status;
   };
   std::vector<Frame> frames;
 
@@ -72,10 +177,12 @@ struct FrameStats {
     j["preview_scale"] = preview_scale;
     nlohmann::json fr = nlohmann::json::array();
     std::vector<double> drag;
+    int idle = 0;
     for (const Frame& f : frames) {
-      fr.push_back({{"ms", f.ms}, {"render_ms", f.render_ms}, {"update_ms", f.update_ms}, {"dragging", f.dragging},
-                    {"preview", f.preview}});
+      fr.push_back({{"t", f.t}, {"ms", f.ms}, {"render_ms", f.render_ms}, {"update_ms", f.update_ms},
+                    {"dragging", f.dragging}, {"preview", f.preview}, {"idle", f.idle}, {"status", f.status}});
       if (f.dragging) drag.push_back(f.ms);
+      idle += f.idle;
     }
     j["frames"] = fr;
     std::sort(drag.begin(), drag.end());
@@ -83,80 +190,28 @@ struct FrameStats {
     j["dragging_frames"] = drag.size();
     j["dragging_median_ms"] = med;
     j["dragging_fps"] = med > 0 ? 1000.0 / med : 0.0;
+    j["idle_frames"] = idle;
     return dcshape::write_file_atomically(path, j.dump(1) + "\n");
   }
 };
 
-struct ReplayInput {
-  dcshape::Vec2 mouse{-1, -1};
-  bool down[3] = {false, false, false};
-  float wheel = 0;
-  std::vector<int> keys_down, release;
-  bool ctrl = false, shift = false, alt = false;
-};
+dcshape::Status write_screenshot(const std::string& path, int fw, int fh) {
+  dcshape::Image8 shot{fw, fh, 3, std::vector<std::uint8_t>(std::size_t(fw) * fh * 3)};
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, fw, fh, GL_RGB, GL_UNSIGNED_BYTE, shot.data.data());
+  for (int y = 0; y < fh / 2; ++y)
+    std::swap_ranges(shot.data.begin() + std::ptrdiff_t(y) * fw * 3, shot.data.begin() + std::ptrdiff_t(y + 1) * fw * 3,
+                     shot.data.begin() + std::ptrdiff_t(fh - 1 - y) * fw * 3);
+  return dcshape::write_png(shot, path);
+}
 
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"dcshape-editor: reshape diffusion curve images interactively"};
-  std::string file, rig, replay_path, screenshot, record_path, stats_path, recovery_dir;
-  int width = 1280, height = 800;
-  double preview_scale = 0, autosave_interval = 30.0;
-  app.add_option("FILE", file, "CurveSetXML or SceneXML file to open");
-  app.add_option("--rig", rig, "Point handles to start with (a rig file)");
-  app.add_option("--replay", replay_path, "Play recorded input events (JSON), then exit");
-  app.add_option("--screenshot", screenshot, "With --replay: write the window as a PNG at the end");
-  app.add_option("--record", record_path, "Record the input from the first frame to a replay file (written at exit)");
-  app.add_option("--frame-stats", stats_path,
-                 "Write every frame's time and what it did (dragging, preview) as JSON at exit (the FPS benchmark)");
-  app.add_option("--preview-scale", preview_scale,
-                 "Resolution of the image while dragging, relative to full size (default 0: about 256x256 pixels, at most half size)")
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--recovery-dir", recovery_dir, "Folder of the autosaves (default: $DCSHAPE_RECOVERY_DIR, else ~/.local/state/dcshape/recovery)");
-  app.add_option("--autosave-interval", autosave_interval,
-                 "Seconds between autosaves during a drag (every completed step is autosaved too); 0: no autosave")
-      ->check(CLI::Range(0.0, 86400.0));
-  app.add_option("--width", width, "Window width")->check(CLI::Range(64, 8192));
-  app.add_option("--height", height, "Window height")->check(CLI::Range(64, 8192));
-  CLI11_PARSE(app, argc, argv);
-
-  dcshape::Replay replay;
-  const bool replaying = !replay_path.empty();
-  if (replaying) {
-    dcshape::Result<dcshape::Replay> r = dcshape::read_replay(replay_path);
-    if (!r) {
-      std::fprintf(stderr, "dcshape-editor: error: %s\n", r.error().message.c_str());
-      return 1;
-    }
-    replay = *r;
-    width = replay.width;
-    height = replay.height;
-    for (const ReplayEvent& e : replay.events)
-      if (e.type == ReplayEvent::Type::kKey && key_code(e.key) < 0) {
-        std::fprintf(stderr, "dcshape-editor: error: %s: unknown key '%s' (see the README's shortcut table)\n",
-                     replay_path.c_str(), e.key.c_str());
-        return 1;
-      }
-  } else if (!screenshot.empty()) {
-    std::fprintf(stderr, "dcshape-editor: error: --screenshot needs --replay\n");
-    return 2;
-  }
-
-  if (!glfwInit()) {
-    std::fprintf(stderr, "dcshape-editor: error: cannot open a window (no display? try xvfb-run)\n");
-    return 1;
-  }
+GLFWwindow* open_window(int width, int height, bool replaying) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_RESIZABLE, replaying ? GLFW_FALSE : GLFW_TRUE);
   GLFWwindow* window = glfwCreateWindow(width, height, "dcshape editor", nullptr, nullptr);
-  if (!window) {
-    std::fprintf(stderr, "dcshape-editor: error: cannot create an OpenGL 3.3 window\n");
-    glfwTerminate();
-    return 1;
-  }
+  if (!window) return nullptr;
   glfwMakeContextCurrent(window);
   glfwSwapInterval(replaying ? 0 : 1);
   IMGUI_CHECKVERSION();
@@ -164,135 +219,158 @@ int main(int argc, char** argv) {
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  g_latch.imgui_callback = glfwSetKeyCallback(window, on_key);  // after ImGui's, calling it
   glfwSetDropCallback(window, on_drop);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+  return window;
+}
 
+int fail(const std::string& message) {
+  std::fprintf(stderr, "dcshape-editor: error: %s\n", message.c_str());
+  return 1;
+}
+
+// The frame loop. Without a replay it waits for events whenever nothing moves (a user's idle
+// editor draws nothing: EditorApp::animating), drawing two more frames after each wake for
+// ImGui's hover states to settle. A replay runs its frames as fast as they go, on a clock of
+// 1/60 s a frame; its "idle" events hand the window to the waiting loop for real seconds.
+int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o, const dcshape::Replay& replay) {
+  const bool replaying = !o.replay.empty();
+  FrameStats stats;
+  ReplayInput in;
+  std::size_t next_event = 0;
+  int settle = 0, frame = 0, replay_frame = 0, extra_frames = 2;  // replay frames stop while idle
+  const Clock::time_point start = Clock::now();
+  Clock::time_point idle_until = start;
+  if (replaying) editor.set_clock([&replay_frame] { return replay_frame / 60.0; });
+  int status = 0;
+  for (; !editor.wants_quit(); ++frame) {
+    const bool idling = Clock::now() < idle_until;
+    if (!replaying || idling) {
+      if (extra_frames > 0) {
+        glfwPollEvents();
+        --extra_frames;
+      } else {
+        double wait = 0;
+        const bool moving = editor.animating(&wait);
+        const double until_idle_ends = std::chrono::duration<double>(idle_until - Clock::now()).count();
+        if (replaying) wait = moving ? std::min(wait, until_idle_ends) : until_idle_ends;
+        if (moving || replaying) glfwWaitEventsTimeout(std::clamp(wait, 0.0, 0.5));
+        else glfwWaitEvents();
+        extra_frames = 2;
+      }
+    } else {
+      glfwPollEvents();
+    }
+    const Clock::time_point frame_start = Clock::now();
+    if (glfwWindowShouldClose(window)) {
+      // Closing the window asks about unsaved changes first.
+      glfwSetWindowShouldClose(window, GLFW_FALSE);
+      editor.request_quit();
+    }
+    for (const std::string& p : g_dropped) editor.request_open(p);
+    g_dropped.clear();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    if (!replaying) latch_keys(window);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    if (replaying && !idling) {
+      const double idle = apply_replay_frame(replay, next_event, replay_frame, in, editor);
+      if (idle > 0) idle_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(idle));
+    }
+    ImGui::NewFrame();
+    if (editor.recording()) record_frame(editor);
+    editor.frame(fw, fh);
+    ImGui::Render();
+    glViewport(0, 0, fw, fh);
+    glClearColor(0.2f, 0.2f, 0.22f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (replaying && !idling && Clock::now() >= idle_until) {
+      // A patient user: a bind started by this frame has finished before the next one.
+      if (editor.session()->bind_state() == dcshape::BindState::kRunning) editor.session()->wait_for_bind();
+      if (next_event >= replay.events.size() && !editor.busy() && ++settle > 3) {
+        if (!o.screenshot.empty())
+          if (dcshape::Status s = write_screenshot(o.screenshot, fw, fh); !s) status = fail(s.error().message);
+        break;
+      }
+      if (replay_frame > replay.last_frame() + 100000) {
+        status = fail("the replay did not settle");
+        break;
+      }
+    }
+    glfwSwapBuffers(window);
+    if (replaying && !idling) ++replay_frame;
+    if (!o.stats.empty())
+      stats.frames.push_back({std::chrono::duration<double>(frame_start - start).count(),
+                              std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count(),
+                              editor.last_render_ms(), editor.session()->last_update_ms(), editor.dragging(),
+                              editor.showing_preview(), idling, editor.status_message()});
+  }
+  if (editor.recording())
+    if (dcshape::Status s = editor.stop_recording(); !s) status = fail(s.error().message);
+  if (!o.stats.empty())
+    if (dcshape::Status s = stats.write(o.stats, o.width, o.height, o.preview_scale); !s) status = fail(s.error().message);
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dcshape-editor: reshape diffusion curve images interactively"};
+  Options o;
+  app.add_option("FILE", o.file, "CurveSetXML or SceneXML file to open");
+  app.add_option("--rig", o.rig, "Point handles to start with (a rig file)");
+  app.add_option("--replay", o.replay, "Play recorded input events (JSON), then exit");
+  app.add_option("--screenshot", o.screenshot, "With --replay: write the window as a PNG at the end");
+  app.add_option("--record", o.record, "Record the input from the first frame to a replay file (written at exit)");
+  app.add_option("--frame-stats", o.stats,
+                 "Write every frame's time, status message and what it did (dragging, preview, idle) as JSON at exit");
+  app.add_option("--preview-scale", o.preview_scale,
+                 "Resolution of the image while dragging, relative to full size (default 0: about 256x256 pixels, at most half size)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--recovery-dir", o.recovery_dir, "Folder of the autosaves (default: $DCSHAPE_RECOVERY_DIR, else ~/.local/state/dcshape/recovery)");
+  app.add_option("--autosave-interval", o.autosave_interval,
+                 "Seconds between autosaves during a drag (every completed step is autosaved too); 0: no autosave")
+      ->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--width", o.width, "Window width")->check(CLI::Range(64, 8192));
+  app.add_option("--height", o.height, "Window height")->check(CLI::Range(64, 8192));
+  CLI11_PARSE(app, argc, argv);
+
+  dcshape::Replay replay;
+  const bool replaying = !o.replay.empty();
+  if (replaying) {
+    dcshape::Result<dcshape::Replay> r = dcshape::read_replay(o.replay);
+    if (!r) return fail(r.error().message);
+    replay = *r;
+    o.width = replay.width;
+    o.height = replay.height;
+    for (const ReplayEvent& e : replay.events)
+      if (e.type == ReplayEvent::Type::kKey && key_code(e.key) < 0)
+        return fail(o.replay + ": unknown key '" + e.key + "' (see the README's shortcut table)");
+  } else if (!o.screenshot.empty()) {
+    std::fprintf(stderr, "dcshape-editor: error: --screenshot needs --replay\n");
+    return 2;
+  }
+
+  if (!glfwInit()) return fail("cannot open a window (no display? try xvfb-run)");
+  GLFWwindow* window = open_window(o.width, o.height, replaying);
+  if (!window) {
+    glfwTerminate();
+    return fail("cannot create an OpenGL 3.3 window");
+  }
   int status = 0;
   {
     dcshape::editor::EditorApp editor(
-        recovery_dir.empty() ? dcshape::RecoveryStore() : dcshape::RecoveryStore(recovery_dir), autosave_interval);
-    editor.set_preview_scale(preview_scale);
-    if (!record_path.empty()) editor.start_recording(width, height, record_path);
-    FrameStats stats;
-    if (!file.empty())
-      if (dcshape::Status s = editor.open(file); !s) {
-        std::fprintf(stderr, "dcshape-editor: error: %s\n", s.error().message.c_str());
-        status = 1;
-      }
-    if (status == 0 && !rig.empty())
-      if (dcshape::Status s = editor.load_rig(rig); !s) {
-        std::fprintf(stderr, "dcshape-editor: error: %s\n", s.error().message.c_str());
-        status = 1;
-      }
-    ReplayInput in;
-    std::size_t next_event = 0;
-    int settle = 0;
-    for (int frame = 0; status == 0 && !editor.wants_quit(); ++frame) {
-      const auto frame_start = std::chrono::steady_clock::now();
-      glfwPollEvents();
-      if (glfwWindowShouldClose(window)) {
-        // Closing the window asks about unsaved changes first.
-        glfwSetWindowShouldClose(window, GLFW_FALSE);
-        editor.request_quit();
-      }
-      for (const std::string& p : g_dropped) editor.request_open(p);
-      g_dropped.clear();
-      int fw = 0, fh = 0;
-      glfwGetFramebufferSize(window, &fw, &fh);
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      if (replaying) {
-        // The replay's devices: this frame's events, written where the GLFW backend writes.
-        ImGuiIO& io = ImGui::GetIO();
-        for (int k : in.release) io.KeysDown[k] = false;
-        in.release.clear();
-        in.wheel = 0;
-        while (next_event < replay.events.size() && replay.events[next_event].frame == frame) {
-          const ReplayEvent& e = replay.events[next_event++];
-          if (e.has_pos) in.mouse = e.canvas ? editor.view().to_window(e.pos) : e.pos;
-          switch (e.type) {
-            case ReplayEvent::Type::kMouseMove: break;
-            case ReplayEvent::Type::kMouseDown: in.down[e.button] = true; break;
-            case ReplayEvent::Type::kMouseUp: in.down[e.button] = false; break;
-            case ReplayEvent::Type::kScroll: in.wheel += float(e.delta); break;
-            case ReplayEvent::Type::kKey: {
-              const int k = key_code(e.key);
-              io.KeysDown[k] = true;
-              in.release.push_back(k);
-              break;
-            }
-          }
-          in.ctrl = e.ctrl;
-          in.shift = e.shift;
-          in.alt = e.alt;
-        }
-        io.MousePos = ImVec2(float(in.mouse.x), float(in.mouse.y));
-        for (int b = 0; b < 3; ++b) io.MouseDown[b] = in.down[b];
-        io.MouseWheel = in.wheel;
-        io.KeyCtrl = in.ctrl;
-        io.KeyShift = in.shift;
-        io.KeyAlt = in.alt;
-      }
-      ImGui::NewFrame();
-      if (editor.recording()) {
-        const ImGuiIO& io = ImGui::GetIO();
-        dcshape::InputFrame rec;
-        rec.mouse = {io.MousePos.x, io.MousePos.y};
-        for (int b = 0; b < 3; ++b) rec.down[b] = io.MouseDown[b];
-        rec.wheel = io.MouseWheel;
-        for (const auto& [name, code] : named_keys())
-          if (ImGui::IsKeyPressed(code, false)) rec.keys.push_back(name);
-        rec.ctrl = io.KeyCtrl;
-        rec.shift = io.KeyShift;
-        rec.alt = io.KeyAlt;
-        editor.record(rec);
-      }
-      editor.frame(fw, fh);
-      ImGui::Render();
-      glViewport(0, 0, fw, fh);
-      glClearColor(0.2f, 0.2f, 0.22f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      if (replaying) {
-        // A patient user: a bind started by this frame has finished before the next one.
-        if (editor.session()->bind_state() == dcshape::BindState::kRunning) editor.session()->wait_for_bind();
-        if (next_event >= replay.events.size() && !editor.busy() && ++settle > 3) {
-          if (!screenshot.empty()) {
-            dcshape::Image8 shot{fw, fh, 3, std::vector<std::uint8_t>(std::size_t(fw) * fh * 3)};
-            glPixelStorei(GL_PACK_ALIGNMENT, 1);
-            glReadPixels(0, 0, fw, fh, GL_RGB, GL_UNSIGNED_BYTE, shot.data.data());
-            for (int y = 0; y < fh / 2; ++y)
-              std::swap_ranges(shot.data.begin() + std::ptrdiff_t(y) * fw * 3, shot.data.begin() + std::ptrdiff_t(y + 1) * fw * 3,
-                               shot.data.begin() + std::ptrdiff_t(fh - 1 - y) * fw * 3);
-            if (dcshape::Status s = dcshape::write_png(shot, screenshot); !s) {
-              std::fprintf(stderr, "dcshape-editor: error: %s\n", s.error().message.c_str());
-              status = 1;
-            }
-          }
-          break;
-        }
-        if (frame > replay.last_frame() + 100000) {
-          std::fprintf(stderr, "dcshape-editor: error: the replay did not settle\n");
-          status = 1;
-          break;
-        }
-      }
-      glfwSwapBuffers(window);
-      if (!stats_path.empty())
-        stats.frames.push_back({std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count(),
-                                editor.last_render_ms(), editor.session()->last_update_ms(), editor.dragging(),
-                                editor.showing_preview()});
-    }
-    if (editor.recording())
-      if (dcshape::Status s = editor.stop_recording(); !s) {
-        std::fprintf(stderr, "dcshape-editor: error: %s\n", s.error().message.c_str());
-        status = 1;
-      }
-    if (!stats_path.empty())
-      if (dcshape::Status s = stats.write(stats_path, width, height, preview_scale); !s) {
-        std::fprintf(stderr, "dcshape-editor: error: %s\n", s.error().message.c_str());
-        status = 1;
-      }
+        o.recovery_dir.empty() ? dcshape::RecoveryStore() : dcshape::RecoveryStore(o.recovery_dir), o.autosave_interval);
+    editor.set_preview_scale(o.preview_scale);
+    if (!o.record.empty()) editor.start_recording(o.width, o.height, o.record);
+    if (!o.file.empty())
+      if (dcshape::Status s = editor.open(o.file); !s) status = fail(s.error().message);
+    if (status == 0 && !o.rig.empty())
+      if (dcshape::Status s = editor.load_rig(o.rig); !s) status = fail(s.error().message);
+    if (status == 0) status = run(window, editor, o, replay);
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

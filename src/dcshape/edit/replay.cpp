@@ -52,7 +52,8 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
     else if (type == "mouse_up") ev.type = ReplayEvent::Type::kMouseUp;
     else if (type == "scroll") ev.type = ReplayEvent::Type::kScroll;
     else if (type == "key") ev.type = ReplayEvent::Type::kKey;
-    else return bad(where + ".type", "expected mouse_move, mouse_down, mouse_up, scroll or key");
+    else if (type == "idle") ev.type = ReplayEvent::Type::kIdle;
+    else return bad(where + ".type", "expected mouse_move, mouse_down, mouse_up, scroll, key or idle");
     for (const char* k : {"pos", "canvas"}) {
       if (!e.contains(k)) continue;
       const json& p = e[k];
@@ -74,6 +75,12 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
     if (e.contains("delta")) {
       if (!e["delta"].is_number() || !std::isfinite(e["delta"].get<double>())) return bad(where + ".delta", "expected a number");
       ev.delta = e["delta"].get<double>();
+    }
+    if (ev.type == ReplayEvent::Type::kIdle) {
+      if (!e.contains("seconds") || !e["seconds"].is_number() || !(e["seconds"].get<double>() >= 0) ||
+          !(e["seconds"].get<double>() <= 60))
+        return bad(where + ".seconds", "expected a number of seconds in 0..60");
+      ev.seconds = e["seconds"].get<double>();
     }
     if (ev.type == ReplayEvent::Type::kKey) {
       if (!e.contains("key") || !e["key"].is_string() || e["key"].get<std::string>().empty())
@@ -101,7 +108,7 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
 
 std::string write_replay(const Replay& replay) {
   using nlohmann::json;
-  static const char* types[] = {"mouse_move", "mouse_down", "mouse_up", "scroll", "key"};
+  static const char* types[] = {"mouse_move", "mouse_down", "mouse_up", "scroll", "key", "idle"};
   static const char* buttons[] = {"left", "right", "middle"};
   std::string out = "{\"version\": 1, \"window\": [" + std::to_string(replay.width) + ", " +
                     std::to_string(replay.height) + "], \"events\": [";
@@ -114,6 +121,7 @@ std::string write_replay(const Replay& replay) {
     if (e.type == ReplayEvent::Type::kMouseDown || e.type == ReplayEvent::Type::kMouseUp) j["button"] = buttons[e.button];
     if (e.type == ReplayEvent::Type::kScroll) j["delta"] = e.delta;
     if (e.type == ReplayEvent::Type::kKey) j["key"] = e.key;
+    if (e.type == ReplayEvent::Type::kIdle) j["seconds"] = e.seconds;
     json mods = json::array();
     if (e.ctrl) mods.push_back("ctrl");
     if (e.shift) mods.push_back("shift");

@@ -5,10 +5,13 @@
 // ReplayRecorder (input states frame by frame → events: the editor's "Record input").
 //
 // {"version": 1, "window": [w, h], "events": [{"frame": n, "type": "mouse_move" | "mouse_down" |
-//  "mouse_up" | "scroll" | "key", "pos": [x, y] | "canvas": [x, y], "button": "left" | "right" |
-//  "middle", "delta": dy, "key": "Z", "mods": ["ctrl", "shift", "alt"]}]}
+//  "mouse_up" | "scroll" | "key" | "idle", "pos": [x, y] | "canvas": [x, y], "button": "left" |
+//  "right" | "middle", "delta": dy, "key": "Z", "mods": ["ctrl", "shift", "alt"],
+//  "seconds": s}]}
 // Positions are window pixels ("pos") or canvas pixels ("canvas", mapped through the view at
-// that frame). Frames count from 0; events of a frame apply in file order.
+// that frame). Frames count from 0; events of a frame apply in file order. "idle" hands the
+// window to the editor's own event loop for `seconds` of real time with no input (it waits
+// for events as it does for a user; --frame-stats counts the frames it draws meanwhile).
 #pragma once
 
 #include <string>
@@ -20,7 +23,7 @@
 namespace dcshape {
 
 struct ReplayEvent {
-  enum class Type { kMouseMove, kMouseDown, kMouseUp, kScroll, kKey };
+  enum class Type { kMouseMove, kMouseDown, kMouseUp, kScroll, kKey, kIdle };
   int frame = 0;
   Type type = Type::kMouseMove;
   bool has_pos = false;     ///< a position is given
@@ -28,6 +31,7 @@ struct ReplayEvent {
   Vec2 pos;
   int button = 0;           ///< 0 left, 1 right, 2 middle
   double delta = 0;         ///< scroll: wheel steps, positive zooms in
+  double seconds = 0;       ///< idle: how long, real seconds (0..60)
   std::string key;          ///< key name as in the README's shortcut table ("Z", "Delete", "F1")
   bool ctrl = false, shift = false, alt = false;
 };
