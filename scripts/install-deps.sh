@@ -6,14 +6,15 @@ set -euo pipefail
 # What the library, the command-line tool, the tests and the benchmarks build with, and the
 # fuzzers (scripts/fuzz.sh): clang, its libFuzzer and sanitizer runtimes (libclang-rt-dev), and
 # llvm-symbolizer (llvm) for readable crash stacks; the editor: Dear ImGui (with its GLFW and
-# OpenGL 3 backends), GLFW, OpenGL, and Xvfb with Mesa's software OpenGL for headless replays.
+# OpenGL 3 backends), GLFW, OpenGL, and Xvfb with Mesa's software OpenGL for headless replays;
+# xdotool types real X key events at the editor in one test (fast key taps).
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
   libgtest-dev libbenchmark-dev
   clang libclang-rt-dev llvm
-  libimgui-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth
+  libimgui-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
 )
 
 missing=()

@@ -231,7 +231,7 @@ int fail(const std::string& message) {
 }
 
 // The frame loop. Without a replay it waits for events whenever nothing moves (a user's idle
-// editor draws nothing: EditorApp::animating), drawing two more frames after each wake for
+// editor draws nothing: EditorApp::animating), drawing one more frame after each wake for
 // ImGui's hover states to settle. A replay runs its frames as fast as they go, on a clock of
 // 1/60 s a frame; its "idle" events hand the window to the waiting loop for real seconds.
 int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o, const dcshape::Replay& replay) {
@@ -255,9 +255,9 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
         const bool moving = editor.animating(&wait);
         const double until_idle_ends = std::chrono::duration<double>(idle_until - Clock::now()).count();
         if (replaying) wait = moving ? std::min(wait, until_idle_ends) : until_idle_ends;
-        if (moving || replaying) glfwWaitEventsTimeout(std::clamp(wait, 0.0, 0.5));
+        if (moving || replaying) glfwWaitEventsTimeout(std::clamp(wait, 0.0, 10.0));
         else glfwWaitEvents();
-        extra_frames = 2;
+        extra_frames = 1;  // the frame woken, and one more for ImGui's hover state
       }
     } else {
       glfwPollEvents();
@@ -308,7 +308,9 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
                               editor.last_render_ms(), editor.session()->last_update_ms(), editor.dragging(),
                               editor.showing_preview(), idling, editor.status_message()});
   }
-  if (editor.recording())
+  // A recording started with --record is written at exit; one started from the menu and not
+  // stopped was never given a file: it ends with the editor.
+  if (editor.recording() && !o.record.empty())
     if (dcshape::Status s = editor.stop_recording(); !s) status = fail(s.error().message);
   if (!o.stats.empty())
     if (dcshape::Status s = stats.write(o.stats, o.width, o.height, o.preview_scale); !s) status = fail(s.error().message);

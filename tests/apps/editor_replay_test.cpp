@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <thread>
 
 #include "common/run_cli.h"
@@ -192,6 +193,226 @@ TEST_F(EditorReplay, RecordingReplaysToTheSameFile) {
   fs::copy_file(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml", dir_ / "p.xml", fs::copy_options::overwrite_existing);
   ASSERT_EQ(run_editor(rec, ""), 0) << slurp((dir_ / "err.txt").string());
   EXPECT_EQ(slurp((dir_ / "p.xml").string()), first);
+}
+
+
+// Replay events written by hand: a click, a key, a move.
+ReplayEvent at_canvas(int frame, ReplayEvent::Type type, Vec2 pos, bool shift = false) {
+  ReplayEvent e;
+  e.frame = frame;
+  e.type = type;
+  e.has_pos = e.canvas = true;
+  e.pos = pos;
+  e.shift = shift;
+  return e;
+}
+ReplayEvent key_at(int frame, const std::string& key, bool ctrl = false) {
+  ReplayEvent e;
+  e.frame = frame;
+  e.type = ReplayEvent::Type::kKey;
+  e.key = key;
+  e.ctrl = ctrl;
+  return e;
+}
+void click_at(std::vector<ReplayEvent>& ev, int frame, Vec2 pos) {
+  ev.push_back(at_canvas(frame, ReplayEvent::Type::kMouseMove, pos));
+  ev.push_back(at_canvas(frame + 1, ReplayEvent::Type::kMouseDown, pos));
+  ev.push_back(at_canvas(frame + 2, ReplayEvent::Type::kMouseUp, pos));
+}
+std::string write_events(const fs::path& path, std::vector<ReplayEvent> events, int w = 1000, int h = 700) {
+  Replay r;
+  r.width = w;
+  r.height = h;
+  r.events = std::move(events);
+  std::stable_sort(r.events.begin(), r.events.end(), [](const ReplayEvent& a, const ReplayEvent& b) { return a.frame < b.frame; });
+  std::ofstream(path) << write_replay(r);
+  return path.string();
+}
+
+TEST_F(EditorReplay, StatusMessagesEndWithTheirActionOrFade) {
+  // Add a handle ("added handle 0"), drag a curve in the local edit tool, then wait: nothing is
+  // left in the status bar about either (messages fade after 4 s, 240 frames of a replay's
+  // clock; a drag is the bar's activity while it lasts, never a message).
+  std::vector<ReplayEvent> ev;
+  click_at(ev, 2, {200, 200});
+  ev.push_back(key_at(10, "L"));
+  ev.push_back(at_canvas(12, ReplayEvent::Type::kMouseMove, {300, 100}));
+  ev.push_back(at_canvas(13, ReplayEvent::Type::kMouseDown, {300, 100}));
+  ev.push_back(at_canvas(14, ReplayEvent::Type::kMouseMove, {306, 95}));
+  ev.push_back(at_canvas(15, ReplayEvent::Type::kMouseUp, {306, 95}));
+  ev.push_back(at_canvas(400, ReplayEvent::Type::kMouseMove, {306, 95}));
+  const std::string replay = write_events(dir_ / "status.json", ev);
+  const std::string stats = (dir_ / "stats.json").string();
+  ASSERT_EQ(std::system(editor_command(replay, "", "p.xml", "--frame-stats '" + stats + "'").c_str()), 0)
+      << slurp((dir_ / "err.txt").string());
+  const nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  const nlohmann::json& f = j["frames"];
+  ASSERT_GT(f.size(), 300u);
+  int added = -1;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (added < 0 && f[i]["status"].get<std::string>() == "added handle 0") added = int(i);
+  ASSERT_GE(added, 0) << "no frame said 'added handle 0'";
+  EXPECT_EQ(f[std::size_t(added + 100)]["status"], "added handle 0");  // still there 1.7 s later
+  for (std::size_t i = std::size_t(added) + 250; i < f.size(); ++i)
+    EXPECT_EQ(f[i]["status"], "") << "frame " << i;
+  for (const nlohmann::json& fr : f) EXPECT_EQ(fr["status"].get<std::string>().find("dragging"), std::string::npos);
+}
+
+TEST_F(EditorReplay, GizmoTurnEqualsDeformWithTheSameRotation) {
+  // At 100 %, three handles; the last one added is selected. Its gizmo ring (34 px) is grabbed
+  // below it (90°) and dragged to 135° with Shift: a turn of 45° exactly, one step; then Ctrl+S.
+  std::vector<ReplayEvent> ev;
+  ev.push_back(key_at(1, "1"));
+  click_at(ev, 3, {150, 150});
+  click_at(ev, 7, {360, 370});
+  click_at(ev, 11, {360, 150});
+  const double r = 34.0, a = 135.0 * M_PI / 180.0;
+  ev.push_back(at_canvas(20, ReplayEvent::Type::kMouseMove, {360, 150 + r}));
+  ev.push_back(at_canvas(21, ReplayEvent::Type::kMouseDown, {360, 150 + r}));
+  ev.push_back(at_canvas(22, ReplayEvent::Type::kMouseMove, {360 + r * std::cos(a) + 0.7, 150 + r * std::sin(a) - 0.4}, true));
+  ev.push_back(at_canvas(23, ReplayEvent::Type::kMouseMove, {360 + r * std::cos(a), 150 + r * std::sin(a)}, true));
+  ev.push_back(at_canvas(24, ReplayEvent::Type::kMouseUp, {360 + r * std::cos(a), 150 + r * std::sin(a)}, true));
+  ev.push_back(key_at(27, "S", true));
+  ASSERT_EQ(run_editor(write_events(dir_ / "gizmo.json", ev), ""), 0) << slurp((dir_ / "err.txt").string());
+  std::ofstream(dir_ / "rig45.json") << R"({"version": 1, "handles": [{"rest": [150, 150]}, {"rest": [360, 370]},)"
+                                        R"( {"rest": [360, 150], "rotate": 45}]})";
+  const std::string cli = (dir_ / "cli.xml").string();
+  const testing::CliRun d = testing::run_cli("deform '" + std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml' --rig '" +
+                                             (dir_ / "rig45.json").string() + "' -o '" + cli + "' --no-cache --repeat 1");
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(slurp((dir_ / "p.xml").string()), slurp(cli)) << "the gizmo's turn differs from dcshape deform --rotate 45";
+}
+
+TEST_F(EditorReplay, AnIdleEditorDrawsNothing) {
+  // Two seconds of no input in the editor's own event loop: a couple of frames at most (it
+  // redrew every frame before, about 120 in two seconds).
+  std::vector<ReplayEvent> ev;
+  ev.push_back(key_at(2, "F"));
+  ReplayEvent idle;
+  idle.frame = 20;
+  idle.type = ReplayEvent::Type::kIdle;
+  idle.seconds = 2.0;
+  ev.push_back(idle);
+  ev.push_back(at_canvas(30, ReplayEvent::Type::kMouseMove, {100, 100}));
+  const std::string stats = (dir_ / "idle_stats.json").string();
+  ASSERT_EQ(std::system(editor_command(write_events(dir_ / "idle.json", ev), "", "p.xml", "--frame-stats '" + stats + "'").c_str()), 0)
+      << slurp((dir_ / "err.txt").string());
+  const nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  int idle_frames = 0;
+  double first = -1, last = -1;
+  for (const nlohmann::json& f : j["frames"])
+    if (f["idle"].get<bool>()) {
+      ++idle_frames;
+      if (first < 0) first = f["t"].get<double>();
+      last = f["t"].get<double>();
+    }
+  std::printf("frames drawn in 2 s idle: %d\n", idle_frames);
+  EXPECT_GE(idle_frames, 1);
+  EXPECT_LE(idle_frames, 6);
+}
+
+TEST_F(EditorReplay, AFastKeyTapRegisters) {
+  // Real X key events from xdotool, pressed and released at once (between two frames): Ctrl+S
+  // saves, Ctrl+Q quits. Without the key latch the editor saw such a tap one time in three.
+  if (std::system("command -v xdotool >/dev/null 2>&1") != 0) GTEST_FAIL() << "xdotool is not installed (scripts/install-deps.sh installs it)";
+#ifdef DCSHAPE_EDITOR_PATH
+  const std::string before = slurp((dir_ / "p.xml").string());
+  const std::string script = (dir_ / "tap.sh").string();
+  std::ofstream(script) << "set -e\n"
+                        << "ASAN_OPTIONS=detect_leaks=0 '" << DCSHAPE_EDITOR_PATH << "' '" << (dir_ / "p.xml").string()
+                        << "' --recovery-dir '" << (dir_ / "rec").string() << "' --autosave-interval 0 &\n"
+                        << "pid=$!\n"
+                        << "win=$(xdotool search --sync --onlyvisible --name 'dcshape editor' | head -1)\n"
+                        << "sleep 2\n"
+                        << "xdotool key --window \"$win\" --delay 0 ctrl+s\n"
+                        << "sleep 1\n"
+                        << "xdotool key --window \"$win\" --delay 0 ctrl+q\n"
+                        << "for i in $(seq 1 100); do kill -0 $pid 2>/dev/null || exit 0; sleep 0.1; done\n"
+                        << "kill $pid; exit 3\n";
+  const int st = std::system(("timeout 120 xvfb-run -a -s '-screen 0 1280x1024x24' sh '" + script + "' 2>'" +
+                              (dir_ / "err.txt").string() + "'").c_str());
+  EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 0) << "Ctrl+Q did not quit: " << slurp((dir_ / "err.txt").string());
+  const std::string after = slurp((dir_ / "p.xml").string());
+  EXPECT_NE(after, before) << "Ctrl+S did not save";
+  EXPECT_NE(after.find("dcshape_junctions"), std::string::npos);
+#endif
+}
+
+
+TEST_F(EditorReplay, TenThousandRandomEventsLeaveAReadableDocument) {
+  // A seeded stream of mouse, wheel and key events over every tool, the menus and the dialogs
+  // they open, played through the replay path (under ASan + UBSan in the sanitizer build): no
+  // crash, no sanitizer report, and what is saved at the end reads back.
+  std::mt19937 rng(2026);
+  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto pick = [&](int n) { return int(rng() % unsigned(n)); };
+  static const char* keys[] = {"H", "G", "L", "A", "B", "F", "1", "P", "C", "J", "T", "W", "O", "N", "M",
+                               "Escape", "Delete", "Backspace", "Enter", "Space", "F1", "R", "D", "X"};
+  static const char* ctrl_keys[] = {"Z", "Y", "S", "O", "Z"};
+  std::vector<ReplayEvent> ev;
+  int frame = 2;
+  bool down[3] = {false, false, false};
+  for (int n = 0; n < 10000; ++n) {
+    if (n % 7 == 0) ++frame;  // about seven events a frame
+    ReplayEvent e;
+    e.frame = frame;
+    const int r = pick(100);
+    if (r < 38) {
+      e.type = ReplayEvent::Type::kMouseMove;
+      e.has_pos = e.canvas = true;
+      e.pos = {uniform(-60, 580), uniform(-60, 580)};
+    } else if (r < 64) {
+      const int b = r < 56 ? 0 : r < 61 ? 1 : 2;
+      e.type = down[b] ? ReplayEvent::Type::kMouseUp : ReplayEvent::Type::kMouseDown;
+      e.button = b;
+      down[b] = !down[b];
+      e.shift = pick(5) == 0;
+    } else if (r < 72) {
+      e.type = ReplayEvent::Type::kScroll;
+      e.delta = double(pick(7) - 3);
+      e.alt = pick(3) == 0;
+      e.shift = !e.alt && pick(3) == 0;
+    } else if (r < 75) {
+      // The menu bar and what opens below it (window pixels).
+      e.type = ReplayEvent::Type::kMouseMove;
+      e.has_pos = true;
+      e.pos = {uniform(5, 240), pick(2) ? uniform(2, 18) : uniform(20, 300)};
+    } else if (r < 94) {
+      e.type = ReplayEvent::Type::kKey;
+      e.key = keys[pick(int(std::size(keys)))];
+    } else {
+      e.type = ReplayEvent::Type::kKey;
+      e.key = ctrl_keys[pick(int(std::size(ctrl_keys)))];
+      e.ctrl = true;
+      e.shift = e.key == "Z" && pick(2) == 0;
+    }
+    ev.push_back(e);
+  }
+  for (int b = 0; b < 3; ++b)
+    if (down[b]) {
+      ReplayEvent up;
+      up.frame = ++frame;
+      up.type = ReplayEvent::Type::kMouseUp;
+      up.button = b;
+      ev.push_back(up);
+    }
+  for (int k = 0; k < 4; ++k) ev.push_back(key_at(++frame, "Escape"));
+  ev.push_back(key_at(++frame, "S", true));
+  const std::string replay = write_events(dir_ / "random.json", ev);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_editor(replay, ""), 0) << slurp((dir_ / "err.txt").string());
+  std::printf("10,000 random events in %d frames: %.1f s\n", frame,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const std::string err = slurp((dir_ / "err.txt").string());
+  EXPECT_EQ(err.find("ERROR: AddressSanitizer"), std::string::npos) << err;
+  EXPECT_EQ(err.find("runtime error"), std::string::npos) << err;
+  // Every document file in the folder reads back (the file list of Open and Save as lets the
+  // random clicks open l.xml and save over p.xml, which is fine).
+  for (const char* name : {"p.xml", "l.xml"}) {
+    Result<LoadedDocument> back = load_document((dir_ / name).string());
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_GT(back->document.paths.size(), 0u);
+  }
 }
 
 }  // namespace

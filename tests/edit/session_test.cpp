@@ -10,6 +10,9 @@
 #include "common/shapes.h"
 
 #include "dcshape/edit/view.h"
+#include "dcshape/formats/curveset_xml.h"
+#include "dcshape/model/junctions.h"
+#include <cstdio>
 #include "edit/edit_test_util.h"
 
 namespace dcshape {
@@ -378,6 +381,153 @@ TEST(EditorSession, PaperModeDragsAsTheLocalEditorInPaperMode) {
   f.move_local_drag(to);
   f.end_local_drag();
   EXPECT_FALSE(f.document() == s.document());
+}
+
+}  // namespace
+}  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// The document saved and read back: what a user's next session opens.
+Document saved_and_read(const Document& doc, const std::string& name) {
+  const std::string path = ::testing::TempDir() + name;
+  EXPECT_TRUE(save_document(doc, path).ok());
+  Result<LoadedDocument> back = load_document(path);
+  EXPECT_TRUE(back.ok()) << (back.ok() ? "" : back.error().message);
+  EXPECT_TRUE(back->junctions_stored);
+  std::remove(path.c_str());
+  return back.ok() ? back->document : Document{};
+}
+
+TEST(EditorSessionJunctions, DragsOfEveryKindKeepTheJunctionStructure) {
+  const Document original = testing::load_example("poivron.xml");
+  ASSERT_TRUE(original.junctions.has_value());
+  const Topology before = topology_of(original);
+  EditorSession s(original, quick());
+  s.add_handle({150, 150});
+  s.add_handle({360, 370});
+  const int h = s.add_handle({360, 150});
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  auto expect_kept = [&](const char* what) {
+    SCOPED_TRACE(what);
+    EXPECT_EQ(s.document().junctions, original.junctions);
+    const Document back = saved_and_read(s.document(), "kept.xml");
+    EXPECT_EQ(back.junctions, original.junctions);
+    const Topology t = topology_of(back);
+    EXPECT_EQ(t.junctions.size(), before.junctions.size());
+    EXPECT_EQ(t.smooth_junction_count(), before.smooth_junction_count());
+    EXPECT_EQ(t.corner_junction_count(), before.corner_junction_count());
+    EXPECT_EQ(t.smooth_joint_count(), before.smooth_joint_count());
+  };
+  // A handle dragged far and turned.
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  s.move_handle_drag({420, 110}, 25.0, 1.2);
+  ASSERT_TRUE(s.end_handle_drag());
+  expect_kept("handle drag");
+  // Follow-mode drags in the middle of each segment next to a corner junction: they bend the
+  // segment's end, which a detection after the drag could read as smooth.
+  int corners = 0;
+  for (const Junction& j : before.junctions) {
+    if (j.smooth) continue;
+    const PathEnd e = j.ends.front();
+    const Path& p = s.document().paths[std::size_t(e.path)];
+    const int seg = e.at_end ? p.segment_count() - 1 : 0;
+    const Vec2 q = p.segment(seg).eval(0.5);
+    const Pick pick = s.begin_local_drag(q);
+    ASSERT_TRUE(pick.found());
+    s.move_local_drag(q + Vec2{12, -9});
+    s.end_local_drag();
+    ++corners;
+  }
+  EXPECT_GT(corners, 0);
+  expect_kept("follow-mode drags next to the corners");
+  // A junction dragged, in paper mode too.
+  const Vec2 jp = topology_of(s.document()).junctions.front().position;
+  ASSERT_TRUE(s.begin_local_drag(jp).found());
+  s.move_local_drag(jp + Vec2{7, 5});
+  s.end_local_drag();
+  s.set_local_mode(EditMode::kPaper);
+  const Vec2 q = s.document().paths[5].segment(0).eval(1.0 / 3.0);
+  ASSERT_TRUE(s.begin_local_drag(q).found());
+  s.move_local_drag(q + Vec2{-6, 8});
+  s.end_local_drag();
+  expect_kept("junction drag, paper-mode drag");
+}
+
+TEST(EditorSessionJunctions, ACornerMadeStraightStaysACorner) {
+  // Two lines meeting at 90°: a corner. An edit that makes them collinear (as a drag could)
+  // keeps it a corner once saved and read back; detection from the geometry would call it smooth.
+  Document d;
+  d.width = d.height = 200;
+  Path a, b;
+  a.points = {{10, 100}, {40, 100}, {70, 100}, {100, 100}};
+  b.points = {{100, 100}, {100, 130}, {100, 160}, {100, 190}};
+  d.paths = {a, b};
+  Result<LoadedDocument> loaded = parse_document(write_curveset_xml(d), "two.xml");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  Document doc = loaded->document;
+  ASSERT_EQ(topology_of(doc).corner_junction_count(), 1);
+  doc.paths[1].points = {{100, 100}, {130, 100}, {160, 100}, {190, 100}};  // straight on
+  EXPECT_EQ(find_topology(doc).smooth_junction_count(), 1);                // what detection says
+  const Document back = saved_and_read(doc, "straight.xml");
+  EXPECT_EQ(topology_of(back).corner_junction_count(), 1);
+  EXPECT_EQ(topology_of(back).smooth_junction_count(), 0);
+  // And ends moved together stay one junction; ends a drag brought near do not join.
+  Document near = back;
+  near.paths.push_back(Path{{{190.2, 100.1}, {195, 120}, {198, 150}, {199, 180}}, {}, {}, {}});
+  EXPECT_EQ(find_topology(near).junctions.size(), 2u);  // detection would join the new end
+  near.junctions->joints.clear();  // a structure of the old paths only: recomputed below
+  for (const Joint& j : structure_of(find_topology(near)).joints) near.junctions->joints.push_back(j);
+  EXPECT_EQ(topology_of(saved_and_read(near, "near.xml")).junctions.size(), 1u);
+}
+
+TEST(EditorSessionHistory, ModifiedFollowsTheHistoryAndRecoveryIsOneStep) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  EXPECT_FALSE(s.modified());
+  s.add_handle({200, 200});
+  s.add_handle({300, 300});
+  EXPECT_TRUE(s.modified());
+  s.mark_saved();
+  EXPECT_FALSE(s.modified());
+  s.add_handle({250, 350});
+  EXPECT_TRUE(s.modified());
+  ASSERT_TRUE(s.undo());
+  EXPECT_FALSE(s.modified());  // back at the saved step: clean again
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.modified());
+  ASSERT_TRUE(s.redo());
+  EXPECT_FALSE(s.modified());
+  // A new step after undoing past the saved one drops that state from the history for good.
+  ASSERT_TRUE(s.undo());
+  s.add_handle({100, 100});
+  EXPECT_TRUE(s.modified());
+  while (s.undo()) {
+  }
+  EXPECT_TRUE(s.modified());
+
+  // A recovered autosave (document, handles and cage) is one step over the file.
+  EditorSession r(original, quick());
+  Document changed = original;
+  changed.paths[3].points[1] += Vec2{4, -3};
+  Rig rig;
+  rig.handles = {PointHandle{{150, 150}, {5, 5}, 0, 1}, PointHandle{{350, 350}, {}, 0, 1}};
+  rig.cage.rest = {{0, 0}, {512, 0}, {512, 512}, {0, 512}};
+  ASSERT_TRUE(r.replace_all(changed, rig).ok());
+  EXPECT_EQ(r.document(), changed);
+  ASSERT_EQ(r.handles().size(), 2u);
+  EXPECT_EQ(r.handle_position(0), (Vec2{155, 155}));
+  EXPECT_TRUE(r.has_cage());
+  EXPECT_EQ(r.undo_label(), "recover");
+  ASSERT_TRUE(r.undo());
+  EXPECT_EQ(r.document(), original);
+  EXPECT_TRUE(r.handles().empty());
+  EXPECT_FALSE(r.has_cage());
+  EXPECT_FALSE(r.can_undo());
+  EXPECT_FALSE(r.modified());
 }
 
 }  // namespace
