@@ -31,6 +31,7 @@ namespace {
 
 struct Case {
   std::string name, file, rig;  // rig: a bundled rig file, or "grid:N"
+  std::vector<std::string> keys = {};  // pressed before the drag (overlays)
 };
 
 struct Figures {
@@ -46,8 +47,9 @@ std::string slurp(const std::string& path) {
 }
 
 // The drag: press on `at` (canvas pixels), circle of 30 px radius around it, release.
-std::string drag_replay(Vec2 at, int frames) {
+std::string drag_replay(Vec2 at, int frames, const std::vector<std::string>& keys) {
   nlohmann::json ev = nlohmann::json::array();
+  for (std::size_t k = 0; k < keys.size(); ++k) ev.push_back({{"frame", 1 + int(k) % 2}, {"type", "key"}, {"key", keys[k]}});
   ev.push_back({{"frame", 3}, {"type", "mouse_move"}, {"canvas", {at.x, at.y}}});
   ev.push_back({{"frame", 4}, {"type", "mouse_down"}, {"button", "left"}});
   for (int k = 1; k <= frames; ++k) {
@@ -117,16 +119,17 @@ int main(int argc, char** argv) {
       {"poivron", "poivron.xml", "rigs/poivron_points.json"},
       {"lady_bug", "lady_bug.xml", "rigs/lady_bug_cage.json"},
       {"roses", "roses.xml", "grid:40"},
+      {"roses T+W", "roses.xml", "grid:40", {"T", "W"}},  // triangulation and the dragged handle's weights on
   };
   const fs::path dir = fs::temp_directory_path() / ("dcshape_editor_fps_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::printf("editor_fps_bench: machine %s, %s build, window 1280x800 under %s, drag of %d frames\n",
               machine_name().c_str(), kBuildType, xvfb ? "xvfb-run (Mesa llvmpipe)" : "the display", frames);
-  std::printf("%-10s %9s %17s | %-26s | %-26s | %s\n", "file", "segments", "rig (drag the first)", "preview: size  frame ms  FPS",
+  std::printf("%-11s %9s %17s | %-26s | %-26s | %s\n", "file", "segments", "rig (drag the first)", "preview: size  frame ms  FPS",
               "full size: frame ms  FPS", "preview render ms");
   int failures = 0;
   for (const Case& c : cases) {
-    if (!only.empty() && c.name != only) continue;
+    if (!only.empty() && c.name.rfind(only, 0) != 0) continue;
     const std::string doc = data + "/examples/" + c.file;
     Result<LoadedDocument> d = load_document(doc);
     if (!d) {
@@ -150,7 +153,7 @@ int main(int argc, char** argv) {
     const Vec2 at = !rig.handles.empty() ? rig.handles[0].rest + rig.handles[0].translate
                                          : (rig.cage.target.empty() ? rig.cage.rest[0] : rig.cage.target[0]);
     const std::string replay = (dir / (c.name + "_drag.json")).string();
-    if (!write_file_atomically(replay, drag_replay(at, frames))) return 1;
+    if (!write_file_atomically(replay, drag_replay(at, frames, c.keys))) return 1;
     const Figures prev = run(editor, doc, rig_path, replay, 0.0, dir.string(), xvfb);
     const Figures full = run(editor, doc, rig_path, replay, 1.0, dir.string(), xvfb);
     if (!prev.ok || !full.ok) {
@@ -163,7 +166,7 @@ int main(int argc, char** argv) {
     const double ps = drag_preview_scale(d->document.width, d->document.height);
     char size[32];
     std::snprintf(size, sizeof size, "%dx%d", int(d->document.width * ps), int(d->document.height * ps));
-    std::printf("%-10s %9d %17s | %9s %8.1f %5.0f | %13.1f %10.0f | %.1f (frames %.2fx faster than full)\n", c.name.c_str(),
+    std::printf("%-11s %9d %17s | %9s %8.1f %5.0f | %13.1f %10.0f | %.1f (frames %.2fx faster than full)\n", c.name.c_str(),
                 d->document.segment_count(), what.c_str(), size, prev.median_ms, prev.fps, full.median_ms, full.fps,
                 prev.render_ms, full.median_ms / prev.median_ms);
   }

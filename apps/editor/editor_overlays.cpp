@@ -86,9 +86,14 @@ void EditorApp::draw_mesh_overlay(ImDrawList* dl) {
     mesh_dirty_ = true;
   }
   const Eigen::MatrixX2d& V = deformed_mesh(*def);
+  // Thousands of thin lines: without anti-aliasing they cost a third as much to draw (roses'
+  // 10,000 edges, T and W on while dragging: 31 → 33 FPS under xvfb).
+  const ImDrawListFlags flags = dl->Flags;
+  if (mesh_edges_.size() > 2000) dl->Flags &= ~ImDrawListFlags_AntiAliasedLines;
   for (const auto& [a, b] : mesh_edges_)
     dl->AddLine(iv(view_.to_window({V(a, 0), V(a, 1)})), iv(view_.to_window({V(b, 0), V(b, 1)})),
                 IM_COL32(255, 255, 255, 90));
+  dl->Flags = flags;
 }
 
 void EditorApp::draw_cage_overlay(ImDrawList* dl) {

@@ -415,5 +415,60 @@ TEST_F(EditorReplay, TenThousandRandomEventsLeaveAReadableDocument) {
   }
 }
 
+
+TEST_F(EditorReplay, MenusCloseWithEscapeAndAClickBesideOneReachesTheCanvas) {
+  // View opens (the menu bar's third title); a click on the canvas beside it closes it and adds
+  // a handle (the point-handle tool is the first). File opens; Escape closes it, so Ctrl+S,
+  // which an open menu holds back, saves.
+  std::vector<ReplayEvent> ev;
+  ReplayEvent m;
+  m.has_pos = true;
+  m.frame = 2, m.type = ReplayEvent::Type::kMouseMove, m.pos = {165, 10};
+  ev.push_back(m);
+  m.frame = 3, m.type = ReplayEvent::Type::kMouseDown, ev.push_back(m);
+  m.frame = 4, m.type = ReplayEvent::Type::kMouseUp, ev.push_back(m);
+  click_at(ev, 8, {300, 300});
+  m.frame = 14, m.type = ReplayEvent::Type::kMouseMove, m.pos = {25, 10};
+  ev.push_back(m);
+  m.frame = 15, m.type = ReplayEvent::Type::kMouseDown, ev.push_back(m);
+  m.frame = 16, m.type = ReplayEvent::Type::kMouseUp, ev.push_back(m);
+  ev.push_back(key_at(19, "Escape"));
+  ev.push_back(key_at(22, "S", true));
+  const std::string stats = (dir_ / "menu_stats.json").string();
+  ASSERT_EQ(std::system(editor_command(write_events(dir_ / "menus.json", ev), "", "p.xml", "--frame-stats '" + stats + "'").c_str()), 0)
+      << slurp((dir_ / "err.txt").string());
+  bool added = false;
+  const nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  for (const nlohmann::json& f : j["frames"]) added |= f["status"].get<std::string>() == "added handle 0";
+  EXPECT_TRUE(added) << "the click beside the open View menu was swallowed";
+  EXPECT_NE(slurp((dir_ / "p.xml").string()).find("dcshape_junctions"), std::string::npos)
+      << "Ctrl+S after Escape did not save: the File menu stayed open";
+}
+
+TEST_F(EditorReplay, AWheelGestureOnAHandleIsOneUndoStep) {
+  // Three handles; Alt + wheel over the last one, four notches (20°), then one Ctrl+Z: every
+  // notch is undone at once and the file saved is the undeformed document.
+  std::vector<ReplayEvent> ev;
+  click_at(ev, 3, {150, 150});
+  click_at(ev, 7, {360, 370});
+  click_at(ev, 11, {360, 150});
+  for (int k = 0; k < 4; ++k) {
+    ReplayEvent w = at_canvas(20 + k, ReplayEvent::Type::kScroll, {360, 150});
+    w.delta = 1;
+    w.alt = true;
+    ev.push_back(w);
+  }
+  ev.push_back(at_canvas(60, ReplayEvent::Type::kMouseMove, {450, 450}));  // off the handle: the gesture ends
+  ev.push_back(key_at(63, "Z", true));
+  ev.push_back(key_at(66, "S", true));
+  const std::string stats = (dir_ / "wheel_stats.json").string();
+  ASSERT_EQ(std::system(editor_command(write_events(dir_ / "wheel.json", ev), "", "p.xml", "--frame-stats '" + stats + "'").c_str()), 0)
+      << slurp((dir_ / "err.txt").string());
+  Result<LoadedDocument> saved = load_document((dir_ / "p.xml").string());
+  Result<LoadedDocument> original = load_document(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml");
+  ASSERT_TRUE(saved.ok() && original.ok());
+  EXPECT_EQ(saved->document, original->document) << "one Ctrl+Z did not undo the whole wheel gesture";
+}
+
 }  // namespace
 }  // namespace dcshape
