@@ -70,29 +70,46 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
 // Fast key taps. Dear ImGui 1.86 reads the keys' state once a frame, so a key pressed and
 // released between two frames (a fast typist at 15–25 frames a second, `xdotool key`) was seen
 // one time in three. The latch records every press and holds the key down for the frame after
-// it; modifiers the same way, so a quick Ctrl+S saves.
+// it. A chord's modifier is held the same way when it is released before the next frame: Ctrl
+// pressed in one frame and released with S before the next still makes Ctrl+S.
 struct KeyLatch {
   GLFWkeyfun imgui_callback = nullptr;
-  std::vector<int> pressed;  // since the last frame
-  std::vector<int> held;     // held down by the latch in the current frame
+  std::vector<int> pressed;             // keys pressed since the last frame
+  std::vector<int> released_modifiers;  // Ctrl, Shift, Alt, Super released since the last frame
+  std::vector<int> held;                // held down by the latch in the current frame
 };
 KeyLatch g_latch;
 
+bool is_modifier(int key) {
+  switch (key) {
+    case GLFW_KEY_LEFT_CONTROL: case GLFW_KEY_RIGHT_CONTROL: case GLFW_KEY_LEFT_SHIFT: case GLFW_KEY_RIGHT_SHIFT:
+    case GLFW_KEY_LEFT_ALT: case GLFW_KEY_RIGHT_ALT: case GLFW_KEY_LEFT_SUPER: case GLFW_KEY_RIGHT_SUPER: return true;
+    default: return false;
+  }
+}
+
 void on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   if (g_latch.imgui_callback) g_latch.imgui_callback(w, key, scancode, action, mods);
-  if (action == GLFW_PRESS && key >= 0 && key < 512) g_latch.pressed.push_back(key);
+  if (key < 0 || key >= 512) return;
+  if (action == GLFW_PRESS) g_latch.pressed.push_back(key);
+  if (action == GLFW_RELEASE && is_modifier(key)) g_latch.released_modifiers.push_back(key);
 }
 
 void latch_keys(GLFWwindow* window) {
   ImGuiIO& io = ImGui::GetIO();
   for (int k : g_latch.held) io.KeysDown[k] = glfwGetKey(window, k) == GLFW_PRESS;
   g_latch.held.clear();
-  for (int k : g_latch.pressed)
-    if (!io.KeysDown[k]) {
-      io.KeysDown[k] = true;
-      g_latch.held.push_back(k);
-    }
+  auto hold = [&](int k) {
+    if (io.KeysDown[k]) return;
+    io.KeysDown[k] = true;
+    g_latch.held.push_back(k);
+  };
+  for (int k : g_latch.pressed) hold(k);
+  // A modifier released alone (no key pressed since the last frame) is not held: it was seen.
+  if (!g_latch.pressed.empty())
+    for (int k : g_latch.released_modifiers) hold(k);
   g_latch.pressed.clear();
+  g_latch.released_modifiers.clear();
   io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
   io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
   io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];

@@ -313,7 +313,8 @@ TEST_F(EditorReplay, AnIdleEditorDrawsNothing) {
 
 TEST_F(EditorReplay, AFastKeyTapRegisters) {
   // Real X key events from xdotool, pressed and released at once (between two frames): Ctrl+S
-  // saves, Ctrl+Q quits. Without the key latch the editor saw such a tap one time in three.
+  // saves, Ctrl+Q quits. Without the key latch the editor saw such a tap one time in three; with
+  // a latch of pressed keys only, one time in four (Ctrl seen in one frame, S in the next).
   if (std::system("command -v xdotool >/dev/null 2>&1") != 0) GTEST_FAIL() << "xdotool is not installed (scripts/install-deps.sh installs it)";
 #ifdef DCSHAPE_EDITOR_PATH
   const std::string before = slurp((dir_ / "p.xml").string());

@@ -158,9 +158,7 @@ TEST(CurveSetXml, MissingSetsGiveEmptyStops) {
 }
 
 TEST(CurveSetXml, GlobalLenAndLifetimeAreKeptInFileOrder) {
-  const path file =
-      kSharedDatasets / "orzan2008-pack-HaskellDiffusion-harry75369/vectorization/gm_cup.xml";
-  if (!testing::fs::exists(file)) GTEST_SKIP() << file << " is absent";
+  const path file = testing::kTestData / "orzan/gm_cup.xml";
   // <curve nb_control_points="7" nb_left_colors="2" global_len="86" ... lifetime="40" >
   const Document doc = read_file_ok(file);
   ASSERT_FALSE(doc.paths.empty());
@@ -329,24 +327,25 @@ TEST(CurveSetXmlRoundTrip, BundledExamples) {
   }
 }
 
-TEST(CurveSetXmlRoundTrip, EveryCurveSetXmlFileInTheSharedDatasets) {
-  if (!testing::fs::is_directory(kSharedDatasets)) {
-    GTEST_SKIP() << kSharedDatasets << " is absent";
-  }
+TEST(CurveSetXmlRoundTrip, EveryBundledCurveSetXmlFileAndTheSharedDatasetsWhenPresent) {
+  // The bundled files always (data/examples, tests/data); the shared datasets as an extra.
   std::vector<path> files;
-  for (const auto& entry : testing::fs::recursive_directory_iterator(kSharedDatasets)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
-        testing::has_doctype(entry.path(), "CurveSetXML")) {
-      files.push_back(entry.path());
-    }
-  }
-  EXPECT_GE(files.size(), 30u);
+  auto collect = [&](const path& root) {
+    for (const auto& entry : testing::fs::recursive_directory_iterator(root))
+      if (entry.is_regular_file() && entry.path().extension() == ".xml" &&
+          testing::has_doctype(entry.path(), "CurveSetXML"))
+        files.push_back(entry.path());
+  };
+  collect(kDataDir / "examples");
+  collect(testing::kTestData);
+  EXPECT_GE(files.size(), 25u);
+  if (testing::fs::is_directory(kSharedDatasets)) collect(kSharedDatasets);
+  std::printf("round trip of %zu CurveSetXML files\n", files.size());
   for (const path& f : files) expect_round_trip(f);
 }
 
 TEST(CurveSetXmlRoundTrip, SyntheticFilesWithWrongCountsAndExtensionElements) {
-  const path synthetic = kSharedDatasets / "RaytracingDiffusionCurves-MikaZeilstra/synthetic";
-  if (!testing::fs::is_directory(synthetic)) GTEST_SKIP() << synthetic << " is absent";
+  const path synthetic = testing::kTestData / "synthetic";
   // weight_demo.xml says nb_curves="1" but holds 3 curves, each with a wrong
   // nb_control_points, a <weight_set> and a <weight_degree_set>.
   const Document doc = read_file_ok(synthetic / "weight_demo.xml");

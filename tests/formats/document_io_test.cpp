@@ -29,8 +29,7 @@ TEST(LoadDocument, PoivronIsCurveSetXmlWithoutWarnings) {
 }
 
 TEST(LoadDocument, PepperIsSceneXmlAndWarnsAboutWhatItSkipped) {
-  const std::string pepper = (kSharedDatasets / "small-usvg-tobguent/pepper.xml").string();
-  if (!testing::fs::exists(pepper)) GTEST_SKIP() << pepper << " is absent";
+  const std::string pepper = (testing::kTestData / "scenes/pepper.xml").string();
   Result<LoadedDocument> r = load_document(pepper);
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r->format, FileFormat::kSceneXml);

@@ -20,7 +20,9 @@ namespace dcshape::testing {
 namespace fs = std::filesystem;
 
 inline const fs::path kDataDir = DCSHAPE_DATA_DIR;
-inline const fs::path kSharedDatasets = DCSHAPE_SHARED_DATASETS;
+inline const fs::path kSharedDatasets = DCSHAPE_SHARED_DATASETS;  // an extra, when beside the checkout
+/// The files the tests need, bundled (tests/data/NOTICE.md): every test runs from a clone alone.
+inline const fs::path kTestData = DCSHAPE_TEST_SOURCE_DIR "/data";
 
 /// A valid CurveSetXML file: one path of one segment (x is the row, R holds blue). The line
 /// numbers matter to the error tests: control points on lines 5–8, left colour 11, right colour

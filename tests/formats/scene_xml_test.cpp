@@ -144,8 +144,7 @@ TEST(SceneXml, CrlfReadsLikeLf) {
 // attribute called y in pepper is the row, and pepper's rows are poivron's rows + 10, i.e. the
 // shift is +10 in display y; its coordinates are rounded to 4 decimals.
 TEST(SceneXml, PepperIsPoivronShiftedTenPixelsDown) {
-  const path pepper_file = kSharedDatasets / "small-usvg-tobguent/pepper.xml";
-  if (!testing::fs::exists(pepper_file)) GTEST_SKIP() << pepper_file << " is absent";
+  const path pepper_file = testing::kTestData / "scenes/pepper.xml";
   Result<Document> poivron =
       parse_curveset_xml(slurp(kDataDir / "examples/poivron.xml"), "poivron.xml");
   ASSERT_TRUE(poivron.ok()) << poivron.error().message;
@@ -196,8 +195,7 @@ TEST(SceneXml, PepperIsPoivronShiftedTenPixelsDown) {
 }
 
 TEST(SceneXml, EverySharedSceneReadsAndSurvivesSavingAsCurveSetXml) {
-  const path folder = kSharedDatasets / "small-usvg-tobguent";
-  if (!testing::fs::is_directory(folder)) GTEST_SKIP() << folder << " is absent";
+  const path folder = testing::kTestData / "scenes";
   int files = 0;
   for (const auto& entry : testing::fs::directory_iterator(folder)) {
     if (entry.path().extension() != ".xml" || !testing::has_doctype(entry.path(), "SceneXML")) {

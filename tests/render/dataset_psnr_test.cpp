@@ -40,15 +40,14 @@ TEST(DatasetPsnr, BundledExamplesReachTheirThresholds) {
 }
 
 // Prints the PSNR of every 512 × 512 file of the Orzan pack (where the references line up pixel
-// for pixel); each must at least be recognizably the same picture.
+// for pixel): the seven bundled in tests/data/orzan beside the three of data/examples, and the
+// shared datasets' copies too when they sit beside the checkout. Each must at least be
+// recognizably the same picture.
 TEST(DatasetPsnr, EveryOrzanPackFileOfThe512Canvas) {
   namespace fs = std::filesystem;
-  const fs::path root = DCSHAPE_SHARED_DATASETS;
-  if (!fs::is_directory(root)) GTEST_SKIP() << "no datasets folder at " << root;
   int n = 0;
-  for (const auto& group : fs::directory_iterator(root)) {
-    if (group.path().filename().string().rfind("orzan2008-pack", 0) != 0) continue;
-    for (const auto& e : fs::recursive_directory_iterator(group.path())) {
+  auto check_folder = [&](const fs::path& root) {
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
       if (e.path().extension() != ".xml") continue;
       fs::path png = e.path();
       png.replace_extension(".png");
@@ -57,12 +56,17 @@ TEST(DatasetPsnr, EveryOrzanPackFileOfThe512Canvas) {
       ASSERT_TRUE(doc.ok()) << doc.error().message;
       if (doc->document.width != 512 || doc->document.height != 512) continue;
       const double db = psnr_of(e.path().string(), png.string());
-      std::printf("PSNR %-40s %.2f dB\n", e.path().lexically_relative(root).c_str(), db);
+      std::printf("PSNR %-40s %.2f dB\n", e.path().lexically_relative(root.parent_path()).c_str(), db);
       EXPECT_GE(db, 16.0) << e.path();
       ++n;
     }
-  }
-  EXPECT_GT(n, 5);
+  };
+  check_folder(DCSHAPE_TEST_SOURCE_DIR "/data/orzan");
+  EXPECT_EQ(n, 7);
+  const fs::path shared = DCSHAPE_SHARED_DATASETS;
+  if (fs::is_directory(shared))
+    for (const auto& group : fs::directory_iterator(shared))
+      if (group.path().filename().string().rfind("orzan2008-pack", 0) == 0) check_folder(group.path());
 }
 
 }  // namespace
