@@ -28,8 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!loaded) {
     fuzz::check_message(loaded.error(), "fuzz.xml");
   } else if (loaded->format == FileFormat::kCurveSetXml) {
-    DCSHAPE_FUZZ_CHECK(doc.ok() && loaded->document == *doc,
-                       "parse_document and parse_curveset_xml disagree");
+    DCSHAPE_FUZZ_CHECK(doc.ok(), "parse_document read what parse_curveset_xml refused");
+    fuzz::check_loaded(*loaded, *doc);
   }
   return 0;
 }

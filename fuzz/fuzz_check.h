@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "dcshape/formats/curveset_xml.h"
+#include "dcshape/formats/document_io.h"
 #include "dcshape/model/cubic.h"
 #include "dcshape/model/document.h"
 #include "dcshape/model/junctions.h"
@@ -154,6 +155,30 @@ inline void check_round_trip(const Document& doc) {
   const Result<Document> third = parse_curveset_xml(twice, "written.xml");
   DCSHAPE_FUZZ_CHECK(third.ok(), third.ok() ? std::string() : third.error().message);
   check_same_document(*again, *third);
+}
+
+/// What parse_document adds to a reader's document: the junction structure (the file's, or the
+/// one its geometry shows). Everything else is the reader's document exactly; the structure names
+/// existing path ends, and saving the loaded document and loading it again gives it back.
+inline void check_loaded(const LoadedDocument& loaded, const Document& read) {
+  Document bare = loaded.document;
+  bare.junctions.reset();
+  Document plain = read;
+  plain.junctions.reset();
+  DCSHAPE_FUZZ_CHECK(bare == plain, "parse_document and the reader disagree");
+  DCSHAPE_FUZZ_CHECK(loaded.document.junctions.has_value(), "a loaded document without junctions");
+  const JunctionStructure& js = *loaded.document.junctions;
+  for (const auto& meeting : js.junctions) {
+    for (const PathEnd& e : meeting.ends) {
+      DCSHAPE_FUZZ_CHECK(e.path >= 0 && static_cast<std::size_t>(e.path) < read.paths.size(),
+                         "a stored junction names a path that is not there");
+    }
+  }
+  const Result<LoadedDocument> again =
+      parse_document(write_curveset_xml(loaded.document), "written.xml");
+  DCSHAPE_FUZZ_CHECK(again.ok(), again.ok() ? std::string() : again.error().message);
+  DCSHAPE_FUZZ_CHECK(again->document.junctions == loaded.document.junctions,
+                     "the junctions saved are not the junctions read back");
 }
 
 }  // namespace dcshape::fuzz

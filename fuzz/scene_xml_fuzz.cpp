@@ -29,9 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!loaded) {
     fuzz::check_message(loaded.error(), "fuzz.xml");
   } else if (loaded->format == FileFormat::kSceneXml) {
-    DCSHAPE_FUZZ_CHECK(scene.ok() && loaded->document == scene->document &&
-                           loaded->warnings.size() == scene->report.skipped.size(),
+    DCSHAPE_FUZZ_CHECK(scene.ok() && loaded->warnings.size() == scene->report.skipped.size(),
                        "parse_document and parse_scene_xml disagree");
+    fuzz::check_loaded(*loaded, scene->document);
   }
   return 0;
 }

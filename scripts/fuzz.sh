@@ -43,9 +43,11 @@ for target in curveset_xml scene_xml rig replay; do
     -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -max_len="${max_len[$target]}" \
     -dict="fuzz/$target.dict" -artifact_prefix="$out/artifacts/$target-" -print_final_stats=1 \
     >"$log" 2>&1 || rc=$?
-  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
-  speed=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log")
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  # A target that fails on its first input prints no coverage line: none of these may end the
+  # script before the failure is reported.
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" || true)
+  speed=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" || true)
+  cov=$({ grep -o 'cov: [0-9]*' "$log" || true; } | tail -1 | cut -d' ' -f2)
   if [ "$rc" -ne 0 ]; then
     status=1
     summary+=("$target: FAILED (exit $rc) after ${runs:-?} runs; see $log")
