@@ -110,7 +110,7 @@ Row run(const std::string& data, const std::string& file, bool cage, int m) {
   const std::vector<Affine2> T = frame(rig, F / 4, F);
   Result<Document> out = def->deform(T, &pool);
   if (!out) return fail(out.error().message);
-  row.error_px = def->refit_error(*out, T, &pool);
+  row.error_px = def->accuracy(*out, T, &pool).max_refit_error_px;
   row.update_ms = median(upd);
   row.refit_ms = median(refit);
   row.scratch_ms = median(scratch);

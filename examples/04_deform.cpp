@@ -50,8 +50,8 @@ int main(int argc, char** argv) {
   dcshape::Document out = doc;
   deformer->apply(points, out);
   const std::vector<dcshape::Affine2> T = dcshape::handle_transforms(rig);
-  std::printf("%d control points, 30 updates (slowest %.3f ms), refit error %.3f px\n", deformer->point_count(),
-              slowest_ms, deformer->refit_error(out, T));
+  std::printf("%d control points, 30 updates (slowest %.3f ms), refit error %.3f px (two-sided, dense)\n",
+              deformer->point_count(), slowest_ms, deformer->accuracy(out, T).max_refit_error_px);
   if (dcshape::Status s = dcshape::save_document(out, argv[2]); !s) {
     std::fprintf(stderr, "%s\n", s.error().message.c_str());
     return 1;

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "dcshape/command.h"
+#include "dcshape/deform/adaptive_refit.h"
 #include "dcshape/deform/deformer.h"
 #include "dcshape/render/renderer.h"
 #include "dcshape/weights/binding_cache.h"
@@ -28,6 +29,7 @@ Runner add_deform_command(CLI::App& app) {
     bool json = false, no_cache = false, snap = false;
     int repeat = 101;
     double png_scale = 1.0;
+    double max_refit_error = 0;
     BindOptions options;
   };
   auto args = std::make_shared<Args>();
@@ -42,6 +44,10 @@ Runner add_deform_command(CLI::App& app) {
   cmd->add_flag("--no-cache", args->no_cache, "Neither read nor write a cached binding");
   cmd->add_flag("--snap", args->snap,
                 "Close sub-pixel junction gaps and make near-smooth joints exactly smooth (changes the input slightly)");
+  cmd->add_option("--max-refit-error", args->max_refit_error,
+                  "Split segments (at rest, keeping colours and junctions) and refit until every curve is within "
+                  "PX pixels of its skinned image (two-sided); 0: one cubic per input segment (the default)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--repeat", args->repeat, "Updates to time (the median is reported)")
       ->capture_default_str()->check(CLI::Range(1, 1000000));
   add_bind_options(cmd, args->options);
@@ -80,11 +86,20 @@ Runner add_deform_command(CLI::App& app) {
     }
     std::nth_element(times.begin(), times.begin() + std::ptrdiff_t(times.size() / 2), times.end());
     const double update_ms = times[times.size() / 2];
-    Result<Document> out = deformer->deform(transforms, &pool);
-    if (!out) return fail(args->rig + ": " + out.error().message);
+    // The document written: the precomputed refit, or the refined one within the bound.
+    const bool refine = args->max_refit_error > 0;
+    AdaptiveRefitOptions aopt;
+    aopt.max_error_px = refine ? args->max_refit_error : aopt.max_error_px;
+    AdaptiveRefitReport refined;
     const auto t_err = std::chrono::steady_clock::now();
-    const double refit_error = deformer->refit_error(*out, transforms, &pool);
+    Result<Document> out = refine ? deform_adaptive(*deformer, transforms, aopt, &refined, &pool)
+                                  : deformer->deform(transforms, &pool);
+    if (!out) return fail(args->rig + ": " + out.error().message);
+    const RefitAccuracy accuracy = refine ? refined.accuracy : deformer->accuracy(*out, transforms, &pool);
     const double error_ms = ms_since(t_err);
+    if (refine && !refined.bound_met)
+      std::fprintf(stderr, "dcshape: note: %s: the refit error bound %.3g px was not met: %.3f px after %d rounds\n",
+                   args->output.c_str(), args->max_refit_error, accuracy.max_refit_error_px, refined.rounds);
 
     if (Status s = save_document(*out, args->output); !s) return fail(s.error());
     double render_ms = 0;
@@ -126,8 +141,13 @@ Runner add_deform_command(CLI::App& app) {
       j["map_blocks"] = ds.blocks;
       j["update_ms"] = update_ms;
       j["updates_timed"] = args->repeat;
-      j["max_refit_error_px"] = refit_error;
+      j["max_refit_error_px"] = accuracy.max_refit_error_px;
+      j["max_sample_error_px"] = accuracy.max_sample_error_px;
       j["refit_error_ms"] = error_ms;
+      j["max_refit_error_bound_px"] = refine ? nlohmann::json(args->max_refit_error) : nlohmann::json(nullptr);
+      j["segments_out"] = out->segment_count();
+      j["segments_added"] = out->segment_count() - doc.segment_count();
+      j["refine_rounds"] = refined.rounds;
       j["c0_constraints"] = ds.refit.c0_constraints;
       j["c1_constraints"] = ds.refit.c1_constraints;
       j["render_ms"] = render_ms;
@@ -148,7 +168,12 @@ Runner add_deform_command(CLI::App& app) {
     if (ds.at_control_points)
       std::printf("refit         none (bound at the control points)\n");
     else
-      std::printf("refit error   %.3f px (largest distance from a deformed sample to its curve)\n", refit_error);
+      std::printf("refit error   %.3f px two-sided (curve to skinned curve, %d points a segment), %.3f px at the "
+                  "fitting samples\n",
+                  accuracy.max_refit_error_px, accuracy.dense_intervals + 1, accuracy.max_sample_error_px);
+    if (refine)
+      std::printf("refined       %d → %d segments in %d rounds, %.1f ms (bound %.3g px%s)\n", doc.segment_count(),
+                  out->segment_count(), refined.rounds, error_ms, args->max_refit_error, refined.bound_met ? "" : ", not met");
     if (!args->png.empty()) std::printf("render        %.1f ms → %s\n", render_ms, args->png.c_str());
     std::printf("wrote         %s\n", args->output.c_str());
     return 0;

@@ -103,7 +103,7 @@ Table1Row measure_table1_row(const Table1Case& c, const Table1Protocol& protocol
   const std::vector<Affine2> last = frame_transforms(protocol.frames);
   Result<Document> out = deformer->deform(last, &pool);
   if (!out) return fail(out.error().message);
-  row.refit_error_px = deformer->refit_error(*out, last, &pool);
+  row.refit_error_px = deformer->accuracy(*out, last, &pool).max_refit_error_px;
   row.peak_rss_mb = peak_rss_mb();
   row.ok = true;
   return row;

@@ -107,6 +107,42 @@ TEST_F(CliDeform, BadInputFailsAndWritesNothing) {
   EXPECT_EQ(r.status, 2);
 }
 
+TEST_F(CliDeform, MaxRefitErrorSplitsSegmentsUntilTheBoundHolds) {
+  // The middle of a 3 × 3 grid dragged 40 px: one cubic per segment misses by more than 1 px.
+  write("rig.json", R"({"version": 1, "handles": [
+    {"rest": [85, 87]}, {"rest": [256, 87]}, {"rest": [427, 87]},
+    {"rest": [85, 260]}, {"rest": [256, 260], "translate": [40, 0]}, {"rest": [427, 260]},
+    {"rest": [85, 433]}, {"rest": [256, 433]}, {"rest": [427, 433]}]})");
+  const std::string base = "deform '" + kPoivron + "' --rig '" + file("rig.json") + "' --no-cache --json";
+  CliRun plain = run_cli(base + " -o '" + file("plain.xml") + "'");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const nlohmann::json p = nlohmann::json::parse(plain.out);
+  EXPECT_TRUE(p["max_refit_error_bound_px"].is_null());
+  EXPECT_EQ(p["segments_added"], 0);
+  EXPECT_EQ(p["segments_out"], p["segments"]);
+  EXPECT_GT(p["max_refit_error_px"].get<double>(), 0.25);
+  EXPECT_GE(p["max_refit_error_px"].get<double>(), p["max_sample_error_px"].get<double>() - 1e-3);
+
+  CliRun fine = run_cli(base + " -o '" + file("fine.xml") + "' --max-refit-error 0.25");
+  ASSERT_EQ(fine.status, 0) << fine.err;
+  const nlohmann::json j = nlohmann::json::parse(fine.out);
+  EXPECT_EQ(j["max_refit_error_bound_px"], 0.25);
+  EXPECT_LE(j["max_refit_error_px"].get<double>(), 0.25);
+  EXPECT_GT(j["segments_added"].get<int>(), 0);
+  EXPECT_GE(j["refine_rounds"].get<int>(), 1);
+  Result<LoadedDocument> out = load_document(file("fine.xml"));
+  ASSERT_TRUE(out.ok()) << out.error().message;
+  EXPECT_EQ(out->document.segment_count(), j["segments_out"].get<int>());
+  EXPECT_EQ(j["segments_out"].get<int>(), j["segments"].get<int>() + j["segments_added"].get<int>());
+  EXPECT_EQ(fine.err.find("not met"), std::string::npos) << fine.err;
+
+  // A negative bound is a usage error; nothing is written.
+  CliRun bad = run_cli(base + " -o '" + file("bad.xml") + "' --max-refit-error -1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--max-refit-error"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(file("bad.xml")));
+}
+
 TEST_F(CliDeform, StaleOrBrokenCacheIsRebuiltNotAnError) {
   Result<LoadedDocument> doc = load_document(kPoivron);
   ASSERT_TRUE(doc.ok());

@@ -211,10 +211,14 @@ TEST(Deformer, RefitErrorOnPoivronIsBelowHalfAPixel) {
   const std::vector<Affine2> T = handle_transforms(moderate(f.rig));
   Result<Document> out = f.deformer->deform(T);
   ASSERT_TRUE(out.ok());
-  const double e = f.deformer->refit_error(*out, T);
-  std::printf("poivron, moderate deformation: max refit error %.4f px\n", e);
-  EXPECT_LT(e, 0.5);
-  EXPECT_GT(e, 0.0);
+  const RefitAccuracy a = f.deformer->accuracy(*out, T);
+  std::printf("poivron, moderate deformation: refit error %.4f px two-sided, %.4f px at the samples\n",
+              a.max_refit_error_px, a.max_sample_error_px);
+  EXPECT_LT(a.max_refit_error_px, 0.5);
+  EXPECT_GT(a.max_sample_error_px, 0.0);
+  // The two-sided figure sees everything the one-sided one sees (the fitting samples are among
+  // the dense points, up to the polyline's chord error).
+  EXPECT_GE(a.max_refit_error_px, a.max_sample_error_px - 1e-3);
 }
 
 TEST(Deformer, UnmovedHandleKeepsItsNeighbourhood) {

@@ -63,6 +63,7 @@ Result<Deformer> Deformer::build(const Document& rest, std::shared_ptr<const Bin
   d.rest_ = rest;
   d.binding_ = binding;
   d.handles_ = b.handle_count();
+  d.options_ = options;
   const int H = d.handles_;
   for (const Path& p : rest.paths)
     if (p.segment_count() > 0)
@@ -189,9 +190,8 @@ Result<Document> Deformer::deform(const std::vector<Affine2>& transforms, Thread
   return doc;
 }
 
-std::vector<Vec2> Deformer::deform_samples(const std::vector<Affine2>& transforms, ThreadPool* pool) const {
-  const SampleMap& sm = binding_->samples;
-  const auto& W = binding_->sample_weights;
+std::vector<Vec2> skin_samples(const SampleMap& sm, const Eigen::SparseMatrix<double, Eigen::RowMajor>& W,
+                               const std::vector<Affine2>& transforms, ThreadPool* pool) {
   std::vector<Vec2> out(std::size_t(sm.size()));
   auto body = [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t s = b; s < e; ++s) {
@@ -209,6 +209,10 @@ std::vector<Vec2> Deformer::deform_samples(const std::vector<Affine2>& transform
   return out;
 }
 
+std::vector<Vec2> Deformer::deform_samples(const std::vector<Affine2>& transforms, ThreadPool* pool) const {
+  return skin_samples(binding_->samples, binding_->sample_weights, transforms, pool);
+}
+
 Eigen::MatrixX2d Deformer::deform_vertices(const std::vector<Affine2>& transforms) const {
   const Eigen::MatrixX2d& V = binding_->mesh.V;
   const Eigen::MatrixXd& W = binding_->vertex_weights;
@@ -224,9 +228,10 @@ Eigen::MatrixX2d Deformer::deform_vertices(const std::vector<Affine2>& transform
   return out;
 }
 
-double Deformer::refit_error(const Document& deformed, const std::vector<Affine2>& transforms, ThreadPool* pool) const {
-  if (binding_->options.mesh.at_control_points) return 0.0;  // nothing is fitted
-  return dcshape::refit_error(deformed, binding_->samples, deform_samples(transforms, pool), nullptr, pool);
+RefitAccuracy Deformer::accuracy(const Document& deformed, const std::vector<Affine2>& transforms,
+                                ThreadPool* pool) const {
+  return measure_refit_accuracy(rest_, deformed, *binding_, transforms, binding_->samples,
+                                deform_samples(transforms, pool), pool);
 }
 
 }  // namespace dcshape

@@ -1,8 +1,8 @@
 // Deformer: the global deformation — handle transforms → every control point of every path —
 // precomputed as one linear map so that an update costs a sparse matrix–vector product.
 //
-// Index: DeformOptions · DeformerStats · Deformer (build · update · deform · deform_samples · deform_vertices) ·
-// check_transforms.
+// Index: DeformOptions · DeformerStats · Deformer (build · update · deform · deform_samples · deform_vertices ·
+// accuracy) · check_transforms.
 //
 // The paper's pipeline per frame is: move every curve sample by linear blend skinning,
 // p' = Σ_i w_i(p) T_i p (Eq. 1/3), then refit all segments jointly (Eq. 4–5, deform/refit.h).
@@ -22,6 +22,7 @@
 
 #include "dcshape/deform/affine.h"
 #include "dcshape/deform/refit.h"
+#include "dcshape/deform/refit_accuracy.h"
 #include "dcshape/model/junctions.h"
 #include "dcshape/util/result.h"
 #include "dcshape/util/thread_pool.h"
@@ -73,8 +74,11 @@ class Deformer {
   /// The binding mesh's vertices skinned the same way, p' = Σ_i w_i T_i p (#V by 2, pixels): the
   /// triangulation as the handles deform it (the editor's mesh and weights overlays).
   Eigen::MatrixX2d deform_vertices(const std::vector<Affine2>& transforms) const;
-  /// Largest distance from a deformed sample to its refitted segment, pixels (refit_error).
-  double refit_error(const Document& deformed, const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr) const;
+  /// How far `deformed` (deform(transforms)) is from where the skinning puts the curves: the
+  /// two-sided dense refit error and the one-sided sample error (deform/refit_accuracy.h).
+  RefitAccuracy accuracy(const Document& deformed, const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr) const;
+  /// The options it was built with.
+  const DeformOptions& options() const { return options_; }
 
   Deformer(Deformer&&) = default;
   Deformer& operator=(Deformer&&) = default;
@@ -91,7 +95,13 @@ class Deformer {
   std::vector<int> handle_;
   std::vector<Complex> ga_, gc_, gb_;
   DeformerStats stats_;
+  DeformOptions options_;
 };
+
+/// Linear blend skinning of placed samples: p'_s = Σ_i W(s, i) T_i p_s (#S points, pixels), with
+/// `weights` = sample_weights_of(samples, vertex weights) (#S by #handles).
+std::vector<Vec2> skin_samples(const SampleMap& samples, const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
+                               const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr);
 
 /// Checks transforms for an update: `count` entries, all finite. `name` prefixes messages.
 Status check_transforms(const std::vector<Affine2>& transforms, int count, const std::string& name = "deform");

@@ -12,7 +12,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
+
+#include "dcshape/mesh/sample_location.h"
 
 namespace dcshape {
 
@@ -53,11 +56,6 @@ class PointGrid {
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<Vec2>> cells_;
 };
-
-std::uint64_t edge_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
-}
 
 // Barycentric coordinates of p in triangle abc (non-degenerate).
 std::array<double, 3> barycentric(Vec2 a, Vec2 b, Vec2 c, Vec2 p) {
@@ -306,24 +304,9 @@ bool Builder::map_samples() {
   const std::size_t S = map.position.size();
   const int nv = int(mesh.V.rows());
 
-  // Boundary edges of the mesh, by the cage edge they lie on, for samples outside the cage.
-  std::unordered_map<std::uint64_t, int> boundary_edge_tri;
-  std::vector<std::vector<std::pair<double, int>>> on_edge;  // [cage edge] (t, vertex), sorted
-  if (mesh.domain.is_cage) {
-    for (int f = 0; f < mesh.F.rows(); ++f)
-      for (int c = 0; c < 3; ++c) {
-        const int a = mesh.F(f, c), b = mesh.F(f, (c + 1) % 3);
-        if (mesh.cage_edge[std::size_t(a)] >= 0 && mesh.cage_edge[std::size_t(b)] >= 0) boundary_edge_tri[edge_key(a, b)] = f;
-      }
-    const int nc = int(boundary().size());
-    on_edge.resize(std::size_t(nc));
-    for (int v = 0; v < nv; ++v)
-      if (mesh.cage_edge[std::size_t(v)] >= 0) on_edge[std::size_t(mesh.cage_edge[std::size_t(v)])].emplace_back(mesh.cage_t[std::size_t(v)], v);
-    for (int e = 0; e < nc; ++e) {
-      on_edge[std::size_t(e)].emplace_back(1.0, mesh.handle_vertex[std::size_t((e + 1) % nc)]);
-      std::sort(on_edge[std::size_t(e)].begin(), on_edge[std::size_t(e)].end());
-    }
-  }
+  // Samples outside the cage: the nearest boundary point's triangle and coordinates.
+  std::unique_ptr<CageBoundaryLocator> cage;
+  if (mesh.domain.is_cage) cage = std::make_unique<CageBoundaryLocator>(mesh);
 
   Cdt::Face_handle hint;
   for (std::size_t s = 0; s < S; ++s) {
@@ -332,19 +315,9 @@ bool Builder::map_samples() {
     if (map.outside[s]) {
       // Outside the cage: the weights of the nearest boundary point (constant along the
       // normal), which the cage-edge constraints make linear in the cage vertices.
-      const BoundaryPoint b = closest_on_boundary(boundary(), p);
-      const auto& list = on_edge[std::size_t(b.edge)];
-      std::size_t k = 1;
-      while (k + 1 < list.size() && list[k].first < b.t) ++k;
-      const auto [t0, v0] = list[k - 1];
-      const auto [t1, v1] = list[k];
-      const int f = boundary_edge_tri.at(edge_key(v0, v1));
-      const double u = t1 > t0 ? std::clamp((b.t - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
-      map.triangle[s] = f;
-      for (int c = 0; c < 3; ++c) {
-        const int v = mesh.F(f, c);
-        map.bary[s][std::size_t(c)] = v == v0 ? 1.0 - u : v == v1 ? u : 0.0;
-      }
+      const PointLocator::Location at = cage->locate(p);
+      map.triangle[s] = at.triangle;
+      map.bary[s] = at.bary;
       continue;
     }
     if (sample_vid[s] >= 0) {

@@ -55,6 +55,14 @@ std::array<double, 3> PointLocator::bary(int f, Vec2 p) const {
   return {l1, l2, 1.0 - l1 - l2};
 }
 
+PointLocator::Location PointLocator::locate(Vec2 p, int hint) const {
+  if (hint >= 0 && hint < F_.rows()) {
+    const std::array<double, 3> l = bary(hint, p);
+    if (l[0] >= 0 && l[1] >= 0 && l[2] >= 0) return Location{hint, l};
+  }
+  return locate(p);
+}
+
 PointLocator::Location PointLocator::locate(Vec2 p) const {
   Location best;
   if (F_.rows() == 0) return best;

@@ -24,6 +24,9 @@ class PointLocator {
   /// truly outside) gets the triangle nearest in its grid cell's neighbourhood, with the
   /// barycentric coordinates clamped to it.
   Location locate(Vec2 p) const;
+  /// The same, trying triangle `hint` first (a row of F, or −1): a run of nearby points (along
+  /// a curve) mostly falls in the triangle of the one before.
+  Location locate(Vec2 p, int hint) const;
 
  private:
   std::array<double, 3> bary(int f, Vec2 p) const;

@@ -159,6 +159,8 @@ Result<BbwSolution> solve_weights(const Document& doc, const Rig& rig, const Bin
   return solve_bbw(problem, options.solver, wp, guess.size() ? &guess : nullptr);
 }
 
+}  // namespace
+
 // #samples by #handles: row s = Σ_c bary(s, c) · W(vertex c of s's triangle), exact zeros
 // dropped, built row by row (a dense product would hold #samples × #handles doubles: 640 MB
 // for 2 million samples and 40 handles).
@@ -216,8 +218,6 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights_of(const SampleMap& 
     });
   return out;
 }
-
-}  // namespace
 
 namespace {
 

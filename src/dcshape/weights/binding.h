@@ -111,6 +111,11 @@ struct Binding {
 /// handles' transforms and the cage target do not enter: changing them keeps a binding valid.
 std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig);
 
+/// Sample weights from vertex weights: `map` (#S samples placed in a mesh of #V vertices), W
+/// (#V by #handles) → #S by #handles, row s = Σ_c bary(s, c) · W(vertex c of s's triangle),
+/// exact zeros dropped (built row by row: a dense product would hold #S × #handles doubles).
+Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights_of(const SampleMap& map, const Eigen::MatrixXd& W);
+
 /// Meshes the domain and computes the weights. `name` (the rig file) prefixes input errors.
 /// Cancellation returns Error{"cancelled"}; nothing is kept. `previous` (optional): an earlier
 /// binding over the same domain (no cage, or the same cage), e.g. before a handle was added,
