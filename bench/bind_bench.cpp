@@ -6,7 +6,7 @@
 //
 //   bind_bench [--data DIR] [--quick] [--accuracy] [--reference-budget N]
 //
-// Sections: (1) handle counts 1, 2, 4, 8, 16, 40 on a jittered grid (dcshape/deform/rig_presets.h
+// Sections: (1) handle counts 1, 2, 4, 8, 16, 40 on a jittered grid (dcshape/model/rig_presets.h
 // grid_handles, seed 42: bench table1's protocol), a uniform random spread (random_handles) and a
 // cluster in a tenth of the paths' box (cluster_handles), on poivron, lady_bug (and its
 // 12-vertex cage), roses and the generated 20,000-segment document; (2) the paper's mesh (every
@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "bench_common.h"
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/edit/session.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/model/rig_presets.h"
 #include "dcshape/weights/binding.h"
 #include "generated_document.h"
 

@@ -5,7 +5,7 @@
 //   from scratch      — skin every sample, assemble and factor the constrained refit, solve
 //                       (the paper's per-frame work, Section III-A3).
 //
-// Protocol (deterministic): handles from grid_handles(doc, m) (deform/rig_presets.h; poivron 8,
+// Protocol (deterministic): handles from grid_handles(doc, m) (model/rig_presets.h; poivron 8,
 // roses 40, dolphin 20), the lady_bug cage from ellipse_cage(doc, 12). Bound with the default
 // options (100 samples per segment); the binding is cached in the build folder
 // (bench/cache/<file>_<m>.dcbind) so that a rerun does not bind again — delete it to time
@@ -21,8 +21,8 @@
 
 #include "bench_common.h"
 #include "dcshape/deform/deformer.h"
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/model/rig_presets.h"
 #include "dcshape/weights/binding_cache.h"
 
 using namespace dcshape;

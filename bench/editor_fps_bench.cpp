@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "bench_common.h"
-#include "dcshape/deform/rig.h"
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/edit/view.h"
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/formats/rig_json.h"
+#include "dcshape/model/rig_presets.h"
 
 using namespace dcshape;
 namespace fs = std::filesystem;

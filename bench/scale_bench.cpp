@@ -15,8 +15,8 @@
 #include "bench_common.h"
 #include "generated_document.h"
 #include "dcshape/deform/deformer.h"
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/model/rig_presets.h"
 #include "dcshape/render/renderer.h"
 
 using namespace dcshape;

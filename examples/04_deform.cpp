@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "dcshape/deform/deformer.h"
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/model/rig_presets.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {

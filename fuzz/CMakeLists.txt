@@ -18,21 +18,22 @@ set(DCSHAPE_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize
                        -fno-omit-frame-pointer -g)
 
 # What the readers and what the targets call after a successful read use: the document model
-# and its geometry, the formats, and the rig file (not the rest of deform/, which needs Eigen and
-# the binding).
+# and its geometry (the rig type among it) and the formats (the rig file among them); nothing of
+# mesh/, weights/ or deform/, which need Eigen, CGAL and the binding.
 set(_src "${PROJECT_SOURCE_DIR}/src/dcshape")
 add_library(dcshape_fuzz_core STATIC
   "${_src}/model/cubic.cpp"
   "${_src}/model/document.cpp"
   "${_src}/model/junctions.cpp"
   "${_src}/model/path.cpp"
+  "${_src}/model/rig.cpp"
   "${_src}/formats/atomic_file.cpp"
   "${_src}/formats/curveset_xml.cpp"
   "${_src}/formats/document_io.cpp"
   "${_src}/formats/junction_attributes.cpp"
   "${_src}/formats/scene_xml.cpp"
   "${_src}/formats/json_depth.cpp"
-  "${_src}/deform/rig.cpp"
+  "${_src}/formats/rig_json.cpp"
   "${_src}/edit/replay.cpp")
 target_include_directories(dcshape_fuzz_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(dcshape_fuzz_core PUBLIC pugixml::pugixml nlohmann_json::nlohmann_json

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "dcshape/deform/rig.h"
+#include "dcshape/formats/rig_json.h"
 #include "fuzz_check.h"
 
 namespace {

@@ -49,3 +49,9 @@ foreach(part ${DCSHAPE_TEST_PARTS})
     endif()
   endif()
 endforeach()
+
+# The layers of src/dcshape (model < formats < mesh < weights < deform < edit): no file includes
+# from a folder above its own (tests/layering.cmake lists what each folder may include).
+add_test(NAME SourceLayering
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src/dcshape" -P
+                 "${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake")

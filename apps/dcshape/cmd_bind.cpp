@@ -8,6 +8,7 @@
 
 #include "dcshape/command.h"
 #include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/mesh_io.h"
 #include "dcshape/weights/binding.h"
 

@@ -8,6 +8,7 @@
 
 #include "dcshape/command.h"
 #include "dcshape/deform/deformer.h"
+#include "dcshape/formats/rig_json.h"
 #include "dcshape/render/renderer.h"
 #include "dcshape/weights/binding_cache.h"
 

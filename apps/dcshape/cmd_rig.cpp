@@ -4,10 +4,10 @@
 #include <sstream>
 
 #include "dcshape/command.h"
-#include "dcshape/deform/rig.h"
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/domain.h"
+#include "dcshape/model/rig_presets.h"
 
 namespace dcshape::cli {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 
 #include "dcshape/deform/deformer.h"
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/model/rig_presets.h"
 #include "dcshape/render/renderer.h"
 #include "dcshape/util/measure.h"
 

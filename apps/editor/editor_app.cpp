@@ -11,6 +11,7 @@
 
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/scalar_raster.h"
 #include "editor_app.h"
 #include "editor_common.h"

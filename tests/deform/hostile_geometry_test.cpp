@@ -8,7 +8,7 @@
 
 #include "common/shapes.h"
 #include "dcshape/deform/deformer.h"
-#include "dcshape/deform/rig_presets.h"
+#include "dcshape/model/rig_presets.h"
 #include "dcshape/render/renderer.h"
 #include "dcshape/weights/binding.h"
 

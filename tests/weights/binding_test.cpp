@@ -9,7 +9,7 @@
 
 #include "common/run_cli.h"
 #include "common/shapes.h"
-#include "dcshape/deform/rig_presets.h"
+#include "dcshape/model/rig_presets.h"
 #include "dcshape/weights/binding.h"
 
 namespace dcshape {

@@ -12,7 +12,7 @@
 #include <complex>
 #include <vector>
 
-#include "dcshape/deform/rig.h"
+#include "dcshape/model/rig.h"
 #include "dcshape/model/vec2.h"
 
 namespace dcshape {

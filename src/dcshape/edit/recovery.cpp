@@ -10,6 +10,7 @@
 
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/curveset_xml.h"
+#include "dcshape/formats/rig_json.h"
 
 namespace dcshape {
 

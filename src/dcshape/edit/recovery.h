@@ -14,8 +14,8 @@
 #include <optional>
 #include <string>
 
-#include "dcshape/deform/rig.h"
 #include "dcshape/model/document.h"
+#include "dcshape/model/rig.h"
 #include "dcshape/util/result.h"
 
 namespace dcshape {

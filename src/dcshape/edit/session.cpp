@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "dcshape/deform/rig_presets.h"
 #include "dcshape/mesh/domain.h"
+#include "dcshape/model/rig_presets.h"
 
 namespace dcshape {
 

@@ -21,7 +21,7 @@
 // edit ends the live deformer: everything waits for the next bind.
 //
 // The cage (at most one) is a closed polygon whose vertices are translation-only handles; with a
-// cage the binding's domain is the cage (deform/rig.h: cage vertices come first in the weights'
+// cage the binding's domain is the cage (model/rig.h: cage vertices come first in the weights'
 // order), and samples outside it follow the nearest point of its boundary.
 #pragma once
 
@@ -97,7 +97,7 @@ class EditorSession {
   /// orientation). Errors (nothing changes): fewer than 3 vertices, a non-finite vertex, zero
   /// area, crossing edges (named).
   Status set_cage(const std::vector<Vec2>& polygon);
-  /// A cage of `n` vertices around every path in one click (deform/rig_presets.h ellipse_cage,
+  /// A cage of `n` vertices around every path in one click (model/rig_presets.h ellipse_cage,
   /// `margin` pixels outside the paths' box).
   Status set_default_cage(int n = 12, double margin = 10.0);
   void remove_cage();

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "dcshape/deform/rig.h"
 #include "dcshape/mesh/domain.h"
 #include "dcshape/model/document.h"
+#include "dcshape/model/rig.h"
 #include "dcshape/util/result.h"
 
 namespace dcshape {

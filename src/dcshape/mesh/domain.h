@@ -9,8 +9,8 @@
 
 #include <vector>
 
-#include "dcshape/deform/rig.h"
 #include "dcshape/model/document.h"
+#include "dcshape/model/rig.h"
 #include "dcshape/util/result.h"
 
 namespace dcshape {

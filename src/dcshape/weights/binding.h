@@ -12,8 +12,8 @@
 #include <functional>
 #include <string>
 
-#include "dcshape/deform/rig.h"
 #include "dcshape/mesh/bind_mesh.h"
+#include "dcshape/model/rig.h"
 #include "dcshape/weights/bbw.h"
 #include "dcshape/weights/bbw_joint.h"
 #include "dcshape/weights/bbw_solver.h"

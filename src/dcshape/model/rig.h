@@ -1,19 +1,17 @@
-// Rig: the handles a user deforms a document with — point handles and/or a cage — and their
-// JSON file.
+// Rig: the handles a user deforms a document with — point handles and/or a cage.
 //
-// Index: PointHandle (rest + similarity transform) · Cage (rest and target polygons) · Rig ·
-// parse_rig / read_rig / write_rig (the versioned JSON file).
+// Index: PointHandle (rest + similarity transform) · Cage (rest and target polygons) · Rig.
 //
-// Everything is in display coordinates (x right, y down), canvas pixels. The weights that bind
-// a rig to a document live in dcshape/weights/binding.h.
+// Everything is in display coordinates (x right, y down), canvas pixels. The rig's JSON file is
+// read and written by dcshape/formats/rig_json.h; the weights that bind a rig to a document live
+// in dcshape/weights/binding.h; the affine transforms its handles carry, in
+// dcshape/deform/affine.h.
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <string>
 #include <vector>
 
 #include "dcshape/model/vec2.h"
-#include "dcshape/util/result.h"
 
 namespace dcshape {
 
@@ -41,8 +39,8 @@ struct Cage {
 struct Rig {
   std::vector<PointHandle> handles;
   Cage cage;
-  /// The whole file as read, so that unknown fields survive a round trip; write_rig overwrites
-  /// only "version", "handles" and "cage" in it.
+  /// The whole file as read, so that unknown fields survive a round trip; write_rig
+  /// (formats/rig_json.h) overwrites only "version", "handles" and "cage" in it.
   nlohmann::json extra = nlohmann::json::object();
 
   bool has_cage() const { return !cage.rest.empty(); }
@@ -51,17 +49,5 @@ struct Rig {
   /// Rest position of weight function i (cage vertices first, then point handles), pixels.
   Vec2 handle_rest(int i) const;
 };
-
-inline constexpr int kRigVersion = 1;
-
-/// Parses a rig file's text. `name` is used in messages ("rig.json: handles[2].rest: expected
-/// [x, y] numbers"). Refused: invalid JSON, a version other than 1, wrong types, NaN or
-/// infinite numbers (JSON has none, but huge literals overflow to inf), a cage target list whose
-/// length differs from the rest list, nesting deeper than 64 arrays/objects (a rig needs 4).
-Result<Rig> parse_rig(const std::string& text, const std::string& name);
-/// Reads and parses a rig file; messages name `path`.
-Result<Rig> read_rig(const std::string& path);
-/// The JSON text of a rig (2-space indented), unknown fields of `rig.extra` kept.
-std::string write_rig(const Rig& rig);
 
 }  // namespace dcshape

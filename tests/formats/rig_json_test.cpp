@@ -1,12 +1,12 @@
 // Rig JSON: round trip with unknown fields kept, messages that name the JSON path.
 #include <gtest/gtest.h>
 
-#include "dcshape/deform/rig.h"
+#include "dcshape/formats/rig_json.h"
 
 namespace dcshape {
 namespace {
 
-TEST(Rig, RoundTripKeepsUnknownFields) {
+TEST(RigJson, RoundTripKeepsUnknownFields) {
   const std::string text = R"({"version": 1, "author": "me",
     "handles": [{"rest": [10, 20], "translate": [1, 2], "rotate": 30, "scale": 2, "colour": "red"}],
     "cage": {"rest": [[0, 0], [100, 0], [50, 80]], "target": [[0, 0], [110, 0], [50, 90]], "locked": true}})";
@@ -28,19 +28,7 @@ TEST(Rig, RoundTripKeepsUnknownFields) {
   EXPECT_EQ(again->handles[0].scale, 2);
 }
 
-TEST(Rig, TransformIsASimilarityAboutTheRest) {
-  PointHandle h;
-  h.rest = {10, 10};
-  h.translate = {5, 0};
-  h.rotate_deg = 90;
-  h.scale = 2;
-  const Vec2 q = h.apply({11, 10});
-  EXPECT_NEAR(q.x, 15, 1e-12);
-  EXPECT_NEAR(q.y, 12, 1e-12);
-  EXPECT_EQ(h.apply(h.rest), h.rest + h.translate);
-}
-
-TEST(Rig, EmptyListsAndAbsentListsAreFine) {
+TEST(RigJson, EmptyListsAndAbsentListsAreFine) {
   Result<Rig> r = parse_rig(R"({"version": 1})", "r.json");
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->handle_count(), 0);
@@ -49,7 +37,7 @@ TEST(Rig, EmptyListsAndAbsentListsAreFine) {
   EXPECT_EQ(r->handle_count(), 0);
 }
 
-TEST(Rig, ErrorsNameTheFileAndTheJsonPath) {
+TEST(RigJson, ErrorsNameTheFileAndTheJsonPath) {
   auto err = [](const std::string& text) {
     Result<Rig> r = parse_rig(text, "rig.json");
     return r.ok() ? std::string("ok") : r.error().message;

@@ -1,4 +1,4 @@
-#include "dcshape/deform/rig_presets.h"
+#include "dcshape/model/rig_presets.h"
 
 #include <cmath>
 #include <random>

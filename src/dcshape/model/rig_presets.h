@@ -5,8 +5,8 @@
 // Index: grid_handles · random_handles · cluster_handles · ellipse_cage.
 #pragma once
 
-#include "dcshape/deform/rig.h"
 #include "dcshape/model/document.h"
+#include "dcshape/model/rig.h"
 
 namespace dcshape {
 
