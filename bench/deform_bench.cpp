@@ -7,7 +7,7 @@
 //
 // Protocol (deterministic): handles from grid_handles(doc, m) (model/rig_presets.h; poivron 8,
 // roses 40, dolphin 20), the lady_bug cage from ellipse_cage(doc, 12). Bound with the default
-// options (100 samples per segment); the binding is cached in the build folder
+// options (101 samples per segment, t = k/100); the binding is cached in the build folder
 // (bench/cache/<file>_<m>.dcbind) so that a rerun does not bind again — delete it to time
 // binding with bind_bench. Frames: F = 200; at frame f every handle i translates by
 // 15 px · (sin(2π(f/F + i/7)), cos(2π(f/F + i/5))) and handle 0 also turns by 10°·sin(2πf/F)

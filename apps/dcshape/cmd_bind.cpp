@@ -15,7 +15,8 @@
 namespace dcshape::cli {
 
 void add_bind_options(CLI::App* cmd, BindOptions& options) {
-  cmd->add_option("--samples", options.mesh.samples_per_segment, "Samples per curve segment")
+  cmd->add_option("--samples", options.mesh.samples_per_segment,
+                  "N: each segment is sampled at t = k/N, k = 0..N (N + 1 samples)")
       ->capture_default_str()->check(CLI::Range(1, 100000));
   // --merge-tolerance alone fixes the tolerance everywhere (0: every sample a vertex, the
   // paper's mesh); with --merge-growth it is the tolerance at the handles. CLI11 runs the

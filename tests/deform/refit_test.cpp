@@ -19,7 +19,7 @@ using testing::line_path;
 // Samples at t = k/n of every segment, in the SampleMap layout (no mesh needed for the refit).
 SampleMap make_samples(const Document& doc, int n) {
   SampleMap m;
-  m.samples_per_segment = n;
+  m.intervals_per_segment = n;
   m.segment_offset.resize(doc.paths.size());
   for (std::size_t p = 0; p < doc.paths.size(); ++p)
     for (int s = 0; s < doc.paths[p].segment_count(); ++s) {
@@ -59,7 +59,7 @@ std::vector<Vec2> dense_oracle(const Document& rest, const Topology& topo, const
     base.push_back(N);
     N += int(p.points.size());
   }
-  const int n = sm.samples_per_segment;
+  const int n = sm.intervals_per_segment;
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2 * N, 2 * N);
   Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * N);
   for (std::size_t p = 0; p < rest.paths.size(); ++p)

@@ -1,5 +1,6 @@
 // A small binding mesh shared by the mesh tests: one S-shaped segment on a 200 × 120 canvas,
-// two point handles, 40 samples per segment. Its domain is the vertices' bounding rectangle.
+// two point handles, 41 samples per segment (t = k/40). Its domain is the vertices' bounding
+// rectangle.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -88,7 +88,7 @@ Result<Deformer> Deformer::build(const Document& rest, std::shared_ptr<const Bin
   const auto t0 = std::chrono::steady_clock::now();
   if (b.options.mesh.at_control_points) {
     // The samples are the control points themselves: skin them, no refit.
-    if (sm.samples_per_segment != 3) return Error{"deform: a control-point binding must have 4 samples per segment"};
+    if (sm.intervals_per_segment != 3) return Error{"deform: a control-point binding must have 4 samples per segment"};
     G = RowMat::Zero(N, 3 * H);
     int v = 0;
     SparseRow row;

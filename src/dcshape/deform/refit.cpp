@@ -29,7 +29,7 @@ void add_term(std::vector<std::pair<int, Complex>>& terms, int index, Complex co
 Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& topology, const SampleMap& samples,
                                        const RefitOptions& options) {
   RefitSystem r;
-  const int n = samples.samples_per_segment;
+  const int n = samples.intervals_per_segment;
   if (n < 3)
     return Error{"refit: " + std::to_string(n) + " samples per segment cannot determine a cubic (bind with at least 3)"};
   if (samples.segment_offset.size() != rest.paths.size())
@@ -282,7 +282,7 @@ double refit_error(const Document& deformed, const SampleMap& samples, const std
   for (std::size_t p = 0; p < deformed.paths.size(); ++p)
     for (int s = 0; s < deformed.paths[p].segment_count(); ++s) jobs.push_back({int(p), s});
   std::vector<double> err(jobs.size(), 0.0);
-  const int n = samples.samples_per_segment;
+  const int n = samples.intervals_per_segment;
   auto body = [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t i = b; i < e; ++i) {
       const Cubic c = deformed.paths[std::size_t(jobs[i].path)].segment(jobs[i].segment);

@@ -143,7 +143,7 @@ struct Builder {
 void Builder::sample_curves() {
   SampleMap& map = out.samples;
   const int n = opt.at_control_points ? 3 : opt.samples_per_segment;
-  map.samples_per_segment = n;
+  map.intervals_per_segment = n;
   map.segment_offset.resize(doc.paths.size());
   std::size_t total = 0;
   for (const Path& path : doc.paths) total += std::size_t(path.segment_count()) * std::size_t(n + 1);
@@ -403,7 +403,8 @@ namespace {
 Result<MeshResult> build(const Document& doc, const Rig& rig, const MeshOptions& opt, const std::string& name,
                          const CancelCheck& keep_going, bool with_samples, bool with_map) {
   if (opt.samples_per_segment < 1 || opt.samples_per_segment > 100000)
-    return Error{name + ": samples per segment must be in 1..100000, got " + std::to_string(opt.samples_per_segment)};
+    return Error{name + ": samples per segment: n must be in 1..100000 (t = k/n, n + 1 samples), got " +
+                 std::to_string(opt.samples_per_segment)};
   if (!(opt.merge_tolerance >= 0) || !std::isfinite(opt.merge_tolerance))
     return Error{name + ": merge tolerance must be a finite number ≥ 0"};
   if (!(opt.merge_growth >= 0) || !std::isfinite(opt.merge_growth))

@@ -24,9 +24,12 @@
 namespace dcshape {
 
 struct MeshOptions {
-  int samples_per_segment = 100;  ///< Cubic::sample(n): n+1 samples per segment, n ≥ 1
+  /// n, 1..100000: each segment is sampled at t = k/n, k = 0..n (Cubic::sample(n)), so it
+  /// gets n + 1 samples. Named as the binding file's JSON key is; SampleMap calls the same n
+  /// intervals_per_segment.
+  int samples_per_segment = 100;
   /// The paper's other option (its Fig. 8): bind the control points instead of curve samples.
-  /// The "samples" are then each segment's four control points (samples_per_segment is 3 in
+  /// The "samples" are then each segment's four control points (intervals_per_segment is 3 in
   /// the SampleMap) and the deformation skins them directly, without a refit.
   bool at_control_points = false;
   /// A sample closer than its merge tolerance to a vertex already placed (or to the cage
@@ -68,7 +71,9 @@ struct BindMesh {
 /// segment, k = 0..n within a segment (so a joint appears twice: end of one segment, start of
 /// the next): index = segment_offset[path][segment] + k.
 struct SampleMap {
-  int samples_per_segment = 0;                 ///< n
+  /// n: each segment is sampled at t = k/n, k = 0..n, so it has n + 1 samples (a segment's
+  /// four control points with MeshOptions::at_control_points: n = 3).
+  int intervals_per_segment = 0;
   std::vector<std::vector<int>> segment_offset;  ///< [path][segment] first sample index
   std::vector<Vec2> position;                  ///< #S sample positions, pixels
   std::vector<int> triangle;                   ///< #S containing triangle (row of F)
@@ -90,7 +95,7 @@ struct SampleMap {
   SampleMap& operator=(const SampleMap&) = default;
   SampleMap(SampleMap&& o) noexcept { *this = std::move(o); }
   SampleMap& operator=(SampleMap&& o) noexcept {
-    samples_per_segment = o.samples_per_segment;
+    intervals_per_segment = o.intervals_per_segment;
     segment_offset = std::move(o.segment_offset);
     position = std::move(o.position);
     triangle = std::move(o.triangle);

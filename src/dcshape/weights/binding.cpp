@@ -336,7 +336,7 @@ Status save_binding(const Binding& b, const std::string& path) {
   h["triangles"] = nf;
   h["handles"] = m;
   h["samples"] = ns;
-  h["samples_per_segment"] = b.samples.samples_per_segment;
+  h["samples_per_segment"] = b.samples.intervals_per_segment;
   nlohmann::json counts = nlohmann::json::array();
   for (const auto& segs : b.samples.segment_offset) counts.push_back(segs.size());
   h["segment_counts"] = counts;
@@ -387,12 +387,12 @@ Result<Binding> load_binding(const std::string& path) {
     nf = h.at("triangles").get<int>();
     m = h.at("handles").get<int>();
     ns = h.at("samples").get<int>();
-    b.samples.samples_per_segment = h.at("samples_per_segment").get<int>();
-    if (nv < 0 || nf < 0 || m < 0 || ns < 0 || b.samples.samples_per_segment < 1) return broken("negative sizes");
+    b.samples.intervals_per_segment = h.at("samples_per_segment").get<int>();
+    if (nv < 0 || nf < 0 || m < 0 || ns < 0 || b.samples.intervals_per_segment < 1) return broken("negative sizes");
     int offset = 0;
     for (const auto& c : h.at("segment_counts")) {
       std::vector<int> segs;
-      for (int k = 0, n = c.get<int>(); k < n; ++k, offset += b.samples.samples_per_segment + 1) segs.push_back(offset);
+      for (int k = 0, n = c.get<int>(); k < n; ++k, offset += b.samples.intervals_per_segment + 1) segs.push_back(offset);
       b.samples.segment_offset.push_back(std::move(segs));
     }
     if (offset != ns) return broken("segment counts do not match the sample count");
