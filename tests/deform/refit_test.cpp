@@ -193,7 +193,7 @@ TEST(Refit, SnapClosesGapsAndStraightensKinks) {
   const std::vector<Vec2> X = r->solve(sm.position);
   // The 0.2 px gap between path a's end and path c's start is closed.
   EXPECT_LT(distance(X[std::size_t(r->point_index(0, 9))], X[std::size_t(r->point_index(2, 0))]), 1e-9);
-  // The kinked joint of path 4 is now exactly C1.
+  // The kinked joint of path 4 is now exactly G1: collinear tangents (with the rest length ratio).
   const Vec2 in = X[std::size_t(r->point_index(4, 3))] - X[std::size_t(r->point_index(4, 2))];
   const Vec2 out = X[std::size_t(r->point_index(4, 4))] - X[std::size_t(r->point_index(4, 3))];
   EXPECT_LT(std::abs(cross(in, out)) / (norm(in) * norm(out)), 1e-9);

@@ -20,7 +20,7 @@ inline Document load_example(const std::string& name) {
 /// Angle in radians from direction a to direction b, (−π, π].
 inline double angle_between(Vec2 a, Vec2 b) { return std::atan2(cross(a, b), dot(a, b)); }
 
-/// 0 when the two handles at a point are exactly opposite (C1), radians.
+/// 0 when the two handles at a point are exactly opposite (G1), radians.
 inline double opposition(Vec2 a, Vec2 b) { return std::atan2(std::abs(cross(a, b)), -dot(a, b)); }
 
 /// A small scene with every kind of meeting: path 0 is an open 3-segment path with a smooth

@@ -16,7 +16,7 @@
 //  * joint, junction end, free path end: every end that meets there moves by Δ (C0 stays as
 //    it was: coincident ends stay coincident bit for bit), and so does each end's tangent
 //    control point (Eq. 6: c3' = c3 + Δ, d2' = d2 + Δ), which keeps every angle there.
-// Smooth neighbours: where a moved c2 or c3 belongs to a smooth (C1) joint or junction pair
+// Smooth neighbours: where a moved c2 or c3 belongs to a smooth (G1) joint or junction pair
 // (find_topology, at the drag's start), the tangent control point on the other side is
 // turned to stay collinear and opposite, its length kept, unless DragOptions::keep_smooth is
 // off. Corners are left untouched.
@@ -32,8 +32,8 @@
 namespace dcshape {
 
 struct DragOptions {
-  /// Turn the opposite handle at a smooth joint or junction so it stays C1 (default), or let
-  /// the drag break the smoothness.
+  /// Turn the opposite handle at a smooth joint or junction so it stays collinear and opposite,
+  /// its own length kept (G1, default), or let the drag break the smoothness.
   bool keep_smooth = true;
   /// Move the tangent control points with a dragged endpoint (Eq. 6), keeping its angles
   /// (default); off: only the endpoints move.

@@ -37,7 +37,7 @@ Vec2 tangent_into(const std::vector<Vec2>& points, std::size_t anchor, int step)
 }
 
 // Angle in radians between unit tangents a and −b: 0 when a and b point exactly opposite, which
-// is a C1 continuation when both point away from the shared point. atan2 of |cross| and dot is
+// is a G1 (tangent-continuous) continuation when both point away from the shared point. atan2 of |cross| and dot is
 // accurate at small angles, where acos(dot) is not. π for a zero tangent (never smooth).
 double opposition_angle(Vec2 a, Vec2 b) {
   if (a == Vec2{} || b == Vec2{}) return std::numbers::pi;
@@ -165,7 +165,7 @@ DisjointSets cluster_endpoints(const Document& doc, double tol, std::size_t end_
   return sets;
 }
 
-// Greedy C1 pairing: among all pairs of ends whose tangents are opposite within `tol_rad`, take
+// Greedy smooth (G1) pairing: among all pairs of ends whose tangents are opposite within `tol_rad`, take
 // the best angle first; ties break by index so the result is deterministic. A junction of more
 // than kMaxPairedEnds ends gets no pairs (a corner): the candidates are n² pairs, and a file of
 // the same closed path repeated 5000 times (885 KB) made dcshape info take 540 MB and 6 s.
@@ -204,8 +204,8 @@ void classify(Junction& junction, const std::vector<Vec2>& tangents, double tol_
 
 Vec2 end_tangent(const Path& path, bool at_end) {
   if (path.segment_count() == 0) return {0.0, 0.0};
-  // Only the end segment is looked at: its handle is what a C1 constraint at the junction acts
-  // on, and a degenerate end segment has no tangent of its own to constrain.
+  // Only the end segment is looked at: its handle is what the refit's tangent tie at the junction
+  // (h_e' = Q·h_f') acts on, and a degenerate end segment has no tangent of its own to constrain.
   return at_end ? tangent_into(path.points, last_index(path), -1)
                 : tangent_into(path.points, 0, +1);
 }
@@ -255,7 +255,7 @@ Topology find_topology(const Document& doc, const JunctionOptions& options) {
     topo.junctions.push_back(std::move(j));
   }
 
-  // Joints inside each path: C1 iff the tangents into the two adjacent segments are opposite.
+  // Joints inside each path: smooth (G1) iff the tangents into the two adjacent segments are opposite.
   for (std::size_t pi = 0; pi < doc.paths.size(); ++pi) {
     const Path& path = doc.paths[pi];
     const int m = path.segment_count();

@@ -4,7 +4,9 @@
 // A *junction* is a cluster of path endpoints that coincide within a tolerance: endpoints of
 // different paths, and the two ends of a closed path. Each is classified smooth (the tangents
 // are collinear and opposite within an angle tolerance) or a corner. The refit of the global
-// deformation keeps C0 at all of them and C1 at the smooth ones; local editing keeps angles.
+// deformation keeps C0 at all of them and, at the smooth ones, the two handles' rest angle and
+// length ratio (G1 with the rest length ratio where they were collinear, not C1); local editing
+// keeps angles.
 // A loaded document carries its structure (junction_structure.h), which topology_of follows.
 #pragma once
 
@@ -28,7 +30,7 @@ inline constexpr int kMaxPairedEnds = 64;
 struct Junction {
   std::vector<PathEnd> ends;  ///< ≥ 2 ends; sorted by (path, at_end)
   Vec2 position;              ///< mean of the ends' positions, pixels
-  /// Pairs of indices into `ends` whose tangents are collinear and opposite (C1 pairs). Each end
+  /// Pairs of indices into `ends` whose tangents are collinear and opposite (G1 pairs). Each end
   /// is in at most one pair (greedy by best angle). Empty when there are more than
   /// kMaxPairedEnds ends.
   std::vector<std::pair<int, int>> smooth_pairs;
