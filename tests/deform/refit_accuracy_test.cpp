@@ -131,7 +131,7 @@ TEST(RefitAccuracy, IsZeroAtRestAndSeesWhatTheSamplesMiss) {
   const RefitAccuracy a = f.deformer->accuracy(*rest, identity);
   EXPECT_LT(a.max_refit_error_px, 1e-9);
   EXPECT_LT(a.max_sample_error_px, 1e-9);
-  EXPECT_EQ(a.dense_intervals, 10 * f.binding->samples.samples_per_segment);
+  EXPECT_EQ(a.dense_intervals, 10 * f.binding->samples.intervals_per_segment);
 
   // Segment 0 of path 0 refitted longer than its skinned image: it passes through every
   // fitting sample (sample error 0) and runs on beyond its end; the two-sided error is how far.
@@ -146,7 +146,7 @@ TEST(RefitAccuracy, IsZeroAtRestAndSeesWhatTheSamplesMiss) {
   p.points[2] = lerp(a0, beyond, 2.0 / 3);
   p.points[3] = beyond;
   // The line's own samples (the fitting samples of `line` at rest) lie on the longer segment.
-  SampleMap fitting = locate_curve_samples(line, f.binding->samples.samples_per_segment, f.binding->mesh);
+  SampleMap fitting = locate_curve_samples(line, f.binding->samples.intervals_per_segment, f.binding->mesh);
   const std::vector<Vec2> moved = skin_samples(fitting, sample_weights_of(fitting, f.binding->vertex_weights), identity);
   const RefitAccuracy b = measure_refit_accuracy(line, longer, *f.binding, identity, fitting, moved);
   EXPECT_NEAR(b.per_segment[0], 0.5 * distance(a0, a3), 1e-9);

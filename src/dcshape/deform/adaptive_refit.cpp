@@ -41,7 +41,7 @@ Result<Document> deform_adaptive(const Deformer& deformer, const std::vector<Aff
   rep.accuracy = measure_refit_accuracy(rest, *out, binding, transforms, binding.samples,
                                         deformer.deform_samples(transforms, pool), pool, &skinned);
   rep.segments_before = rest.segment_count();
-  const int n = binding.samples.samples_per_segment;
+  const int n = binding.samples.intervals_per_segment;
 
   while (rep.accuracy.max_refit_error_px > options.max_error_px && rep.rounds < options.max_rounds) {
     const std::vector<std::pair<int, int>> split = segments_to_split(rest, rep.accuracy.per_segment, options);

@@ -166,7 +166,7 @@ RefitAccuracy measure_refit_accuracy(const Document& rest, const Document& defor
                                      const std::vector<Vec2>& deformed_fitting, ThreadPool* pool,
                                      std::vector<std::vector<Vec2>>* skinned_cache) {
   RefitAccuracy out;
-  const int n = fitting.samples_per_segment;
+  const int n = fitting.intervals_per_segment;
   const int D = 10 * (binding.options.mesh.at_control_points ? 100 : n);
   out.dense_intervals = D;
   struct Job {

@@ -64,7 +64,7 @@ PointLocator::Location MeshPointLocator::locate(Vec2 p, bool* outside, int hint)
 SampleMap locate_curve_samples(const Document& doc, int n, const BindMesh& mesh, ThreadPool* pool) {
   n = std::max(n, 1);
   SampleMap map;
-  map.samples_per_segment = n;
+  map.intervals_per_segment = n;
   map.segment_offset.resize(doc.paths.size());
   struct Segment {
     int path, segment;
