@@ -1,5 +1,6 @@
-// dcshape bench table1 [--data DIR ...] [--only NAME ...] [--frames N] [--markdown F] [--csv F]
-// [--plot F.png] [--json]: the paper's Table 1 on this machine, by a fixed protocol (table1.h).
+// dcshape bench table1 [--data DIR ...] [--only NAME ...] [--frames N] [--threads N]
+// [--all-samples-max-segments N] [--markdown F] [--csv F] [--plot F.png] [--json]: the paper's
+// Table 1 on this machine, by a fixed protocol (table1.h).
 #include <cstdio>
 #include <iostream>
 
@@ -28,6 +29,10 @@ Runner add_bench_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(1, 100000));
   cmd->add_option("--threads", args->protocol.threads, "Threads for binding, update and rendering")
       ->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--all-samples-max-segments", args->protocol.all_samples_max_segments,
+                  "Also bind with every sample a mesh vertex (--merge-tolerance 0) the datasets of at most this many "
+                  "segments (0: none)")
+      ->capture_default_str()->check(CLI::Range(0, 100000000));
   cmd->add_option("--markdown", args->markdown, "Write the Markdown tables here");
   cmd->add_option("--csv", args->csv, "Write the rows as CSV here");
   cmd->add_option("--plot", args->plot, "Write a PNG plot of update and render time against segments");
@@ -54,6 +59,19 @@ Runner add_bench_command(CLI::App& app) {
         std::snprintf(row.error, sizeof row.error, "the measuring process died");
       }
       if (!row.ok) std::fprintf(stderr, "dcshape: warning: %s: %s\n", row.dataset, row.error);
+      if (row.ok && row.segments <= args->protocol.all_samples_max_segments) {
+        std::fprintf(stderr, "table1: %s with every sample a vertex...\n", c.dataset.c_str());
+        std::optional<Table1AllSamples> a =
+            run_in_child<Table1AllSamples>([&] { return measure_table1_all_samples(c, args->protocol); });
+        if (a) {
+          row.all_samples = *a;
+        } else {
+          row.all_samples.measured = true;
+          std::snprintf(row.all_samples.error, sizeof row.all_samples.error, "the measuring process died");
+        }
+        if (!row.all_samples.ok)
+          std::fprintf(stderr, "dcshape: warning: %s, every sample a vertex: %s\n", row.dataset, row.all_samples.error);
+      }
       rows.push_back(row);
     }
     const std::string md = table1_markdown(rows, args->protocol, machine, kBuildType);
@@ -80,6 +98,8 @@ Runner add_bench_command(CLI::App& app) {
       print_json(table1_json(rows, args->protocol, machine, kBuildType));
     else
       std::cout << md;
+    // A binding with every sample a vertex that fails is reported in its row (all_samples_error)
+    // and on stderr; the exit status is that of the rows.
     for (const Table1Row& r : rows)
       if (!r.ok) return kExitFailure;
     return 0;

@@ -1,9 +1,10 @@
 // The editor under xvfb-run, driven by replay files: the file it saves equals what the
-// command-line tools write for the same edits, and the screenshot shows the same image as the
-// command-line render. Skipped where the editor was not built or xvfb-run is missing.
+// command-line tools write for the same edits, and the screenshot's canvas has exactly the pixels
+// of the command-line render (as the README says). Skipped where the editor was not built or xvfb-run is missing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -86,7 +87,9 @@ TEST_F(EditorReplay, HandlesBindDragSaveMatchTheCommandLine) {
   const std::string cli = deform_like_handles_replay();
   EXPECT_EQ(slurp((dir_ / "p.xml").string()), slurp(cli)) << "the editor's save differs from dcshape deform";
 
-  // The screenshot at 100 %, overlays off: the canvas is the command-line render.
+  // The screenshot at 100 %, overlays off: the canvas is the command-line render, pixel for pixel
+  // (the full-size frame after the drag's half-size preview is rendered from scratch, as
+  // `dcshape render` renders, and the texture sits on whole window pixels).
   testing::CliRun r = testing::run_cli("render '" + cli + "' -o '" + (dir_ / "cli.png").string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   Result<Image8> s = read_png(shot), c = read_png((dir_ / "cli.png").string());
@@ -94,18 +97,19 @@ TEST_F(EditorReplay, HandlesBindDragSaveMatchTheCommandLine) {
   ASSERT_EQ(s->width, 1000);
   ASSERT_EQ(s->height, 700);
   const int ox = (1000 - 512) / 2, oy = (700 - 512) / 2;
-  double se = 0;
+  int max_diff = 0, differing = 0;
   for (int y = 0; y < 512; ++y)
-    for (int x = 0; x < 512; ++x)
+    for (int x = 0; x < 512; ++x) {
+      bool differs = false;
       for (int k = 0; k < 3; ++k) {
-        const double a = s->data[(std::size_t(y + oy) * s->width + (x + ox)) * s->channels + k];
-        const double b = c->data[(std::size_t(y) * c->width + x) * c->channels + k];
-        se += (a - b) * (a - b);
+        const int a = s->data[(std::size_t(y + oy) * s->width + (x + ox)) * s->channels + k];
+        const int b = c->data[(std::size_t(y) * c->width + x) * c->channels + k];
+        max_diff = std::max(max_diff, std::abs(a - b));
+        differs = differs || a != b;
       }
-  const double mse = se / (512.0 * 512 * 3);
-  const double psnr = mse == 0 ? 99 : 10 * std::log10(255.0 * 255.0 / mse);
-  std::printf("editor screenshot vs dcshape render: PSNR %.1f dB\n", psnr);
-  EXPECT_GT(psnr, 40.0);
+      differing += differs;
+    }
+  EXPECT_EQ(differing, 0) << "of 512 × 512 pixels differ from dcshape render's, by up to " << max_diff << "/255";
 }
 
 TEST_F(EditorReplay, LocalDragsAndUndoMatchTheCommandLine) {

@@ -51,6 +51,10 @@ TEST(View, ZoomAboutTheCursorKeepsThePointUnderIt) {
   v.actual_size(512, 512, 1000, 700);
   EXPECT_EQ(v.zoom, 1.0);
   EXPECT_NEAR(v.to_window({256, 256}).x, 500, 1e-12);
+  // An odd difference of sizes: the canvas still starts on a whole window pixel (the screenshot
+  // then holds the rendered pixels unfiltered), half a pixel from the centre.
+  v.actual_size(512, 511, 1001, 700);
+  EXPECT_EQ(v.offset, Vec2(244, 94));
 }
 
 TEST(EditorSession, HandleDragDeformsAndUndoRestoresBoth) {

@@ -29,7 +29,7 @@ void View::fit_box(const Box2& box, double ww, double wh, double margin) {
 
 void View::actual_size(double w, double h, double ww, double wh) {
   zoom = 1.0;
-  offset = Vec2{(ww - w) / 2, (wh - h) / 2};
+  offset = Vec2{std::floor((ww - w) / 2), std::floor((wh - h) / 2)};
 }
 
 double drag_preview_scale(int canvas_width, int canvas_height) {

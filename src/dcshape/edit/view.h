@@ -24,7 +24,8 @@ struct View {
   void fit(double w, double h, double ww, double wh, double margin = 20.0);
   /// The same for any box of canvas pixels (the canvas and a cage that reaches beyond it).
   void fit_box(const Box2& box, double ww, double wh, double margin = 20.0);
-  /// 100 %: one canvas pixel per window pixel, the canvas centre at the window centre.
+  /// 100 %: one canvas pixel per window pixel, the canvas centre at the window centre rounded
+  /// down to whole window pixels (so that the image is drawn pixel for pixel, unfiltered).
   void actual_size(double w, double h, double ww, double wh);
 
   static constexpr double kMinZoom = 1.0 / 64.0;
