@@ -1,5 +1,5 @@
 // dcshape bench table1 [--data DIR ...] [--only NAME ...] [--frames N] [--threads N]
-// [--all-samples-max-segments N] [--markdown F] [--csv F] [--plot F.png] [--json]: the paper's
+// [--all-samples-max-segments N] [--max-refit-error PX] [--markdown F] [--csv F] [--plot F.png] [--json]: the paper's
 // Table 1 on this machine, by a fixed protocol (table1.h).
 #include <cstdio>
 #include <iostream>
@@ -33,6 +33,10 @@ Runner add_bench_command(CLI::App& app) {
                   "Also bind with every sample a mesh vertex (--merge-tolerance 0) the datasets of at most this many "
                   "segments (0: none)")
       ->capture_default_str()->check(CLI::Range(0, 100000000));
+  cmd->add_option("--max-refit-error", args->protocol.adaptive_max_error_px,
+                  "Also refit the drag's last frame with deform --max-refit-error PX and report its error, segments "
+                  "added and time (0: not measured)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--markdown", args->markdown, "Write the Markdown tables here");
   cmd->add_option("--csv", args->csv, "Write the rows as CSV here");
   cmd->add_option("--plot", args->plot, "Write a PNG plot of update and render time against segments");

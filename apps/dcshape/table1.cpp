@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "dcshape/deform/adaptive_refit.h"
 #include "dcshape/deform/deformer.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/model/rig_presets.h"
@@ -117,7 +118,20 @@ Table1Row measure_table1_row(const Table1Case& c, const Table1Protocol& protocol
   const std::vector<Affine2> last = drag_transforms(rig, protocol, protocol.frames);
   Result<Document> out = deformer->deform(last, &pool);
   if (!out) return fail(out.error().message);
-  row.refit_error_px = deformer->accuracy(*out, last, &pool).max_refit_error_px;
+  const RefitAccuracy accuracy = deformer->accuracy(*out, last, &pool);
+  row.refit_error_px = accuracy.max_refit_error_px;
+  row.sample_error_px = accuracy.max_sample_error_px;
+  if (protocol.adaptive_max_error_px > 0 && !deformer->stats().at_control_points) {
+    AdaptiveRefitOptions ao;
+    ao.max_error_px = protocol.adaptive_max_error_px;
+    AdaptiveRefitReport ar;
+    Result<Document> refined = deform_adaptive(*deformer, last, ao, &ar, &pool);
+    if (!refined) return fail(refined.error().message);
+    row.adaptive_error_px = ar.accuracy.max_refit_error_px;
+    row.adaptive_segments = ar.segments_after;
+    row.adaptive_rounds = ar.rounds;
+    row.adaptive_seconds = ar.seconds;
+  }
   row.peak_rss_mb = peak_rss_mb();
   row.ok = true;
   return row;
@@ -265,6 +279,23 @@ std::string table1_markdown(const std::vector<Table1Row>& rows, const Table1Prot
     s += line;
   }
 
+  if (p.adaptive_max_error_px > 0) {
+    s += "\nRefit error at the drag's last frame: two-sided (each refitted segment against its skinned rest curve at "
+         "10n points, both ways), at the fitting samples only, and with `--max-refit-error " +
+         fmt("%.3g", p.adaptive_max_error_px) + "` (segments split at rest until every one is within it):\n\n";
+    s += "| dataset | segments | refit error px | at the samples px | adaptive: error px | segments added | rounds | "
+         "seconds |\n|---|---|---|---|---|---|---|---|\n";
+    for (const Table1Row& r : rows) {
+      if (!r.ok) continue;
+      char line[256];
+      std::snprintf(line, sizeof line, "| %s | %d | %.3f | %.3f | %.3f | %d (%.1f %%) | %d | %.2f |\n", r.dataset,
+                    r.segments, r.refit_error_px, r.sample_error_px, r.adaptive_error_px,
+                    r.adaptive_segments - r.segments, 100.0 * (r.adaptive_segments - r.segments) / r.segments,
+                    r.adaptive_rounds, r.adaptive_seconds);
+      s += line;
+    }
+  }
+
   s += std::string("\nThe paper's Table 1 as published (") + kPaperMachine + "):\n\n";
   s += "| dataset | paths | curves | handles | precomputation s/handle | update ms | FPS (browser) |\n"
        "|---|---|---|---|---|---|---|\n";
@@ -336,7 +367,8 @@ std::string table1_csv(const std::vector<Table1Row>& rows) {
       "dataset,paths,segments,handles,mesh_vertices,mesh_seconds,weights_seconds,seconds_per_handle,precompute_ms,"
       "update_ms,render_ms,width,height,fps,preview_render_ms,preview_width,preview_height,preview_fps,refit_error_px,"
       "peak_rss_mb,error,all_samples_mesh_vertices,all_samples_mesh_seconds,all_samples_weights_seconds,"
-      "all_samples_seconds_per_handle,all_samples_update_ms,all_samples_peak_rss_mb,all_samples_error\n";
+      "all_samples_seconds_per_handle,all_samples_update_ms,all_samples_peak_rss_mb,all_samples_error,"
+      "max_sample_error_px,adaptive_refit_error_px,adaptive_segments_added,adaptive_rounds,adaptive_seconds\n";
   auto clean = [](std::string e) {
     std::replace(e.begin(), e.end(), ',', ';');
     std::replace(e.begin(), e.end(), '\n', ' ');
@@ -352,12 +384,20 @@ std::string table1_csv(const std::vector<Table1Row>& rows) {
     s += line;
     const Table1AllSamples& a = r.all_samples;
     if (a.measured && a.ok) {
-      std::snprintf(line, sizeof line, ",%d,%.6g,%.6g,%.6g,%.6g,%.6g,\n", a.mesh_vertices, a.mesh_seconds,
+      std::snprintf(line, sizeof line, ",%d,%.6g,%.6g,%.6g,%.6g,%.6g,", a.mesh_vertices, a.mesh_seconds,
                     a.weights_seconds, a.seconds_per_handle, a.update_ms, a.peak_rss_mb);
       s += line;
     } else {
-      s += ",,,,,,," + (a.measured ? clean(a.error) : std::string()) + "\n";
+      s += ",,,,,,," + (a.measured ? clean(a.error) : std::string());
     }
+    if (r.ok && r.adaptive_segments > 0)
+      std::snprintf(line, sizeof line, ",%.6g,%.6g,%d,%d,%.6g\n", r.sample_error_px, r.adaptive_error_px,
+                    r.adaptive_segments - r.segments, r.adaptive_rounds, r.adaptive_seconds);
+    else if (r.ok)
+      std::snprintf(line, sizeof line, ",%.6g,,,,\n", r.sample_error_px);
+    else
+      std::snprintf(line, sizeof line, ",,,,,\n");
+    s += line;
   }
   return s;
 }
@@ -372,7 +412,8 @@ nlohmann::json table1_json(const std::vector<Table1Row>& rows, const Table1Proto
                    {"drag_px", p.drag_px},
                    {"preview_scale", p.preview_scale},
                    {"threads", p.threads},
-                   {"all_samples_max_segments", p.all_samples_max_segments}};
+                   {"all_samples_max_segments", p.all_samples_max_segments},
+                   {"adaptive_max_error_px", p.adaptive_max_error_px}};
   j["fps_definition"] = "1000 / (update_ms + render_ms), no display";
   j["rows"] = nlohmann::json::array();
   for (const Table1Row& r : rows) {
@@ -398,7 +439,15 @@ nlohmann::json table1_json(const std::vector<Table1Row>& rows, const Table1Proto
                 {"preview_height", r.preview_height},
                 {"preview_fps", r.preview_fps},
                 {"refit_error_px", r.refit_error_px},
+                {"max_sample_error_px", r.sample_error_px},
                 {"peak_rss_mb", r.peak_rss_mb}});
+      // The adaptive refit at the last frame: null where not measured.
+      const bool adaptive = r.adaptive_segments > 0;
+      auto measured = [&](auto v) { return adaptive ? nlohmann::json(v) : nlohmann::json(nullptr); };
+      o.update({{"adaptive_refit_error_px", measured(r.adaptive_error_px)},
+                {"adaptive_segments_added", measured(r.adaptive_segments - r.segments)},
+                {"adaptive_rounds", measured(r.adaptive_rounds)},
+                {"adaptive_seconds", measured(r.adaptive_seconds)}});
       // Every sample a vertex: null where not measured (above all_samples_max_segments) or failed.
       const Table1AllSamples& a = r.all_samples;
       const bool have = a.measured && a.ok;

@@ -35,6 +35,9 @@ struct Table1Protocol {
   /// paper's mesh as its Section III-A2 describes it) the datasets of at most this many segments
   /// (the paper's are 79–310); 0: none. It takes 10–30 s a dataset where the default takes 0.2 s.
   int all_samples_max_segments = 400;
+  /// The bound of the adaptive refit measured at the drag's last frame (deform
+  /// --max-refit-error), pixels; 0: not measured.
+  double adaptive_max_error_px = 0.25;
 };
 
 /// The binding with every sample a mesh vertex, measured in a process of its own
@@ -64,7 +67,13 @@ struct Table1Row {
   double preview_render_ms = 0;     ///< the same at the preview resolution
   /// 1000 / (update_ms + render_ms) and 1000 / (update_ms + preview_render_ms): no display.
   double fps = 0, preview_fps = 0;
-  double refit_error_px = 0;        ///< at the last frame
+  double refit_error_px = 0;        ///< at the last frame: two-sided, dense (RefitAccuracy)
+  double sample_error_px = 0;       ///< at the last frame: one-sided, at the fitting samples
+  /// deform_adaptive at the last frame with Table1Protocol::adaptive_max_error_px (0: not run).
+  double adaptive_error_px = 0;
+  int adaptive_segments = 0;        ///< the refined document's segments
+  int adaptive_rounds = 0;
+  double adaptive_seconds = 0;
   double peak_rss_mb = 0;
   Table1AllSamples all_samples;     ///< the same rig bound with every sample a vertex
 };

@@ -157,6 +157,17 @@ TEST(BenchTable1, FiguresAgreeWithInfoTheirDefinitionsAndThePaper) {
   EXPECT_GT(row["all_samples_mesh_vertices"].get<int>(), 109 * 100);
   EXPECT_GT(row["all_samples_mesh_vertices"].get<int>(), row["mesh_vertices"].get<int>());
 
+  // Refit errors: the two-sided figure sees what the one at the samples sees; the adaptive refit
+  // (--max-refit-error 0.25 by default) meets its bound by adding segments (poivron's drag misses
+  // it by about a pixel with one cubic per segment).
+  EXPECT_EQ(j["protocol"]["adaptive_max_error_px"], 0.25);
+  EXPECT_GE(row["refit_error_px"].get<double>(), row["max_sample_error_px"].get<double>() - 1e-3);
+  EXPECT_GT(row["refit_error_px"].get<double>(), 0.25);
+  EXPECT_LE(row["adaptive_refit_error_px"].get<double>(), 0.25);
+  EXPECT_GT(row["adaptive_segments_added"].get<int>(), 0);
+  EXPECT_LE(row["adaptive_segments_added"].get<int>(), 109 / 4);
+  EXPECT_GE(row["adaptive_rounds"].get<int>(), 1);
+
   // The paper's rows as published (Table 1 of the paper): Poivron and Panda, its largest.
   const nlohmann::json& paper = j["paper"];
   ASSERT_EQ(paper.size(), 9u);
@@ -185,9 +196,11 @@ TEST(BenchTable1, FiguresAgreeWithInfoTheirDefinitionsAndThePaper) {
       csv_row[k] = x;
     }
   }
-  for (const char* key : {"fps", "preview_fps", "update_ms", "render_ms", "all_samples_seconds_per_handle"})
+  for (const char* key : {"fps", "preview_fps", "update_ms", "render_ms", "all_samples_seconds_per_handle",
+                          "max_sample_error_px", "adaptive_refit_error_px", "adaptive_seconds"})
     EXPECT_NEAR(std::stod(csv_row[key]), row[key].get<double>(), 1e-5 * row[key].get<double>()) << key;
   EXPECT_EQ(std::stoi(csv_row["segments"]), in["segments"].get<int>());
+  EXPECT_EQ(std::stoi(csv_row["adaptive_segments_added"]), row["adaptive_segments_added"].get<int>());
 
   // The Markdown prints them as the JSON has them.
   const std::string text = read_text(md);

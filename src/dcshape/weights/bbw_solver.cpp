@@ -109,8 +109,14 @@ HandleResult solve_one(const BbwProblem& P, const OrderedQp& O, int h, Eigen::Ve
         for (Eigen::SparseMatrix<double>::InnerIterator e(O.full, j); e; ++e) upper_pull[e.row()] += e.value();
     }
     if (!I.empty()) {
-      if (!ldl.factor(O.upper, I)) {
-        out.error = "the reduced Hessian is not positive definite";
+      // A principal submatrix of a positive definite matrix is positive definite, and its
+      // pivots in the shared order are no smaller than the full matrix's; on very fine meshes
+      // (flower with every sample a vertex: 50,000 vertices) rounding can still cancel one to
+      // ≤ 0. Such a factorization is still the system's LDLᵀ up to that rounding: it is kept
+      // (pivots of either sign, only a zero one fails), and the stopping test below, on the
+      // exact gradient, decides whether its solution is the optimum.
+      if (!ldl.factor(O.upper, I) && !ldl.factor(O.upper, I, /*quasi_definite=*/true)) {
+        out.error = "the reduced Hessian is singular";
         return out;
       }
       rhs.resize(Eigen::Index(I.size()));
