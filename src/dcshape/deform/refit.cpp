@@ -8,13 +8,6 @@ namespace dcshape {
 
 namespace {
 
-// A point's definition before substitution: a linear combination of other points and samples.
-struct Definition {
-  bool eliminated = false;
-  std::vector<std::pair<int, Complex>> points;   // (row, coefficient)
-  std::vector<std::pair<int, Complex>> samples;  // (sample, coefficient)
-};
-
 void add_term(std::vector<std::pair<int, Complex>>& terms, int index, Complex coef) {
   for (auto& [i, c] : terms)
     if (i == index) {
@@ -29,60 +22,73 @@ void add_term(std::vector<std::pair<int, Complex>>& terms, int index, Complex co
 Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& topology, const SampleMap& samples,
                                        const RefitOptions& options) {
   RefitSystem r;
+  if (Status s = r.lay_out(rest, samples, options); !s) return s.error();
+  r.tabulate_bernstein();
+  r.substitute(r.constraints(rest, topology, samples, options));
+  if (Status s = r.factor(); !s) return s.error();
+  return r;
+}
+
+Status RefitSystem::lay_out(const Document& rest, const SampleMap& samples, const RefitOptions& options) {
   const int n = samples.intervals_per_segment;
   if (n < 3)
     return Error{"refit: " + std::to_string(n) + " samples per segment cannot determine a cubic (bind with at least 3)"};
   if (samples.segment_offset.size() != rest.paths.size())
     return Error{"refit: the binding has " + std::to_string(samples.segment_offset.size()) +
                  " paths, the document " + std::to_string(rest.paths.size())};
-  r.n_ = n;
-  r.sample_count_ = samples.size();
-  r.path_base_.assign(rest.paths.size() + 1, 0);
-  r.path_segments_.resize(rest.paths.size());
+  n_ = n;
+  sample_count_ = samples.size();
+  path_base_.assign(rest.paths.size() + 1, 0);
+  path_segments_.resize(rest.paths.size());
   for (std::size_t p = 0; p < rest.paths.size(); ++p) {
     const Path& path = rest.paths[p];
     const int m = path.segment_count();
     if (int(samples.segment_offset[p].size()) != m)
       return Error{"refit: path " + std::to_string(p) + " has " + std::to_string(m) + " segments, the binding " +
                    std::to_string(samples.segment_offset[p].size())};
-    r.path_base_[p + 1] = r.path_base_[p] + (m > 0 ? int(path.points.size()) : 0);
+    path_base_[p + 1] = path_base_[p] + (m > 0 ? int(path.points.size()) : 0);
     for (int s = 0; s < m; ++s) {
       Segment seg;
-      seg.first_point = r.path_base_[p] + 3 * s;
+      seg.first_point = path_base_[p] + 3 * s;
       seg.first_sample = samples.segment_offset[p][std::size_t(s)];
-      if (seg.first_sample < 0 || seg.first_sample + n >= r.sample_count_ + 1)
+      if (seg.first_sample < 0 || seg.first_sample + n >= sample_count_ + 1)
         return Error{"refit: the binding's sample layout does not match path " + std::to_string(p)};
       const double len = path.segment(s).arc_length(1e-6);
       seg.weight = std::max(std::isfinite(len) ? len : 0.0, options.min_segment_weight) / double(n + 1);
-      r.path_segments_[p].push_back(int(r.segments_.size()));
-      r.segments_.push_back(seg);
+      path_segments_[p].push_back(int(segments_.size()));
+      segments_.push_back(seg);
     }
   }
-  const int N = r.point_count();
-  r.stats_.points = N;
+  stats_.points = point_count();
+  return {};
+}
 
-  // Bernstein basis at t = k/n and its Gram matrix.
-  r.bern_.resize(std::size_t(n + 1) * 4);
+void RefitSystem::tabulate_bernstein() {
+  const int n = n_;
+  bern_.resize(std::size_t(n + 1) * 4);
   for (int k = 0; k <= n; ++k) {
     const double t = double(k) / n, u = 1.0 - t;
-    double* b = &r.bern_[std::size_t(k) * 4];
+    double* b = &bern_[std::size_t(k) * 4];
     b[0] = u * u * u;
     b[1] = 3 * u * u * t;
     b[2] = 3 * u * t * t;
     b[3] = t * t * t;
     for (int l = 0; l < 4; ++l)
-      for (int mm = 0; mm < 4; ++mm) r.gram_[l][mm] += b[l] * b[mm];
+      for (int mm = 0; mm < 4; ++mm) gram_[l][mm] += b[l] * b[mm];
   }
+}
 
-  // Constraints as definitions of eliminated points.
+std::vector<RefitSystem::Definition> RefitSystem::constraints(const Document& rest, const Topology& topology,
+                                                              const SampleMap& samples, const RefitOptions& options) {
+  const int N = point_count(), n = n_;
   std::vector<Definition> def(static_cast<std::size_t>(N));
   auto end_row = [&](const PathEnd& e) {
     const Path& path = rest.paths[std::size_t(e.path)];
-    return r.point_index(e.path, e.at_end ? int(path.points.size()) - 1 : 0);
+    return point_index(e.path, e.at_end ? int(path.points.size()) - 1 : 0);
   };
   auto handle_row = [&](const PathEnd& e) {
     const Path& path = rest.paths[std::size_t(e.path)];
-    return r.point_index(e.path, e.at_end ? int(path.points.size()) - 2 : 1);
+    return point_index(e.path, e.at_end ? int(path.points.size()) - 2 : 1);
   };
   auto end_sample = [&](const PathEnd& e) {
     const auto& offs = samples.segment_offset[std::size_t(e.path)];
@@ -92,8 +98,10 @@ Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& top
   for (std::size_t p = 0; p < rest.paths.size(); ++p)
     if (rest.paths[p].segment_count() > 0)
       for (std::size_t i = 0; i < rest.paths[p].points.size(); ++i)
-        rest_points[std::size_t(r.point_index(int(p), int(i)))] = rest.paths[p].points[i];
+        rest_points[std::size_t(point_index(int(p), int(i)))] = rest.paths[p].points[i];
 
+  // C0 at junctions: every end after the first is the first's point (plus their rest offset,
+  // unless snapping).
   for (const Junction& j : topology.junctions) {
     if (j.ends.size() < 2) continue;
     const PathEnd& first = j.ends[0];
@@ -110,7 +118,7 @@ Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& top
         add_term(d.samples, end_sample(e), 1.0);
         add_term(d.samples, end_sample(first), -1.0);
       }
-      ++r.stats_.c0_constraints;
+      ++stats_.c0_constraints;
     }
   }
 
@@ -123,17 +131,17 @@ Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& top
     if (std::abs(ve) == 0.0 || std::abs(vf) == 0.0) return;
     Complex q = ve / vf;
     if (options.snap) q = Complex(-std::abs(ve) / std::abs(vf), 0.0);
-    if (q.imag() != 0.0) r.stats_.complex_coupling = true;
+    if (q.imag() != 0.0) stats_.complex_coupling = true;
     Definition& d = def[std::size_t(he)];
     d.eliminated = true;
     add_term(d.points, pe, 1.0);
     add_term(d.points, hf, q);
     add_term(d.points, pf, -q);
-    ++r.stats_.c1_constraints;
+    ++stats_.c1_constraints;
   };
   for (const Joint& jt : topology.joints) {
     if (!jt.smooth) continue;
-    const int piv = r.point_index(jt.path, 3 * jt.index);
+    const int piv = point_index(jt.path, 3 * jt.index);
     tie(piv, piv - 1, piv, piv + 1);
   }
   for (const Junction& j : topology.junctions)
@@ -144,13 +152,16 @@ Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& top
         continue;
       tie(end_row(ea), handle_row(ea), end_row(eb), handle_row(eb));
     }
+  return def;
+}
 
-  // Free variables and the substitution X = T z + E p'.
+void RefitSystem::substitute(const std::vector<Definition>& def) {
+  const int N = point_count();
   std::vector<int> free_index(std::size_t(N), -1);
   int nz = 0;
   for (int v = 0; v < N; ++v)
     if (!def[std::size_t(v)].eliminated) free_index[std::size_t(v)] = nz++;
-  r.stats_.free_points = nz;
+  stats_.free_points = nz;
   std::vector<Eigen::Triplet<Complex>> tt, et;
   // Expands point v into free variables and samples (definitions refer to at most two levels).
   std::function<void(int, Complex, int)> expand = [&](int v, Complex coef, int depth) {
@@ -169,30 +180,32 @@ Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& top
     for (std::size_t k = t0; k < tt.size(); ++k) tt[k] = Eigen::Triplet<Complex>(v, tt[k].col(), tt[k].value());
     for (std::size_t k = e0; k < et.size(); ++k) et[k] = Eigen::Triplet<Complex>(v, et[k].col(), et[k].value());
   }
-  r.T_.resize(N, nz);
-  r.T_.setFromTriplets(tt.begin(), tt.end());
-  r.E_.resize(N, r.sample_count_);
-  r.E_.setFromTriplets(et.begin(), et.end());
-  Eigen::SparseMatrix<Complex, Eigen::RowMajor> Er = r.E_;
+  T_.resize(N, nz);
+  T_.setFromTriplets(tt.begin(), tt.end());
+  E_.resize(N, sample_count_);
+  E_.setFromTriplets(et.begin(), et.end());
+  Eigen::SparseMatrix<Complex, Eigen::RowMajor> Er = E_;
   for (int v = 0; v < N; ++v)
-    if (Er.outerIndexPtr()[v + 1] > Er.outerIndexPtr()[v]) r.e_rows_.push_back(v);
+    if (Er.outerIndexPtr()[v + 1] > Er.outerIndexPtr()[v]) e_rows_.push_back(v);
+}
 
-  // H = blockdiag(w_j · Gram), L = Tᴴ H T.
+Status RefitSystem::factor() {
+  const int N = point_count();
   std::vector<Eigen::Triplet<Complex>> ht;
-  ht.reserve(r.segments_.size() * 16);
-  for (const Segment& s : r.segments_)
+  ht.reserve(segments_.size() * 16);
+  for (const Segment& s : segments_)
     for (int l = 0; l < 4; ++l)
-      for (int mm = 0; mm < 4; ++mm) ht.emplace_back(s.first_point + l, s.first_point + mm, s.weight * r.gram_[l][mm]);
+      for (int mm = 0; mm < 4; ++mm) ht.emplace_back(s.first_point + l, s.first_point + mm, s.weight * gram_[l][mm]);
   SpC H(N, N);
   H.setFromTriplets(ht.begin(), ht.end());
   const auto t0 = std::chrono::steady_clock::now();
-  SpC L = SpC(r.T_.adjoint()) * H * r.T_;
-  r.solver_ = std::make_unique<Eigen::SimplicialLDLT<SpC>>();
-  r.solver_->compute(L);
-  r.stats_.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (r.solver_->info() != Eigen::Success) return Error{"refit: the least-squares system could not be factored"};
-  if (nz > 0) {
-    const auto D = r.solver_->vectorD();
+  SpC L = SpC(T_.adjoint()) * H * T_;
+  solver_ = std::make_unique<Eigen::SimplicialLDLT<SpC>>();
+  solver_->compute(L);
+  stats_.factor_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (solver_->info() != Eigen::Success) return Error{"refit: the least-squares system could not be factored"};
+  if (stats_.free_points > 0) {
+    const auto D = solver_->vectorD();
     double dmax = 0, dmin = INFINITY;
     for (int i = 0; i < D.size(); ++i) {
       const double a = std::abs(D[i]);
@@ -202,7 +215,7 @@ Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& top
     }
     if (!(dmin > 1e-14 * dmax)) return Error{"refit: the least-squares system is singular"};
   }
-  return r;
+  return {};
 }
 
 Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> RefitSystem::map_columns(

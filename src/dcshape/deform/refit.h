@@ -1,7 +1,8 @@
 // RefitSystem: the joint least-squares refit of every cubic segment to its deformed samples, with
 // C0 at every joint and junction and C1 where the rest shape was smooth (the paper's Eq. 4–5).
 //
-// Index: RefitOptions · RefitStats · RefitSystem (build · solve · map_columns) · refit_error.
+// Index: RefitOptions · RefitStats · RefitSystem (build: lay_out · tabulate_bernstein · constraints ·
+// substitute · factor; solve · map_columns) · refit_error.
 //
 // Unknowns are the control points of every path, numbered path by path (row = point_index).
 // Within a path consecutive segments share their joint point, so C0 at joints is built in. The
@@ -106,6 +107,27 @@ class RefitSystem {
   std::vector<int> e_rows_;    ///< rows of E that are not empty
   std::unique_ptr<Eigen::SimplicialLDLT<SpC>> solver_;
   RefitStats stats_;
+
+  // build's steps, in order (refit.cpp).
+  /// A point's definition before substitution (eliminated: a combination of other points and
+  /// samples; else a free variable).
+  struct Definition {
+    bool eliminated = false;
+    std::vector<std::pair<int, Complex>> points;   ///< (row, coefficient)
+    std::vector<std::pair<int, Complex>> samples;  ///< (sample, coefficient)
+  };
+  /// path_base_, segments_ (with their arc-length weights) from the document and the layout.
+  Status lay_out(const Document& rest, const SampleMap& samples, const RefitOptions& options);
+  /// bern_ and gram_ at t = k/n.
+  void tabulate_bernstein();
+  /// The C0 ties at junctions and the handle ties h_e' = Q h_f' at smooth joints and junction
+  /// pairs, as definitions of the points they eliminate (#points).
+  std::vector<Definition> constraints(const Document& rest, const Topology& topology, const SampleMap& samples,
+                                      const RefitOptions& options);
+  /// T_, E_ and e_rows_: every point as free variables and samples, X = T z + E p'.
+  void substitute(const std::vector<Definition>& def);
+  /// L = Tᴴ H T with H = blockdiag(w_j · Gram), factored; errors for a singular or NaN system.
+  Status factor();
 };
 
 /// How far the refitted curves are from their deformed samples: for every segment, the largest
