@@ -542,14 +542,6 @@ void MultigridSolver::precondition_in_place(std::vector<f4>& r, std::vector<f4>&
   L0.x.swap(z);
 }
 
-void apply_operator(const GridSystem& s, const std::vector<f4>& x, std::vector<f4>& y) {
-  std::vector<f4> zero(s.padded_size(), splat(0));
-  y.assign(s.padded_size(), splat(0));
-  LevelOps::residual(s.wx.data(), s.wy.data(), s.dir.data(), zero.data(), x.data(), y.data(),
-                     s.width, s.stride, 0, s.height);
-  for (f4& v : y) v = -v;
-}
-
 SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, ThreadPool* pool) {
   assert(!levels_.empty() && levels_[0]->nx == sys.width && levels_[0]->ny == sys.height &&
          levels_[0]->wx == sys.wx.data());

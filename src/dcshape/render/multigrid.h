@@ -105,7 +105,4 @@ class MultigridSolver {
   bool level0_dot_valid_ = false;
 };
 
-/// y = A x for the operator of `system` (padded layout), for tests and the residual.
-void apply_operator(const GridSystem& system, const std::vector<f4>& x, std::vector<f4>& y);
-
 }  // namespace dcshape
