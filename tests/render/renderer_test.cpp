@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "common/shapes.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/render/direct_solver.h"
+#include "render/exact_pixel_coverage.h"
 
 namespace dcshape {
 namespace {
@@ -76,6 +78,43 @@ TEST(Renderer, ConcentricCirclesMatchTheLogarithmicSolution) {
     }
   EXPECT_GT(checked, 200000);
   EXPECT_LT(worst, 2.0) << "max error in 1/255 units";
+}
+
+// A straight edge, white on its left and black on its right, at the angles: the solution
+// is exactly white and black on the two sides, so each anti-aliased pixel is the share of its
+// square on the white side, within the cold solve's tolerance, 0.5/255 (0.14/255 measured; the
+// old rule, 0.5 − distance, was off by up to 11/255 at 45°).
+TEST(Renderer, StraightEdgePixelsAreTheShareOfTheirSquareOnEachSide) {
+  const int W = 40, H = 32;
+  Renderer r(2);
+  RenderOptions o;
+  o.blur = false;
+  o.warm_start = false;  // each case a cold render, converged to 0.5/255
+  for (double deg : {0.0, 10.0, 22.5, 30.0, 45.0, 60.0, 80.0}) {
+    const double a = deg * std::numbers::pi / 180.0;
+    const Vec2 t{std::cos(a), std::sin(a)}, left{t.y, -t.x};  // the viewer's left on the y-down screen
+    // Not through a pixel centre: a pixel on the curve takes both sides' Dirichlet terms and
+    // solves to their mean, which no coverage can make right.
+    for (double offset : {0.05, 0.21, 0.37}) {
+      const Vec2 q{20.5 + offset * left.x, 16.5 + offset * left.y};
+      Document doc;
+      doc.width = W;
+      doc.height = H;
+      doc.paths.push_back(line_path(q - 80.0 * t, q + 80.0 * t, {255, 255, 255}, {0, 0, 0}));
+      Result<Image> img = r.render(doc, o);
+      ASSERT_TRUE(img.ok()) << img.error().message;
+      double worst = 0.0;
+      int mixed = 0;
+      for (int y = 1; y + 1 < H; ++y)  // the outer ring lacks the links beyond the canvas
+        for (int x = 1; x + 1 < W; ++x) {
+          const double white = testing::exact_square_area_on_side(Vec2{x + 0.5, y + 0.5}, q, left);
+          if (white > 0.0 && white < 1.0) ++mixed;
+          for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(img->pixel(x, y)[c] - white));
+        }
+      EXPECT_LT(worst * 255.0, 0.5) << deg << "°, offset " << offset << ": max error in 1/255";
+      EXPECT_GT(mixed, 30) << deg << "°, offset " << offset;
+    }
+  }
 }
 
 // Walking left to right along a horizontal line, the viewer's left is up on the y-down screen.

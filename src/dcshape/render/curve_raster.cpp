@@ -1,7 +1,7 @@
-// Index: flattening of a path into a polyline with side values · merging a band's crossings ·
-// assembling a band's Dirichlet terms · rasterize: incremental reset, crossings of polyline
-// edges with the links of the pixel grid (in parallel over paths), merge and assembly (in
-// parallel over row bands).
+// Index: flattening of a path into a polyline with side values · the area of a pixel beyond a
+// line · merging a band's crossings · assembling a band's Dirichlet terms and edge samples ·
+// rasterize: incremental reset, crossings of polyline edges with the links of the pixel grid
+// (in parallel over paths), merge and assembly (in parallel over row bands).
 #include "dcshape/render/curve_raster.h"
 
 #include <algorithm>
@@ -53,6 +53,28 @@ void flatten(const Path& path, double sx, double sy, double blur_scale, double t
 }
 
 }  // namespace
+
+// With a = max(nx, ny) ≥ b = min(nx, ny), n · (p − centre) over the unit square is the sum of two
+// independent uniform variables of widths a and b: its density is a trapezoid (rising over
+// [−h, −k], flat at 1/a over [−k, k], falling over [k, h], with h = (a + b)/2, k = (a − b)/2).
+// The area beyond the line n · (p − centre) = d is the density's tail beyond d: a trapezoid of
+// the square while the line crosses two opposite sides (|d| ≤ k), a corner triangle with legs
+// (h − d)/a and (h − d)/b after.
+double pixel_area_beyond_line(double distance, double nx, double ny) {
+  const double a = std::max(nx, ny), b = std::min(nx, ny);
+  const double d = std::fabs(distance);
+  const double h = 0.5 * (a + b), k = 0.5 * (a - b);
+  double beyond;  // the area beyond the line at distance |d|
+  if (d >= h) {
+    beyond = 0.0;
+  } else if (d <= k) {
+    beyond = 0.5 - d / a;  // a ≥ 1/√2
+  } else {
+    const double c = h - d;
+    beyond = c * c / (2.0 * a * b);  // b > 0 here: d ≤ k = h when b = 0
+  }
+  return distance >= 0.0 ? beyond : 1.0 - beyond;
+}
 
 // Merges the band's pending crossings of every path chunk, in chunk (= path) order: for each
 // link the crossings nearest to its two pixels; cuts the link and marks its pixels in the
@@ -118,6 +140,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
       b > 0 ? bands_[std::size_t(b - 1)].crossings : band.crossings;
   const std::size_t first_row_end = sys.index(0, y0) + stride;  // pixels before it: row y0
   EdgeSample best;  // of the pixel being done
+  const Crossing* nearest = nullptr;  // the crossing that gave best.distance
   auto impose = [&](std::size_t pixel, std::size_t across, const Crossing& c, bool pixel_is_a) {
     const float theta = std::max(pixel_is_a ? c.theta_a : 1.0f - c.theta_a, min_theta);
     const bool pixel_left = pixel_is_a == c.a_is_left;
@@ -131,6 +154,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     const float dist = theta * c.normal;
     if (dist < best.distance) {
       best.distance = dist;
+      nearest = &c;
       best.other = other_has ? (pixel_left ? c.right : c.left) : f4{0, 0, 0, -1};
       best.neighbour = static_cast<std::int32_t>(across);
     }
@@ -148,6 +172,8 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
       impose(p, p - stride, (p < first_row_end ? above : own)[std::size_t(north.yb)], false);
     if (here.ya >= 0) impose(p, p + stride, own[std::size_t(here.ya)], true);
     // Every marked pixel has a cut link, so a finite distance (count_band counted it).
+    best.coverage =
+        float(pixel_area_beyond_line(best.distance, nearest->normal, nearest->normal_across));
     cov.samples[first] = best;
     cov.slot[p] = static_cast<std::int32_t>(first++);
   };
@@ -257,6 +283,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
             Crossing c;
             c.theta_a = float(Y - (j + 0.5));
             c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
+            c.normal_across = float(std::fabs(dy) / len);
             c.a_is_left = dx > 0.0;                 // the upper pixel is on the left going right
             c.has_left = has_left;
             c.has_right = has_right;
@@ -281,6 +308,7 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
             Crossing c;
             c.theta_a = float(X - (i + 0.5));
             c.normal = float(std::fabs(dy) / len);
+            c.normal_across = float(std::fabs(dx) / len);
             c.a_is_left = dy < 0.0;  // the left pixel is on the left going up the screen
             c.has_left = has_left;
             c.has_right = has_right;

@@ -28,18 +28,34 @@ struct RasterOptions {
   double min_theta = 1e-3;         ///< clamps crossing distances (pixel units) away from 0
 };
 
-/// A pixel next to a curve: the distance from its centre to the nearest curve crossing one of
-/// its links (output pixels) and the colour on the far side of that curve, for coverage-based
-/// anti-aliasing. other[3] < 0 marks a far side without a value (Neumann), where the neighbour
-/// pixel's colour is used instead.
+/// The fraction of a pixel's unit square that lies beyond a straight line: the exact area
+/// coverage of a straight edge by a box filter one pixel wide.
+/// - distance: signed perpendicular distance from the pixel's centre to the line, output pixels
+///   (≥ 0: the centre is on the near side; any real value).
+/// - nx, ny: the absolute values of the components of the line's unit normal (nx² + ny² = 1,
+///   both ≥ 0; the square's symmetry makes their order and signs irrelevant).
+/// Returns the area, in [0, 1], of the part of the square on the far side of the line: 0.5 −
+/// distance for an axis-aligned line, 0 from distance ≥ (nx + ny) / 2 on (the farthest corner).
+double pixel_area_beyond_line(double distance, double nx, double ny);
+
+/// A pixel next to a curve, for coverage-based anti-aliasing: the distance from its centre to
+/// the nearest curve crossing one of its links, the share of its square beyond that curve, and
+/// the colour there. other[3] < 0 marks a far side without a value (Neumann), where the
+/// neighbour pixel's colour is used instead.
 struct EdgeSample {
+  /// Perpendicular distance from the pixel's centre to the curve's local straight edge (the
+  /// flattened chord through the nearest crossing), output pixels, ≥ 0.
   float distance = 0.0f;
   std::int32_t neighbour = -1;  ///< padded index of the pixel across that curve
+  /// pixel_area_beyond_line(distance, that chord's normal): the fraction of the pixel's square
+  /// beyond the chord's line, in [0, 0.5] (the centre is on the near side); 0 when the line
+  /// misses the square.
+  float coverage = 0.0f;
   f4 other = {0, 0, 0, 0};
 };
 
 /// The edge samples of the pixels next to a curve, and per output pixel (padded index, as
-/// GridSystem) which one is its: 4 bytes per pixel and 24 per edge pixel (a dense layout took
+/// GridSystem) which one is its: 4 bytes per pixel and 32 per edge pixel (a dense layout took
 /// 24 per pixel: 84 MiB more at 2048²).
 struct EdgeCoverage {
   std::vector<std::int32_t> slot;    ///< per padded pixel: index into samples, -1: no curve
@@ -77,6 +93,7 @@ class CurveRasterizer {
   struct Crossing {
     float theta_a;   // distance from side A's pixel (left / upper) to the crossing, pixel units
     float normal;    // |n · e|: cosine between the curve normal and the link direction
+    float normal_across;  // |n · e⊥|: the normal's other component (e⊥ ⟂ the link)
     bool a_is_left;  // side A lies on the curve's left
     bool has_left, has_right;
     f4 left, right;  // R, G, B, blur on each side

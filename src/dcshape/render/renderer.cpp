@@ -258,10 +258,10 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
         const std::size_t p = sys.index(x, y);
         f4 v = u[p];
         const EdgeSample* e = cov != nullptr ? cov->at(p) : nullptr;
-        if (e != nullptr && e->distance < 0.5f) {
-          // The curve passes through this pixel's square: the part beyond it (≈ 0.5 − distance of
-          // the pixel area for a straight edge) takes the colour on the far side.
-          const float c = 0.5f - e->distance;
+        if (e != nullptr && e->coverage > 0.0f) {
+          // The curve passes through this pixel's square: the part beyond its local straight
+          // edge (EdgeSample::coverage, of the square's area) takes the colour on the far side.
+          const float c = e->coverage;
           const f4 far = e->other[3] < 0.0f ? u[std::size_t(e->neighbour)] : e->other;
           v = v + c * (far - v);
         }
