@@ -1,7 +1,9 @@
 // Index: flattening of a path into a polyline with side values · the area of a pixel beyond a
 // line · merging a band's crossings · assembling a band's Dirichlet terms and edge samples ·
-// rasterize: incremental reset, crossings of polyline edges with the links of the pixel grid
-// (in parallel over paths), merge and assembly (in parallel over row bands).
+// rasterize in four steps: incremental reset (reset_or_undo) · row bands (plan_bands) ·
+// crossings of polyline edges with the links of the pixel grid (collect_crossings, in parallel
+// over paths by cross_paths) · merge and assembly (merge_and_assemble, in parallel over row
+// bands).
 #include "dcshape/render/curve_raster.h"
 
 #include <algorithm>
@@ -201,9 +203,11 @@ void CurveRasterizer::release_memory() {
   width_ = height_ = 0;  // the next call starts over
 }
 
-void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, GridSystem& sys,
-                                EdgeCoverage& cov, ThreadPool* pool) {
-  const int W = opt.width, H = opt.height;
+// The system and coverage at the output size: rebuilt when the size changed (or after
+// release_memory), else with the previous call's cuts undone (each band its own links and
+// pixels). Those pixels become changed_pixels(); the bands' pixel lists are then emptied.
+void CurveRasterizer::reset_or_undo(int W, int H, GridSystem& sys, EdgeCoverage& cov,
+                                    ThreadPool* pool) {
   const std::size_t n = std::size_t(W + 2) * (H + 2);
   if (sys.width != W || sys.height != H || width_ != W || height_ != H ||
       cov.slot.size() != n) {
@@ -243,90 +247,12 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     }
   }
   for (Band& band : bands_) band.touched_pixels.clear();
+}
 
-  const double sx = doc.width > 0 ? double(W) / doc.width : 1.0;
-  const double sy = doc.height > 0 ? double(H) / doc.height : 1.0;
-  const double blur_scale = 0.5 * (sx + sy);
-  const std::size_t stride = std::size_t(W) + 2;
-  auto index = [stride](int x, int y) { return std::size_t(y + 1) * stride + std::size_t(x + 1); };
-
-  // Crossings of paths [p0, p1), in path order, into `out`. Pure: runs on any thread.
-  auto collect = [&](std::size_t p0, std::size_t p1, std::vector<PendingList>& out) {
-    std::vector<PolyVertex> poly;
-    for (std::size_t pi = p0; pi < p1; ++pi) {
-      const Path& path = doc.paths[pi];
-      if (path.segment_count() == 0) continue;
-      flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
-      const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
-      for (std::size_t e = 0; e + 1 < poly.size(); ++e) {
-        const PolyVertex& a = poly[e];
-        const PolyVertex& b = poly[e + 1];
-        const double dx = b.x - a.x, dy = b.y - a.y;
-        // The plain root (std::hypot, which guards against overflow, costs 3× as much); hypot
-        // only where the squares overflow (coordinates beyond 1e154, never from the readers).
-        double len = std::sqrt(dx * dx + dy * dy);
-        if (!std::isfinite(len)) len = std::hypot(dx, dy);
-        if (len == 0.0) continue;
-        // Crossings with the vertical lines x = i + 0.5 cut the vertical links (i, j)–(i, j+1).
-        // A line counts when a and b lie strictly on different sides of it (half-open rule).
-        if (dx != 0.0) {
-          const double lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
-          const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-          const int i1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5)));
-          for (int i = i0; i <= i1; ++i) {
-            const double X = i + 0.5;
-            if ((a.x < X) == (b.x < X)) continue;
-            const double t = (X - a.x) / dx;
-            const double Y = a.y + t * dy;
-            const int j = static_cast<int>(std::floor(Y - 0.5));
-            if (j < 0 || j + 1 >= H) continue;
-            Crossing c;
-            c.theta_a = float(Y - (j + 0.5));
-            c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
-            c.normal_across = float(std::fabs(dy) / len);
-            c.a_is_left = dx > 0.0;                 // the upper pixel is on the left going right
-            c.has_left = has_left;
-            c.has_right = has_right;
-            const float tf = float(t);
-            c.left = a.left + tf * (b.left - a.left);
-            c.right = a.right + tf * (b.right - a.right);
-            out[std::size_t(band_of_row(j))].items.push_back({false, index(i, j), c});
-          }
-        }
-        // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
-        if (dy != 0.0) {
-          const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-          const int j0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-          const int j1 = std::min(H - 1, static_cast<int>(std::floor(hi - 0.5)));
-          for (int j = j0; j <= j1; ++j) {
-            const double Y = j + 0.5;
-            if ((a.y < Y) == (b.y < Y)) continue;
-            const double t = (Y - a.y) / dy;
-            const double X = a.x + t * dx;
-            const int i = static_cast<int>(std::floor(X - 0.5));
-            if (i < 0 || i + 1 >= W) continue;
-            Crossing c;
-            c.theta_a = float(X - (i + 0.5));
-            c.normal = float(std::fabs(dy) / len);
-            c.normal_across = float(std::fabs(dx) / len);
-            c.a_is_left = dy < 0.0;  // the left pixel is on the left going up the screen
-            c.has_left = has_left;
-            c.has_right = has_right;
-            const float tf = float(t);
-            c.left = a.left + tf * (b.left - a.left);
-            c.right = a.right + tf * (b.right - a.right);
-            out[std::size_t(band_of_row(j))].items.push_back({true, index(i, j), c});
-          }
-        }
-      }
-    }
-  };
-
-  // Paths are flattened and crossed in parallel, each chunk's crossings sorted into row bands;
-  // each band then merges its crossings in chunk (= path) order and assembles its pixels.
+// One band of rows per thread, as many rows as the pool would give each thread now (it follows
+// their measured speeds), none empty.
+void CurveRasterizer::plan_bands(int H, ThreadPool* pool) {
   const int threads = pool != nullptr ? pool->size() : 1;
-  // One band of rows per thread, as many rows as the pool would give each thread now (it
-  // follows their measured speeds), none empty.
   const int nbands = std::max(1, std::min(threads, H));
   band_start_.resize(std::size_t(nbands) + 1);
   const bool one_per_thread = pool != nullptr && nbands == threads;
@@ -337,20 +263,116 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
   for (int b = 0; b < nbands; ++b)
     for (int y = band_start_[std::size_t(b)]; y < band_start_[std::size_t(b) + 1]; ++y) row_band_[std::size_t(y)] = b;
   if (bands_.size() != std::size_t(nbands)) bands_.resize(std::size_t(nbands));
+}
+
+// Crossings of paths [p0, p1), in path order, into `out` (one list per band). Pure: runs on any
+// thread.
+void CurveRasterizer::collect_crossings(const Document& doc, const RasterOptions& opt,
+                                        std::size_t p0, std::size_t p1,
+                                        std::vector<PendingList>& out) const {
+  const int W = opt.width, H = opt.height;
+  const double sx = doc.width > 0 ? double(W) / doc.width : 1.0;
+  const double sy = doc.height > 0 ? double(H) / doc.height : 1.0;
+  const double blur_scale = 0.5 * (sx + sy);
+  const std::size_t stride = std::size_t(W) + 2;
+  auto index = [stride](int x, int y) { return std::size_t(y + 1) * stride + std::size_t(x + 1); };
+  std::vector<PolyVertex> poly;
+  for (std::size_t pi = p0; pi < p1; ++pi) {
+    const Path& path = doc.paths[pi];
+    if (path.segment_count() == 0) continue;
+    flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
+    const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
+    for (std::size_t e = 0; e + 1 < poly.size(); ++e) {
+      const PolyVertex& a = poly[e];
+      const PolyVertex& b = poly[e + 1];
+      const double dx = b.x - a.x, dy = b.y - a.y;
+      // The plain root (std::hypot, which guards against overflow, costs 3× as much); hypot
+      // only where the squares overflow (coordinates beyond 1e154, never from the readers).
+      double len = std::sqrt(dx * dx + dy * dy);
+      if (!std::isfinite(len)) len = std::hypot(dx, dy);
+      if (len == 0.0) continue;
+      // Crossings with the vertical lines x = i + 0.5 cut the vertical links (i, j)–(i, j+1).
+      // A line counts when a and b lie strictly on different sides of it (half-open rule).
+      if (dx != 0.0) {
+        const double lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
+        const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
+        const int i1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5)));
+        for (int i = i0; i <= i1; ++i) {
+          const double X = i + 0.5;
+          if ((a.x < X) == (b.x < X)) continue;
+          const double t = (X - a.x) / dx;
+          const double Y = a.y + t * dy;
+          const int j = static_cast<int>(std::floor(Y - 0.5));
+          if (j < 0 || j + 1 >= H) continue;
+          Crossing c;
+          c.theta_a = float(Y - (j + 0.5));
+          c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
+          c.normal_across = float(std::fabs(dy) / len);
+          c.a_is_left = dx > 0.0;                 // the upper pixel is on the left going right
+          c.has_left = has_left;
+          c.has_right = has_right;
+          const float tf = float(t);
+          c.left = a.left + tf * (b.left - a.left);
+          c.right = a.right + tf * (b.right - a.right);
+          out[std::size_t(band_of_row(j))].items.push_back({false, index(i, j), c});
+        }
+      }
+      // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
+      if (dy != 0.0) {
+        const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+        const int j0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
+        const int j1 = std::min(H - 1, static_cast<int>(std::floor(hi - 0.5)));
+        for (int j = j0; j <= j1; ++j) {
+          const double Y = j + 0.5;
+          if ((a.y < Y) == (b.y < Y)) continue;
+          const double t = (Y - a.y) / dy;
+          const double X = a.x + t * dx;
+          const int i = static_cast<int>(std::floor(X - 0.5));
+          if (i < 0 || i + 1 >= W) continue;
+          Crossing c;
+          c.theta_a = float(X - (i + 0.5));
+          c.normal = float(std::fabs(dy) / len);
+          c.normal_across = float(std::fabs(dx) / len);
+          c.a_is_left = dy < 0.0;  // the left pixel is on the left going up the screen
+          c.has_left = has_left;
+          c.has_right = has_right;
+          const float tf = float(t);
+          c.left = a.left + tf * (b.left - a.left);
+          c.right = a.right + tf * (b.right - a.right);
+          out[std::size_t(band_of_row(j))].items.push_back({true, index(i, j), c});
+        }
+      }
+    }
+  }
+}
+
+// Paths are flattened and crossed in parallel (64 paths or more), each chunk of paths sorting
+// its crossings into the bands' lists of pending_.
+void CurveRasterizer::cross_paths(const Document& doc, const RasterOptions& opt, ThreadPool* pool) {
+  const int threads = pool != nullptr ? pool->size() : 1;
   const std::size_t np = doc.paths.size();
   const int chunks = (threads > 1 && np >= 64) ? threads : 1;
   if (pending_.size() != std::size_t(chunks)) pending_.resize(std::size_t(chunks));
   for (auto& chunk : pending_) {
-    chunk.resize(std::size_t(nbands));
+    chunk.resize(bands_.size());
     for (auto& v : chunk) v.items.clear();
   }
   if (chunks == 1) {
-    collect(0, np, pending_[0]);
+    collect_crossings(doc, opt, 0, np, pending_[0]);
   } else {
     pool->parallel_for(std::int64_t(np), [&](std::int64_t a, std::int64_t b) {
-      collect(std::size_t(a), std::size_t(b), pending_[std::size_t(pool->chunk_index(std::int64_t(np), a))]);
+      collect_crossings(doc, opt, std::size_t(a), std::size_t(b),
+                        pending_[std::size_t(pool->chunk_index(std::int64_t(np), a))]);
     });
   }
+}
+
+// Each band merges its crossings in chunk (= path) order, counts its pixels next to a cut link
+// and assembles them, the bands in parallel; their edge samples follow one another in
+// coverage.samples. Then the crossing count and the changed pixels.
+void CurveRasterizer::merge_and_assemble(const RasterOptions& opt, GridSystem& sys,
+                                         EdgeCoverage& cov, ThreadPool* pool) {
+  const int nbands = int(bands_.size());
   auto for_bands = [&](auto&& body) {
     if (nbands == 1) {
       body(0);
@@ -373,6 +395,14 @@ void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, G
     crossing_count_ += band.crossings.size();
     changed_.insert(changed_.end(), band.touched_pixels.begin(), band.touched_pixels.end());
   }
+}
+
+void CurveRasterizer::rasterize(const Document& doc, const RasterOptions& opt, GridSystem& sys,
+                                EdgeCoverage& cov, ThreadPool* pool) {
+  reset_or_undo(opt.width, opt.height, sys, cov, pool);
+  plan_bands(opt.height, pool);
+  cross_paths(doc, opt, pool);
+  merge_and_assemble(opt, sys, cov, pool);
 }
 
 }  // namespace dcshape

@@ -127,6 +127,18 @@ class CurveRasterizer {
     std::vector<Pending> items;
   };
   std::vector<std::vector<PendingList>> pending_;  // [path chunk][band], kept between calls
+
+  // The steps of rasterize, in order: restore the grid (or rebuild it at a new size), cut the
+  // rows into bands, find the crossings of the paths with the links, merge and assemble.
+  void reset_or_undo(int width, int height, GridSystem& sys, EdgeCoverage& coverage,
+                     ThreadPool* pool);
+  void plan_bands(int height, ThreadPool* pool);
+  void collect_crossings(const Document& doc, const RasterOptions& options, std::size_t p0,
+                         std::size_t p1, std::vector<PendingList>& out) const;
+  void cross_paths(const Document& doc, const RasterOptions& options, ThreadPool* pool);
+  void merge_and_assemble(const RasterOptions& options, GridSystem& sys, EdgeCoverage& coverage,
+                          ThreadPool* pool);
+
   std::vector<Band> bands_;
   std::vector<int> band_start_;  // first row of each band, then the height
   std::vector<int> row_band_;    // per row: its band

@@ -1,5 +1,6 @@
 // Index: Level (one grid of the hierarchy) · sweeps and residual · coarsening (Galerkin,
-// piecewise constant) · dense coarsest solve · V-cycle · preconditioned conjugate gradients.
+// piecewise constant) · dense coarsest solve · V-cycle · preconditioned conjugate gradients:
+// their steps (row sums, start, A p, step, preconditioning, next direction), then solve.
 #include "dcshape/render/multigrid.h"
 
 #include <algorithm>
@@ -542,124 +543,181 @@ void MultigridSolver::precondition_in_place(std::vector<f4>& r, std::vector<f4>&
   L0.x.swap(z);
 }
 
-SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, ThreadPool* pool) {
-  assert(!levels_.empty() && levels_[0]->nx == sys.width && levels_[0]->ny == sys.height &&
-         levels_[0]->wx == sys.wx.data());
+// Partial sums per row of level 0 (double accumulation, per channel) of `row_body(j0, j1, acc)`,
+// added up in row order: the same result however the rows are split between threads.
+template <class RowBody>
+MultigridSolver::RowSum MultigridSolver::reduce_rows(RowBody&& row_body, ThreadPool* pool) {
+  const Level& L0 = *levels_[0];
+  std::vector<RowSum>& part = row_sums_;
+  part.resize(std::size_t(L0.ny));
+  auto rows = [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      RowSum& c = part[std::size_t(j)];
+      c = RowSum{{0, 0, 0, 0}, splat(0)};
+      row_body(j, j + 1, c);
+    }
+  };
+  for_rows(pool, L0.nx, L0.ny, options_.parallel_min_pixels, rows);
+  RowSum total{{0, 0, 0, 0}, splat(0)};
+  for (const RowSum& c : part) {
+    for (int ch = 0; ch < 4; ++ch) total.v[ch] += c.v[ch];
+    total.maxv = max4(total.maxv, c.maxv);
+  }
+  return total;
+}
+
+// r·z as the last V-cycle's final sweeps formed it, if they did.
+bool MultigridSolver::dot_from_vcycle(RowSum& out) const {
+  if (!level0_dot_valid_) return false;
+  for (int ch = 0; ch < 4; ++ch) out.v[ch] = level0_dot_[std::size_t(ch)];
+  out.maxv = splat(0);
+  return true;
+}
+
+// The conjugate gradients' start: r = b − A u, p = M⁻¹ r; returns r·p.
+MultigridSolver::RowSum MultigridSolver::start_iteration(const GridSystem& sys,
+                                                         const std::vector<f4>& u,
+                                                         ThreadPool* pool) {
   Level& L0 = *levels_[0];
   const std::size_t n = L0.size();
   const int nx = L0.nx, ny = L0.ny, stride = L0.stride;
-  const int minpx = options_.parallel_min_pixels;
-  if (u.size() != n) assign_big(u, n, splat(0), pool);
-
-  SolveStats stats;
-  stats.levels = static_cast<int>(levels_.size());
   std::vector<f4>& r = r_;
   std::vector<f4>& p = p_;
-  std::vector<f4>& q = q_;
   if (r.size() != n) {
     assign_big(r, n, splat(0), pool);
     assign_big(p, n, splat(0), pool);
-    assign_big(q, n, splat(0), pool);
+    assign_big(q_, n, splat(0), pool);
   }
-
-  // Partial sums of the dot products per row (double accumulation, per channel), added up in
-  // row order: the same result however the rows are split between threads.
-  using Partial = RowSum;
-  std::vector<Partial>& part = row_sums_;
-  part.resize(std::size_t(ny));
-  auto reduce = [&](auto&& row_body) {
-    auto rows = [&](int j0, int j1) {
-      for (int j = j0; j < j1; ++j) {
-        Partial& c = part[std::size_t(j)];
-        c = Partial{{0, 0, 0, 0}, splat(0)};
-        row_body(j, j + 1, c);
-      }
-    };
-    for_rows(pool, nx, ny, minpx, rows);
-    Partial total{{0, 0, 0, 0}, splat(0)};
-    for (const Partial& c : part) {
-      for (int ch = 0; ch < 4; ++ch) total.v[ch] += c.v[ch];
-      total.maxv = max4(total.maxv, c.maxv);
-    }
-    return total;
-  };
-
-  for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
+  for_rows(pool, nx, ny, options_.parallel_min_pixels, [&](int j0, int j1) {
     LevelOps::residual(L0.wx, L0.wy, L0.dir, sys.rhs.data(), u.data(),
                        r.data(), nx, stride, j0, j1);
   });
   precondition_in_place(r, p, pool);  // p = z0
-  auto dot_from_vcycle = [&](Partial& out) {
-    if (!level0_dot_valid_) return false;
-    for (int ch = 0; ch < 4; ++ch) out.v[ch] = level0_dot_[std::size_t(ch)];
-    out.maxv = splat(0);
-    return true;
-  };
-  Partial rz{};
-  if (!dot_from_vcycle(rz)) rz = reduce([&](int j0, int j1, Partial& acc) {
+  RowSum rz{};
+  if (!dot_from_vcycle(rz)) rz = reduce_rows([&](int j0, int j1, RowSum& acc) {
     for (int j = j0; j < j1; ++j) {
       std::size_t k = L0.index(0, j);
       for (int i = 0; i < nx; ++i, ++k)
         for (int ch = 0; ch < 4; ++ch) acc.v[ch] += double(r[k][ch]) * p[k][ch];
     }
-  });
+  }, pool);
+  return rz;
+}
 
+// q = A p; returns p·q.
+MultigridSolver::RowSum MultigridSolver::apply_to_direction(ThreadPool* pool) {
+  const Level& L0 = *levels_[0];
+  const int nx = L0.nx, stride = L0.stride;
+  return reduce_rows([&](int j0, int j1, RowSum& acc) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t k = L0.index(0, j);
+      const float *wx = L0.wx, *wy = L0.wy, *dir = L0.dir;
+      f4* qq = q_.data();
+      const f4* pp = p_.data();
+      f8 row2 = {0, 0, 0, 0, 0, 0, 0, 0};
+      int i = 0;
+      for (; i + 1 < nx; i += 2, k += 2) {
+        const f8 a = apply_pair(wx, wy, dir, pp, k, std::size_t(stride));
+        store2(qq + k, a);
+        row2 += load2(pp + k) * a;
+      }
+      f4 row = low(row2) + high(row2);
+      if (i < nx) {
+        const f4 a = apply_one(wx, wy, dir, pp, k, std::size_t(stride));
+        qq[k] = a;
+        row += pp[k] * a;
+      }
+      for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
+    }
+  }, pool);
+}
+
+// u += α p, r −= α q; returns the largest change of u (RowSum::maxv).
+MultigridSolver::RowSum MultigridSolver::step_along_direction(f4 alpha, std::vector<f4>& u,
+                                                              ThreadPool* pool) {
+  const Level& L0 = *levels_[0];
+  const int nx = L0.nx;
+  return reduce_rows([&](int j0, int j1, RowSum& acc) {
+    f4 m = splat(0);
+    for (int j = j0; j < j1; ++j) {
+      std::size_t k = L0.index(0, j);
+      f4 *uu = u.data(), *rr = r_.data();
+      const f4 *pp = p_.data(), *qq = q_.data();
+      const f8 alpha2 = twice(alpha);
+      f8 m2 = {0, 0, 0, 0, 0, 0, 0, 0};
+      int i = 0;
+      for (; i + 1 < nx; i += 2, k += 2) {
+        const f8 du = alpha2 * load2(pp + k);
+        store2(uu + k, load2(uu + k) + du);
+        store2(rr + k, load2(rr + k) - alpha2 * load2(qq + k));
+        m2 = maxv(m2, absv(du));
+      }
+      m = max4(m, max4(low(m2), high(m2)));
+      if (i < nx) {
+        const f4 du = alpha * pp[k];
+        uu[k] += du;
+        rr[k] -= alpha * qq[k];
+        m = max4(m, abs4(du));
+      }
+    }
+    acc.maxv = max4(acc.maxv, m);
+  }, pool);
+}
+
+// z = M⁻¹ r, into q (free until the next A p); returns r·z.
+MultigridSolver::RowSum MultigridSolver::precondition_residual(ThreadPool* pool) {
+  const Level& L0 = *levels_[0];
+  const int nx = L0.nx;
+  std::vector<f4>& r = r_;
+  std::vector<f4>& z = q_;
+  precondition_in_place(r, z, pool);
+  RowSum rz_new{};
+  if (!dot_from_vcycle(rz_new)) rz_new = reduce_rows([&](int j0, int j1, RowSum& acc) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t k = L0.index(0, j);
+      f4 row = splat(0);
+      for (int i = 0; i < nx; ++i, ++k) row += r[k] * z[k];
+      for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
+    }
+  }, pool);
+  return rz_new;
+}
+
+// p = z + β p, with z in q.
+void MultigridSolver::next_direction(f4 beta, ThreadPool* pool) {
+  const Level& L0 = *levels_[0];
+  const int nx = L0.nx;
+  for_rows(pool, nx, L0.ny, options_.parallel_min_pixels, [&](int j0, int j1) {
+    for (int j = j0; j < j1; ++j) {
+      std::size_t k = L0.index(0, j);
+      f4* pp = p_.data();
+      const f4* zz = q_.data();
+      const f8 beta2 = twice(beta);
+      int i = 0;
+      for (; i + 1 < nx; i += 2, k += 2) store2(pp + k, load2(zz + k) + beta2 * load2(pp + k));
+      if (i < nx) pp[k] = zz[k] + beta * pp[k];
+    }
+  });
+}
+
+SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, ThreadPool* pool) {
+  assert(!levels_.empty() && levels_[0]->nx == sys.width && levels_[0]->ny == sys.height &&
+         levels_[0]->wx == sys.wx.data());
+  const std::size_t n = levels_[0]->size();
+  if (u.size() != n) assign_big(u, n, splat(0), pool);
+
+  SolveStats stats;
+  stats.levels = static_cast<int>(levels_.size());
+  RowSum rz = start_iteration(sys, u, pool);
   bool active[4] = {true, true, true, true};
   for (int it = 0; it < options_.max_iterations; ++it) {
-    // q = A p and p·q
-    Partial pq = reduce([&](int j0, int j1, Partial& acc) {
-      for (int j = j0; j < j1; ++j) {
-        std::size_t k = L0.index(0, j);
-        const float *wx = L0.wx, *wy = L0.wy, *dir = L0.dir;
-        f4* qq = q.data();
-        const f4* pp = p.data();
-        f8 row2 = {0, 0, 0, 0, 0, 0, 0, 0};
-        int i = 0;
-        for (; i + 1 < nx; i += 2, k += 2) {
-          const f8 a = apply_pair(wx, wy, dir, pp, k, std::size_t(stride));
-          store2(qq + k, a);
-          row2 += load2(pp + k) * a;
-        }
-        f4 row = low(row2) + high(row2);
-        if (i < nx) {
-          const f4 a = apply_one(wx, wy, dir, pp, k, std::size_t(stride));
-          qq[k] = a;
-          row += pp[k] * a;
-        }
-        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
-      }
-    });
+    const RowSum pq = apply_to_direction(pool);
     // Per channel: a channel that has converged is frozen (α = 0), so that float round-off
     // in a finished channel cannot blow up while the others go on.
     f4 alpha = splat(0);
     for (int ch = 0; ch < 4; ++ch)
       if (active[ch] && pq.v[ch] > 0.0 && std::isfinite(pq.v[ch])) alpha[ch] = float(rz.v[ch] / pq.v[ch]);
-    // u += α p, r −= α q, and the largest change.
-    Partial upd = reduce([&](int j0, int j1, Partial& acc) {
-      f4 m = splat(0);
-      for (int j = j0; j < j1; ++j) {
-        std::size_t k = L0.index(0, j);
-        f4 *uu = u.data(), *rr = r.data();
-        const f4 *pp = p.data(), *qq = q.data();
-        const f8 alpha2 = twice(alpha);
-        f8 m2 = {0, 0, 0, 0, 0, 0, 0, 0};
-        int i = 0;
-        for (; i + 1 < nx; i += 2, k += 2) {
-          const f8 du = alpha2 * load2(pp + k);
-          store2(uu + k, load2(uu + k) + du);
-          store2(rr + k, load2(rr + k) - alpha2 * load2(qq + k));
-          m2 = maxv(m2, absv(du));
-        }
-        m = max4(m, max4(low(m2), high(m2)));
-        if (i < nx) {
-          const f4 du = alpha * pp[k];
-          uu[k] += du;
-          rr[k] -= alpha * qq[k];
-          m = max4(m, abs4(du));
-        }
-      }
-      acc.maxv = max4(acc.maxv, m);
-    });
+    const RowSum upd = step_along_direction(alpha, u, pool);
     stats.iterations = it + 1;
     stats.max_update = upd.maxv;
     if (options_.on_iteration) options_.on_iteration(it + 1, upd.maxv);
@@ -676,31 +734,11 @@ SolveStats MultigridSolver::solve(const GridSystem& sys, std::vector<f4>& u, Thr
       stats.cancelled = true;
       break;
     }
-    std::vector<f4>& z = q;  // q is free until the next A p
-    precondition_in_place(r, z, pool);
-    Partial rz_new{};
-    if (!dot_from_vcycle(rz_new)) rz_new = reduce([&](int j0, int j1, Partial& acc) {
-      for (int j = j0; j < j1; ++j) {
-        std::size_t k = L0.index(0, j);
-        f4 row = splat(0);
-        for (int i = 0; i < nx; ++i, ++k) row += r[k] * z[k];
-        for (int ch = 0; ch < 4; ++ch) acc.v[ch] += row[ch];
-      }
-    });
+    const RowSum rz_new = precondition_residual(pool);
     f4 beta;
     for (int ch = 0; ch < 4; ++ch) beta[ch] = active[ch] && rz.v[ch] > 0.0 ? float(rz_new.v[ch] / rz.v[ch]) : 0.0f;
     rz = rz_new;
-    for_rows(pool, nx, ny, minpx, [&](int j0, int j1) {
-      for (int j = j0; j < j1; ++j) {
-        std::size_t k = L0.index(0, j);
-        f4* pp = p.data();
-        const f4* zz = z.data();
-        const f8 beta2 = twice(beta);
-        int i = 0;
-        for (; i + 1 < nx; i += 2, k += 2) store2(pp + k, load2(zz + k) + beta2 * load2(pp + k));
-        if (i < nx) pp[k] = zz[k] + beta * pp[k];
-      }
-    });
+    next_direction(beta, pool);
   }
   return stats;
 }

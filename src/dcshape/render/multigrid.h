@@ -92,6 +92,17 @@ class MultigridSolver {
   void factor_coarsest();
   void vcycle(int level, ThreadPool* pool);
   void precondition_in_place(std::vector<f4>& r, std::vector<f4>& z, ThreadPool* pool);
+  struct RowSum;
+  // The steps of solve()'s conjugate gradients on level 0, rows in parallel, with the work
+  // vectors r_, p_ and q_ (q_ holds z = M⁻¹ r between the preconditioning and the next A p).
+  template <class RowBody>
+  RowSum reduce_rows(RowBody&& row_body, ThreadPool* pool);
+  bool dot_from_vcycle(RowSum& out) const;
+  RowSum start_iteration(const GridSystem& system, const std::vector<f4>& u, ThreadPool* pool);
+  RowSum apply_to_direction(ThreadPool* pool);
+  RowSum step_along_direction(f4 alpha, std::vector<f4>& u, ThreadPool* pool);
+  RowSum precondition_residual(ThreadPool* pool);
+  void next_direction(f4 beta, ThreadPool* pool);
 
   MultigridOptions options_;
   std::vector<std::unique_ptr<Level>> levels_;
@@ -100,7 +111,6 @@ class MultigridSolver {
   std::vector<f4> r_, p_, q_;  // conjugate-gradient work vectors, kept between solves
   std::array<double, 4> level0_dot_{};  // r·z formed by the last V-cycle's final sweeps
   std::vector<std::array<double, 4>> row_dots_;  // its parts, per row of level 0
-  struct RowSum;
   std::vector<RowSum> row_sums_;  // the conjugate-gradient dot products' parts, per row
   bool level0_dot_valid_ = false;
 };
