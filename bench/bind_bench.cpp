@@ -4,7 +4,7 @@
 // the ratio shows the solver and not the mesh. One forked process per case, so peak memory is
 // per case.
 //
-//   bind_bench [--data DIR] [--quick] [--accuracy] [--reference-budget N]
+//   bind_bench [--data DIR] [--quick] [--accuracy] [--reference-budget N] [--section K ...]
 //
 // Sections: (1) handle counts 1, 2, 4, 8, 16, 40 on a jittered grid (dcshape/model/rig_presets.h
 // grid_handles, seed 42: bench table1's protocol), a uniform random spread (random_handles) and a
@@ -15,8 +15,10 @@
 // rig cold; (4) normalized against joint partition of unity: how far the deformed curves lie
 // apart and what each costs; (5, --accuracy) the default mesh and the fixed 5 px merge
 // tolerance against the paper's mesh. --quick: only 1, 8 and 40 handles, no 20k document.
+// --section K (repeatable) runs only those sections (1–5; 5 implies --accuracy).
 // The reference runs where #free vertices × #handles ≤ --reference-budget (default 60,000).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -412,25 +414,30 @@ void accuracy() {
 
 int main(int argc, char** argv) {
   bool quick = false, with_accuracy = false;
+  std::vector<int> sections;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--data" && i + 1 < argc) g_data = argv[++i];
     else if (a == "--quick") quick = true;
     else if (a == "--accuracy") with_accuracy = true;
     else if (a == "--reference-budget" && i + 1 < argc) g_reference_budget = std::atol(argv[++i]);
+    else if (a == "--section" && i + 1 < argc && std::atoi(argv[i + 1]) >= 1 && std::atoi(argv[i + 1]) <= 5)
+      sections.push_back(std::atoi(argv[++i]));
     else {
-      std::fprintf(stderr, "usage: bind_bench [--data DIR] [--quick] [--accuracy] [--reference-budget N]\n");
+      std::fprintf(stderr,
+                   "usage: bind_bench [--data DIR] [--quick] [--accuracy] [--reference-budget N] [--section K ...]\n");
       return 2;
     }
   }
+  auto run = [&](int k) { return sections.empty() ? (k < 5 || with_accuracy) : std::count(sections.begin(), sections.end(), k) > 0; };
   std::printf("# Binding benchmark\n\nmachine: %s; build: %s; solver threads: 2; default options (100 samples per "
               "segment; merge tolerance 2 px + 0.2 × the distance to the nearest handle, at most half the longest "
               "edge; minimum angle 20°; longest edge = the domain's diagonal / 20; rows normalized)\n\n",
               machine_name().c_str(), kBuildType);
-  const int failures = sweep(quick);
-  paper_mesh();
-  add_handle();
-  partition_of_unity();
-  if (with_accuracy) accuracy();
+  const int failures = run(1) ? sweep(quick) : 0;
+  if (run(2)) paper_mesh();
+  if (run(3)) add_handle();
+  if (run(4)) partition_of_unity();
+  if (run(5)) accuracy();
   return failures ? 1 : 0;
 }
