@@ -163,7 +163,7 @@ Runner add_deform_command(CLI::App& app) {
                   cb->report.weights_seconds, cache.empty() ? "" : ", cached in ", cache.c_str());
     std::printf("mesh          %lld vertices, %d handles, %d samples\n", static_cast<long long>(b.mesh.V.rows()),
                 b.handle_count(), b.samples.size());
-    std::printf("precompute    %.1f ms (%d control points, %d C0 and %d C1 constraints)\n", precompute_ms, ds.points,
+    std::printf("precompute    %.1f ms (%d control points, %d C0 ties and %d G1 ties with the rest length ratio)\n", precompute_ms, ds.points,
                 ds.refit.c0_constraints, ds.refit.c1_constraints);
     std::printf("update        %.4f ms (median of %d)\n", update_ms, args->repeat);
     if (ds.at_control_points)
