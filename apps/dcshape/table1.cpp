@@ -115,23 +115,28 @@ Table1Row measure_table1_row(const Table1Case& c, const Table1Protocol& protocol
   row.update_ms = median(updates);
   row.fps = 1000.0 / (row.update_ms + row.render_ms);
   row.preview_fps = 1000.0 / (row.update_ms + row.preview_render_ms);
+  // The refit error at the last frame: the adaptive refit measures the plain refit first (its
+  // report's `initial`), so it is measured once either way.
   const std::vector<Affine2> last = drag_transforms(rig, protocol, protocol.frames);
-  Result<Document> out = deformer->deform(last, &pool);
-  if (!out) return fail(out.error().message);
-  const RefitAccuracy accuracy = deformer->accuracy(*out, last, &pool);
-  row.refit_error_px = accuracy.max_refit_error_px;
-  row.sample_error_px = accuracy.max_sample_error_px;
+  RefitAccuracy accuracy;
   if (protocol.adaptive_max_error_px > 0 && !deformer->stats().at_control_points) {
     AdaptiveRefitOptions ao;
     ao.max_error_px = protocol.adaptive_max_error_px;
     AdaptiveRefitReport ar;
     Result<Document> refined = deform_adaptive(*deformer, last, ao, &ar, &pool);
     if (!refined) return fail(refined.error().message);
+    accuracy = ar.initial;
     row.adaptive_error_px = ar.accuracy.max_refit_error_px;
     row.adaptive_segments = ar.segments_after;
     row.adaptive_rounds = ar.rounds;
     row.adaptive_seconds = ar.seconds;
+  } else {
+    Result<Document> out = deformer->deform(last, &pool);
+    if (!out) return fail(out.error().message);
+    accuracy = deformer->accuracy(*out, last, &pool);
   }
+  row.refit_error_px = accuracy.max_refit_error_px;
+  row.sample_error_px = accuracy.max_sample_error_px;
   row.peak_rss_mb = peak_rss_mb();
   row.ok = true;
   return row;

@@ -40,6 +40,7 @@ Result<Document> deform_adaptive(const Deformer& deformer, const std::vector<Aff
   std::vector<std::vector<Vec2>> skinned;
   rep.accuracy = measure_refit_accuracy(rest, *out, binding, transforms, binding.samples,
                                         deformer.deform_samples(transforms, pool), pool, &skinned);
+  rep.initial = rep.accuracy;
   rep.segments_before = rest.segment_count();
   const int n = binding.samples.intervals_per_segment;
 

@@ -30,6 +30,7 @@ struct AdaptiveRefitReport {
   int segments_before = 0;  ///< the rest document's
   int segments_after = 0;   ///< the result's
   bool bound_met = false;   ///< every segment within max_error_px
+  RefitAccuracy initial;    ///< of the refit before any split (Deformer::accuracy of deform())
   RefitAccuracy accuracy;   ///< of the result (per_segment in the result's segments)
   double seconds = 0;
 };

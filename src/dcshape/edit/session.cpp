@@ -168,9 +168,19 @@ void EditorSession::remove_cage() {
   commit_step(std::move(s));
 }
 
-Status EditorSession::replace_document(const Document& doc, const std::string& label) {
-  if (doc.width != doc_.width || doc.height != doc_.height || doc.paths.size() != doc_.paths.size())
+namespace {
+
+// A replacement keeps the canvas and the paths' count (the history's steps are per path).
+Status same_layout(const Document& now, const Document& next) {
+  if (next.width != now.width || next.height != now.height || next.paths.size() != now.paths.size())
     return Error{"the document has another canvas size or number of paths"};
+  return {};
+}
+
+}  // namespace
+
+Status EditorSession::replace_document(const Document& doc, const std::string& label) {
+  if (Status ok = same_layout(doc_, doc); !ok) return ok;
   cancel_handle_drag();
   if (local_->dragging()) local_->cancel_drag();
   live_ = false;
@@ -208,8 +218,7 @@ Status EditorSession::set_rig(const Rig& rig) {
 }
 
 Status EditorSession::replace_all(const Document& doc, const Rig& rig, const std::string& label) {
-  if (doc.width != doc_.width || doc.height != doc_.height || doc.paths.size() != doc_.paths.size())
-    return Error{"the document has another canvas size or number of paths"};
+  if (Status ok = same_layout(doc_, doc); !ok) return ok;
   Result<std::vector<Vec2>> polygon = cage_polygon_of(rig);
   if (!polygon) return polygon.error();
   cancel_handle_drag();
