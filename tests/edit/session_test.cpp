@@ -178,12 +178,19 @@ TEST(EditorSession, AHandleAddedWhileABindRunsRestartsItAtOnce) {
   o.on_bind_start = [&](int handles) {
     std::unique_lock<std::mutex> lock(m);
     started.push_back(handles);
+    cv.notify_all();
     if (handles == 2) cv.wait(lock, [&] { return release; });
   };
   EditorSession s(testing::load_example("poivron.xml"), o);
   s.add_handle({200, 200});
   s.add_handle({300, 300});
   s.start_bind();
+  {
+    // Until the worker has reached the hold, a restart could start before it (ASan runs showed
+    // {3, 2} once): wait for it.
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait(lock, [&] { return !started.empty(); });
+  }
   ASSERT_EQ(s.bind_state(), BindState::kRunning);
   EXPECT_EQ(s.pending_handles(), 2);
   s.add_handle({250, 350});
