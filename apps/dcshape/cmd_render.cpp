@@ -1,6 +1,8 @@
 // dcshape render FILE -o OUT.png: diffuse the curves' colours and write a PNG.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <iostream>
 
 #include "dcshape/command.h"
@@ -8,10 +10,39 @@
 
 namespace dcshape::cli {
 
+namespace {
+
+// "X,Y,W,H" in canvas pixels → the pixels of the output image they cover (corners rounded to
+// the nearest pixel edge).
+Result<PixelRect> window_pixels(const Document& doc, const RenderOptions& ro, const std::string& text) {
+  double v[4];
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &tail) != 4)
+    return Error{"expected X,Y,W,H (four numbers separated by commas)"};
+  for (double d : v)
+    if (!std::isfinite(d)) return Error{"the numbers must be finite"};
+  if (v[2] <= 0 || v[3] <= 0) return Error{"the width and height must be positive"};
+  if (v[0] < 0 || v[1] < 0 || v[0] + v[2] > doc.width + 1e-9 || v[1] + v[3] > doc.height + 1e-9)
+    return Error{"the window must lie inside the " + std::to_string(doc.width) + " × " +
+                 std::to_string(doc.height) + " canvas"};
+  RenderOptions whole = ro;
+  whole.max_pixels = std::numeric_limits<long long>::max();
+  Result<std::pair<int, int>> size = output_size(doc, whole);
+  if (!size) return size.error();
+  const double sx = double(size->first) / std::max(1, doc.width), sy = double(size->second) / std::max(1, doc.height);
+  const int x0 = int(std::lround(v[0] * sx)), y0 = int(std::lround(v[1] * sy));
+  const int x1 = std::min(size->first, int(std::lround((v[0] + v[2]) * sx)));
+  const int y1 = std::min(size->second, int(std::lround((v[1] + v[3]) * sy)));
+  if (x1 <= x0 || y1 <= y0) return Error{"the window covers no whole pixel at this scale"};
+  return PixelRect{x0, y0, x1 - x0, y1 - y0};
+}
+
+}  // namespace
+
 Runner add_render_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a document to PNG (converged Laplace solve, blur)");
   struct Args {
-    std::string file, out;
+    std::string file, out, window;
     int width = 0, height = 0, threads = 0;
     double scale = 1.0;
     long long max_pixels = RenderOptions{}.max_pixels;
@@ -27,6 +58,8 @@ Runner add_render_command(CLI::App& app) {
   w->check(CLI::PositiveNumber);
   h->check(CLI::PositiveNumber);
   s->check(CLI::PositiveNumber);
+  cmd->add_option("--window", args->window,
+                  "render only this part of the canvas: X,Y,W,H in canvas pixels, at --scale (or --width/--height)");
   cmd->add_flag("--no-blur", args->no_blur, "skip the blur stops");
   cmd->add_flag("--no-antialias", args->no_aa, "hard curve edges");
   cmd->add_option("--max-pixels", args->max_pixels, "largest output width x height accepted (a memory guard)")
@@ -44,6 +77,11 @@ Runner add_render_command(CLI::App& app) {
     ro.antialias = !args->no_aa;
     ro.max_pixels = args->max_pixels;
     ro.keep_work_memory = false;  // one image: scratch is freed as soon as it is done with
+    if (!args->window.empty()) {
+      Result<PixelRect> win = window_pixels(loaded->document, ro, args->window);
+      if (!win) return fail(args->file + ": --window " + args->window + ": " + win.error().message);
+      ro.window = *win;
+    }
     // A progress line on stderr once a render has taken more than a second.
     const auto start = std::chrono::steady_clock::now();
     bool progress_shown = false;

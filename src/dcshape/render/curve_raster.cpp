@@ -27,9 +27,12 @@ f4 to_f4(const Rgb& c, double blur) {
   return f4{float(c.r / 255.0), float(c.g / 255.0), float(c.b / 255.0), float(blur)};
 }
 
-// Appends the flattened polyline of `path` (scaled to output pixels) to `out`.
-void flatten(const Path& path, double sx, double sy, double blur_scale, double tol,
-             std::vector<PolyVertex>& out) {
+// Appends the flattened polyline of `path` (scaled to output pixels of the whole image) to
+// `out`. A segment whose control points all lie more than a pixel outside the grid's columns
+// [x0, x1) and rows [y0, y1) is one chord: its hull, and so the chord, misses every link (a
+// window of a large image flattens only the curves it shows finely).
+void flatten(const Path& path, double sx, double sy, int gx0, int gy0, int gx1, int gy1,
+             double blur_scale, double tol, std::vector<PolyVertex>& out) {
   const int m = path.segment_count();
   out.clear();
   // Plain roots: the coordinates are bounded (check_renderable), so squares cannot overflow,
@@ -38,12 +41,18 @@ void flatten(const Path& path, double sx, double sy, double blur_scale, double t
   for (int s = 0; s < m; ++s) {
     Cubic c = path.segment(s);
     for (Vec2& p : c.p) p = Vec2{p.x * sx, p.y * sy};
+    double x0 = c.p[0].x, x1 = x0, y0 = c.p[0].y, y1 = y0;
+    for (const Vec2& p : c.p) {
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+      y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    }
+    const bool outside = x1 < gx0 - 1.0 || x0 > gx1 + 1.0 || y1 < gy0 - 1.0 || y0 > gy1 + 1.0;
     // Chord deviation ≤ max|B''| / (8 n²) with max|B''| ≤ 6 · max second difference.
     const double d2 = std::max(length(c.p[0] - 2.0 * c.p[1] + c.p[2]), length(c.p[1] - 2.0 * c.p[2] + c.p[3]));
     int n = static_cast<int>(std::ceil(std::sqrt(6.0 * d2 / (8.0 * tol))));
     // Keep chords short too, so that side values (linear in u) are sampled finely.
     const double hull = length(c.p[1] - c.p[0]) + length(c.p[2] - c.p[1]) + length(c.p[3] - c.p[2]);
-    n = std::clamp(std::max(n, static_cast<int>(std::ceil(hull / 4.0))), 1, 8192);
+    n = outside ? 1 : std::clamp(std::max(n, static_cast<int>(std::ceil(hull / 4.0))), 1, 8192);
     for (int k = (s == 0 ? 0 : 1); k <= n; ++k) {
       const double t = double(k) / n;
       const double u = s + t;
@@ -271,16 +280,20 @@ void CurveRasterizer::collect_crossings(const Document& doc, const RasterOptions
                                         std::size_t p0, std::size_t p1,
                                         std::vector<PendingList>& out) const {
   const int W = opt.width, H = opt.height;
-  const double sx = doc.width > 0 ? double(W) / doc.width : 1.0;
-  const double sy = doc.height > 0 ? double(H) / doc.height : 1.0;
+  const double sx = opt.scale_x > 0 ? opt.scale_x : doc.width > 0 ? double(W) / doc.width : 1.0;
+  const double sy = opt.scale_y > 0 ? opt.scale_y : doc.height > 0 ? double(H) / doc.height : 1.0;
   const double blur_scale = 0.5 * (sx + sy);
   const std::size_t stride = std::size_t(W) + 2;
-  auto index = [stride](int x, int y) { return std::size_t(y + 1) * stride + std::size_t(x + 1); };
+  // Crossings are found in the whole image's pixel coordinates (the same arithmetic for a
+  // window as for the whole render, so that both cut the same links at the same distances);
+  // (i, j) below are whole-image pixel indices, the grid's pixel is (i − ox, j − oy).
+  const int ox = opt.offset_x, oy = opt.offset_y;
+  auto index = [stride, ox, oy](int x, int y) { return std::size_t(y - oy + 1) * stride + std::size_t(x - ox + 1); };
   std::vector<PolyVertex> poly;
   for (std::size_t pi = p0; pi < p1; ++pi) {
     const Path& path = doc.paths[pi];
     if (path.segment_count() == 0) continue;
-    flatten(path, sx, sy, blur_scale, opt.flatten_tolerance, poly);
+    flatten(path, sx, sy, ox, oy, ox + W, oy + H, blur_scale, opt.flatten_tolerance, poly);
     const bool has_left = !path.left_neumann, has_right = !path.right_neumann;
     for (std::size_t e = 0; e + 1 < poly.size(); ++e) {
       const PolyVertex& a = poly[e];
@@ -295,15 +308,15 @@ void CurveRasterizer::collect_crossings(const Document& doc, const RasterOptions
       // A line counts when a and b lie strictly on different sides of it (half-open rule).
       if (dx != 0.0) {
         const double lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
-        const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-        const int i1 = std::min(W - 1, static_cast<int>(std::floor(hi - 0.5)));
+        const int i0 = std::max(ox, static_cast<int>(std::ceil(lo - 0.5)));
+        const int i1 = std::min(ox + W - 1, static_cast<int>(std::floor(hi - 0.5)));
         for (int i = i0; i <= i1; ++i) {
           const double X = i + 0.5;
           if ((a.x < X) == (b.x < X)) continue;
           const double t = (X - a.x) / dx;
           const double Y = a.y + t * dy;
           const int j = static_cast<int>(std::floor(Y - 0.5));
-          if (j < 0 || j + 1 >= H) continue;
+          if (j < oy || j + 1 >= oy + H) continue;
           Crossing c;
           c.theta_a = float(Y - (j + 0.5));
           c.normal = float(std::fabs(dx) / len);  // |n · (0, 1)| with n ⟂ (dx, dy)
@@ -314,21 +327,21 @@ void CurveRasterizer::collect_crossings(const Document& doc, const RasterOptions
           const float tf = float(t);
           c.left = a.left + tf * (b.left - a.left);
           c.right = a.right + tf * (b.right - a.right);
-          out[std::size_t(band_of_row(j))].items.push_back({false, index(i, j), c});
+          out[std::size_t(band_of_row(j - oy))].items.push_back({false, index(i, j), c});
         }
       }
       // Crossings with the horizontal lines y = j + 0.5 cut the links (i, j)–(i+1, j).
       if (dy != 0.0) {
         const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-        const int j0 = std::max(0, static_cast<int>(std::ceil(lo - 0.5)));
-        const int j1 = std::min(H - 1, static_cast<int>(std::floor(hi - 0.5)));
+        const int j0 = std::max(oy, static_cast<int>(std::ceil(lo - 0.5)));
+        const int j1 = std::min(oy + H - 1, static_cast<int>(std::floor(hi - 0.5)));
         for (int j = j0; j <= j1; ++j) {
           const double Y = j + 0.5;
           if ((a.y < Y) == (b.y < Y)) continue;
           const double t = (Y - a.y) / dy;
           const double X = a.x + t * dx;
           const int i = static_cast<int>(std::floor(X - 0.5));
-          if (i < 0 || i + 1 >= W) continue;
+          if (i < ox || i + 1 >= ox + W) continue;
           Crossing c;
           c.theta_a = float(X - (i + 0.5));
           c.normal = float(std::fabs(dy) / len);
@@ -339,7 +352,7 @@ void CurveRasterizer::collect_crossings(const Document& doc, const RasterOptions
           const float tf = float(t);
           c.left = a.left + tf * (b.left - a.left);
           c.right = a.right + tf * (b.right - a.right);
-          out[std::size_t(band_of_row(j))].items.push_back({true, index(i, j), c});
+          out[std::size_t(band_of_row(j - oy))].items.push_back({true, index(i, j), c});
         }
       }
     }

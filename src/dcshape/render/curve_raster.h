@@ -24,6 +24,15 @@ namespace dcshape {
 struct RasterOptions {
   int width = 0;                   ///< output columns; the canvas is scaled to fill them
   int height = 0;                  ///< output rows
+  /// Output pixels per canvas unit; 0: width / canvas width (height / canvas height), the
+  /// canvas filling the grid. A window of a larger image sets them with the offsets below.
+  double scale_x = 0.0, scale_y = 0.0;
+  /// The grid is a window of the whole scaled canvas: its pixel (0, 0) is the whole image's
+  /// pixel (offset_x, offset_y). A canvas point p lies at (p.x · scale_x, p.y · scale_y) in the
+  /// whole image (pixel centres at integers + 0.5). Crossings are computed in the whole image's
+  /// coordinates, so a window cuts exactly the links the whole image cuts, at the same
+  /// distances.
+  int offset_x = 0, offset_y = 0;
   double flatten_tolerance = 0.05; ///< max chord deviation, output pixels
   double min_theta = 1e-3;         ///< clamps crossing distances (pixel units) away from 0
 };

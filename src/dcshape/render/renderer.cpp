@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dcshape/render/blur.h"
+#include "dcshape/render/window_renderer.h"
 #include "dcshape/util/big_buffer.h"
 
 namespace dcshape {
@@ -32,7 +33,14 @@ Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions
     h = std::round(w * doc.height / std::max(1, doc.width));
   }
   if (w < 1 || h < 1) return Error{"render size must be at least 1 × 1 pixel"};
-  if (w * h > double(o.max_pixels))
+  // A window is what is held in memory: the guard applies to it; the whole image only has to
+  // keep pixel indices in range.
+  const double held = o.window.empty() ? w * h : double(o.window.width) * o.window.height;
+  if (w > kMaxImageSide || h > kMaxImageSide)
+    return Error{"render size " + std::to_string(static_cast<long long>(w)) + " × " +
+                 std::to_string(static_cast<long long>(h)) + " exceeds " + std::to_string(kMaxImageSide) +
+                 " pixels a side"};
+  if (held > double(o.max_pixels))
     return Error{"render size " + std::to_string(static_cast<long long>(w)) + " × " + std::to_string(static_cast<long long>(h)) +
                  " exceeds the limit of " + std::to_string(o.max_pixels) +
                  " pixels; it can be raised with RenderOptions::max_pixels (dcshape render --max-pixels)"};
@@ -53,6 +61,21 @@ Status check_renderable(const Document& doc) {
   return Status::success();
 }
 
+f4 Surroundings::at(double i, double j) const {
+  const GridSystem& S = *system;
+  const std::vector<f4>& u = *solution;
+  const double fx = std::clamp(ax * i + bx, 0.0, double(S.width - 1));
+  const double fy = std::clamp(ay * j + by, 0.0, double(S.height - 1));
+  const int x0 = int(fx), y0 = int(fy);
+  const int x1 = std::min(x0 + 1, S.width - 1), y1 = std::min(y0 + 1, S.height - 1);
+  const float tx = float(fx - x0), ty = float(fy - y0);
+  const f4 top = u[S.index(x0, y0)] + tx * (u[S.index(x1, y0)] - u[S.index(x0, y0)]);
+  const f4 bottom = u[S.index(x0, y1)] + tx * (u[S.index(x1, y1)] - u[S.index(x0, y1)]);
+  f4 v = top + ty * (bottom - top);
+  v[3] *= sigma_factor;
+  return v;
+}
+
 Renderer::Renderer(int threads) : pool_(std::make_shared<ThreadPool>(threads)) {}
 Renderer::Renderer(std::shared_ptr<ThreadPool> pool) : pool_(std::move(pool)) {}
 
@@ -62,6 +85,7 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   half.width = std::max(1, W / 2);
   half.height = std::max(1, H / 2);
   half.warm_start = false;
+  half.window = PixelRect{};  // the whole image (a window covering it all has no edges)
   half.keep_work_memory = false;
   half.solver.on_iteration = nullptr;
   // The half-size renderer lives only for this guess: its memory (a quarter of this one's, and
@@ -93,6 +117,44 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   pool_->parallel_for(H, upsample_rows);
 }
 Renderer::~Renderer() = default;
+
+void Renderer::guess_from_surroundings(const Surroundings& around) {
+  const int W = system_.width, H = system_.height;
+  assign_big(solution_, system_.padded_size(), f4{0, 0, 0, 0}, pool_.get());
+  pool_->parallel_for(H, [&](std::int64_t ya, std::int64_t yb) {
+    for (int y = int(ya); y < int(yb); ++y)
+      for (int x = 0; x < W; ++x) solution_[system_.index(x, y)] = around.at(x, y);
+  });
+}
+
+void Renderer::restore_window_edges() {
+  // Backwards: a corner pixel, folded twice, ends with its first record (the rasterizer's).
+  if (system_.dir.size() == system_.padded_size())
+    for (auto t = edge_terms_.rbegin(); t != edge_terms_.rend(); ++t) {
+      system_.dir[t->pixel] = t->dir;
+      system_.rhs[t->pixel] = t->rhs;
+    }
+  edge_terms_.clear();
+}
+
+void Renderer::fold_window_edges(const Surroundings& around, PixelRect win, int FW, int FH) {
+  const int W = system_.width, H = system_.height;
+  const bool left = win.x > 0, right = win.x + W < FW, top = win.y > 0, bottom = win.y + H < FH;
+  auto fold = [&](int x, int y, int gx, int gy) {
+    const std::size_t p = system_.index(x, y);
+    edge_terms_.push_back(EdgeTerm{p, system_.dir[p], system_.rhs[p]});
+    system_.dir[p] += 1.0f;  // a link of conductance 1 to a pixel of known value
+    system_.rhs[p] += around.at(gx, gy);
+  };
+  for (int y = 0; y < H; ++y) {
+    if (left) fold(0, y, -1, y);
+    if (right) fold(W - 1, y, W, y);
+  }
+  for (int x = 0; x < W; ++x) {
+    if (top) fold(x, 0, x, -1);
+    if (bottom) fold(x, H - 1, x, H);
+  }
+}
 
 void Renderer::relax_changed_pixels(int sweeps) {
   const GridSystem& S = system_;
@@ -170,6 +232,12 @@ void Renderer::relax_guess(bool few_changed, int band_sweeps, int grid_sweeps) {
 }
 
 Status Renderer::render_into(const Document& doc, const RenderOptions& options, Image& out) {
+  if (!options.window.empty() && options.surroundings == nullptr) {
+    if (!windows_) windows_ = std::make_unique<WindowRenderer>(pool_);
+    Status s = windows_->render(doc, options, out);
+    stats_ = windows_->stats();
+    return s;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   if (Status s = solve_frame(doc, options); !s) return s;
   if (cancelled(options)) return stop_cancelled();
@@ -187,7 +255,16 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   Result<std::pair<int, int>> size = output_size(doc, options);
   if (!size) return size.error();
   if (Status ok = check_renderable(doc); !ok) return ok;
-  const auto [W, H] = *size;
+  const auto [FW, FH] = *size;
+  const PixelRect win = options.window.empty() ? PixelRect{0, 0, FW, FH} : options.window;
+  if (win.x < 0 || win.y < 0 || win.x + win.width > FW || win.y + win.height > FH)
+    return Error{"render window " + std::to_string(win.width) + " × " + std::to_string(win.height) + " at (" +
+                 std::to_string(win.x) + ", " + std::to_string(win.y) + ") is not inside the " +
+                 std::to_string(FW) + " × " + std::to_string(FH) + " image"};
+  const bool has_edges = win.x > 0 || win.y > 0 || win.x + win.width < FW || win.y + win.height < FH;
+  if (has_edges && options.surroundings == nullptr)
+    return Error{"a window's solve needs the colours around it (RenderOptions::surroundings)"};
+  const int W = win.width, H = win.height;
   stats_ = RenderStats{};
   stats_.width = W;
   stats_.height = H;
@@ -195,8 +272,21 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   RasterOptions ro = options.raster;
   ro.width = W;
   ro.height = H;
-  const bool same_size = system_.width == W && system_.height == H;
+  ro.scale_x = doc.width > 0 ? double(FW) / doc.width : 1.0;
+  ro.scale_y = doc.height > 0 ? double(FH) / doc.height : 1.0;
+  ro.offset_x = win.x;
+  ro.offset_y = win.y;
+  // The same grid: the same size at the same place of the same image (a moved window changes
+  // every pixel, so nothing of the last frame carries over).
+  const bool same_size = system_.width == W && system_.height == H && frame_full_width_ == FW &&
+                         frame_full_height_ == FH && frame_window_ == win;
+  frame_full_width_ = FW;
+  frame_full_height_ = FH;
+  frame_window_ = win;
+  restore_window_edges();
+  if (!same_size) operator_ready_ = false;
   rasterizer_.rasterize(doc, ro, system_, coverage_, pool_.get());
+  if (has_edges) fold_window_edges(*options.surroundings, win, FW, FH);
   stats_.crossings = rasterizer_.crossing_count();
   const bool was_reset = rasterizer_.was_reset();
   const bool many_changed = rasterizer_.changed_pixels().size() * 8 > std::size_t(W) * std::size_t(H);
@@ -228,7 +318,10 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   // One-shot: the link table is no longer needed; the cascade and the solver's work vectors
   // reuse its memory (the list of changed pixels stays, for the relaxations).
   if (!options.keep_work_memory) rasterizer_.release_memory();
-  if (solution_.empty() && options.cascade_above_pixels > 0 &&
+  if (solution_.empty() && options.surroundings != nullptr) {
+    guess_from_surroundings(*options.surroundings);
+    relax_guess(!many_changed, options.cascade_relax_sweeps, options.cascade_relax_sweeps);
+  } else if (solution_.empty() && options.cascade_above_pixels > 0 &&
       static_cast<long long>(W) * H > options.cascade_above_pixels) {
     cascade_initial_guess(doc, options);
     if (cancelled(options)) return stop_cancelled();

@@ -20,6 +20,30 @@
 
 namespace dcshape {
 
+class WindowRenderer;
+
+/// A rectangle of an image's pixels: columns x … x + width − 1, rows y … y + height − 1.
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+  friend bool operator==(const PixelRect&, const PixelRect&) = default;
+};
+
+/// What lies around a window of a larger image: the solution of a render of the same document
+/// that covers the window and a pixel beyond it, usually at a coarser resolution. A window
+/// render takes the colour (and σ) just outside its edges from it, as Dirichlet values, and
+/// starts its solve from it.
+struct Surroundings {
+  const GridSystem* system = nullptr;         ///< the covering render's grid
+  const std::vector<f4>* solution = nullptr;  ///< its solution, padded layout of `system`
+  /// The window grid's pixel centre (i, j) (0-based pixel indices; i = −1 is the column just
+  /// left of the window) lies at (ax·i + bx, ay·j + by) in `system`'s pixel indices.
+  double ax = 1, bx = 0, ay = 1, by = 0;
+  float sigma_factor = 1.0f;  ///< σ in the window's pixels = σ there × this
+  /// The covering solution at window pixel (i, j): bilinear, clamped to the covering grid.
+  f4 at(double i, double j) const;
+};
+
 struct RenderOptions {
   int width = 0;           ///< output columns; 0: the canvas width × scale
   int height = 0;          ///< output rows; 0: the canvas height × scale (or kept aspect)
@@ -67,12 +91,28 @@ struct RenderOptions {
   /// poivron returned 40–280 ms after the flag was set (the longest when set while its fresh
   /// buffers were being faulted in).
   const std::atomic<bool>* cancel = nullptr;
+  /// Render only this rectangle of the output image (width, height, scale above give the whole
+  /// image's size; the result is window.width × window.height and equals that part of the whole
+  /// render within 1/255 per channel, docs/rendering.md). Empty: the whole image. A window needs
+  /// the colours around it: without `surroundings`, render() solves a coarse whole image first
+  /// and finer windows nested in it (WindowRenderer, window_renderer.h).
+  PixelRect window;
+  /// A window's surroundings, given by WindowRenderer to each nested level; nullptr for a
+  /// window: render() makes them. Must outlive the render.
+  const Surroundings* surroundings = nullptr;
+  /// Nested window levels: each has `window_margin` pixels of its own resolution around the
+  /// level below's window (the errors of the coarser boundary fade across it), resolution
+  /// ratio `window_ratio` between levels, and the coarsest level is the whole image reduced
+  /// by powers of the ratio to at most `window_base_pixels` (docs/rendering.md measures them).
+  int window_margin = 24;
+  int window_ratio = 2;
+  long long window_base_pixels = 1 << 20;
   MultigridOptions solver;
-  RasterOptions raster;    ///< width/height here are ignored (taken from above)
+  RasterOptions raster;    ///< width/height/scale/offset here are ignored (taken from above)
 };
 
 struct RenderStats {
-  int width = 0, height = 0;
+  int width = 0, height = 0;  ///< of the grid solved (a window: its size)
   double raster_ms = 0, setup_ms = 0, solve_ms = 0, finish_ms = 0, total_ms = 0;
   std::size_t crossings = 0;  ///< cut links found
   SolveStats solve;
@@ -91,7 +131,11 @@ Status check_renderable(const Document& doc);
 /// The message of a render stopped through RenderOptions::cancel.
 inline constexpr const char* kRenderCancelled = "render cancelled";
 
-/// Output size for `doc` under `options` (width, height ≥ 1), or an Error if too large.
+/// The largest image side accepted (a window's whole image too): pixel indices stay in int.
+inline constexpr int kMaxImageSide = 1 << 24;
+
+/// Output size for `doc` under `options` (width, height ≥ 1; with a window, the whole image's),
+/// or an Error if too large: over max_pixels (a window: its own pixels) or kMaxImageSide.
 Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions& options);
 
 class Renderer {
@@ -102,8 +146,13 @@ class Renderer {
   explicit Renderer(std::shared_ptr<ThreadPool> pool);
   ~Renderer();
 
-  /// Renders `doc` to an RGB float image (values in [0, 1]).
+  /// Renders `doc` to an RGB float image (values in [0, 1]): the whole image, or
+  /// options.window of it.
   Result<Image> render(const Document& doc, const RenderOptions& options = {});
+
+  /// The solve alone (no final image: raster, operator, solve); solution() holds the result.
+  /// What a coarser level of a window render needs.
+  Status solve(const Document& doc, const RenderOptions& options) { return solve_frame(doc, options); }
 
   /// The same into `out` (width × height × 3), reusing its storage when the size is unchanged:
   /// what a live view calls every frame, so that no frame allocates or clears a new image.
@@ -125,6 +174,23 @@ class Renderer {
   Status solve_frame(const Document& doc, const RenderOptions& options);
   // Starts a cold solve of a large image from a half-size render (see cascade_above_pixels).
   void cascade_initial_guess(const Document& doc, const RenderOptions& options);
+  // A window's starting guess: its surroundings sampled at every pixel.
+  void guess_from_surroundings(const Surroundings& around);
+  // Window edges inside the image: each pixel on such an edge gets a Dirichlet term toward the
+  // surroundings' value one pixel beyond it (distance 1). restore_window_edges() undoes it
+  // before the next rasterization (which adds to the terms it leaves).
+  void fold_window_edges(const Surroundings& around, PixelRect window, int full_width, int full_height);
+  void restore_window_edges();
+  struct EdgeTerm {
+    std::size_t pixel;
+    float dir;  // the rasterizer's terms before the fold
+    f4 rhs;
+  };
+  std::vector<EdgeTerm> edge_terms_;
+  // The placement of the last frame: the whole image's size and the window solved.
+  int frame_full_width_ = 0, frame_full_height_ = 0;
+  PixelRect frame_window_;
+  std::unique_ptr<WindowRenderer> windows_;  // render()'s nested levels for a window
 
   std::shared_ptr<ThreadPool> pool_;
   CurveRasterizer rasterizer_;

@@ -1,0 +1,171 @@
+// Index: the levels' sizes · the blur's reach · the levels' windows · solving coarse to fine ·
+// the cut.
+#include "dcshape/render/window_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+namespace dcshape {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int floor_to(int v, int a) { return v >= 0 ? v / a * a : -((-v + a - 1) / a) * a; }
+
+// The pixels of a level's window that cover `child` (a window of the finer level whose whole
+// image is child_w × child_h), grown by `grow` pixels, inside this level's w × h image.
+PixelRect covering(PixelRect child, int child_w, int child_h, int w, int h, int grow) {
+  const double qx = double(w) / child_w, qy = double(h) / child_h;
+  const int x0 = std::max(0, int(std::floor(child.x * qx)) - grow);
+  const int y0 = std::max(0, int(std::floor(child.y * qy)) - grow);
+  const int x1 = std::min(w, int(std::ceil((child.x + child.width) * qx)) + grow);
+  const int y1 = std::min(h, int(std::ceil((child.y + child.height) * qy)) + grow);
+  return PixelRect{x0, y0, x1 - x0, y1 - y0};
+}
+
+}  // namespace
+
+double max_blur_sigma(const Document& doc) {
+  double m = 0.0;
+  for (const Path& p : doc.paths)
+    for (const BlurStop& b : p.blur) m = std::max(m, b.sigma);
+  return m;
+}
+
+WindowRenderer::WindowRenderer(std::shared_ptr<ThreadPool> pool) : pool_(std::move(pool)) {}
+WindowRenderer::~WindowRenderer() = default;
+
+Status WindowRenderer::render(const Document& doc, const RenderOptions& options, Image& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result<std::pair<int, int>> size = output_size(doc, options);
+  if (!size) return size.error();
+  const auto [FW, FH] = *size;
+  const PixelRect T = options.window;
+  if (T.empty() || T.x < 0 || T.y < 0 || T.x + T.width > FW || T.y + T.height > FH)
+    return Error{"render window " + std::to_string(T.width) + " × " + std::to_string(T.height) + " at (" +
+                 std::to_string(T.x) + ", " + std::to_string(T.y) + ") is not inside the " +
+                 std::to_string(FW) + " × " + std::to_string(FH) + " image"};
+  const int ratio = std::max(2, options.window_ratio);
+  const int margin = std::max(2, options.window_margin);
+
+  // The levels' whole images, finest first: the image reduced by powers of the ratio until it
+  // has at most window_base_pixels.
+  std::vector<std::pair<int, int>> sizes{{FW, FH}};
+  for (double f = ratio; double(sizes.back().first) * sizes.back().second > double(options.window_base_pixels) &&
+                         sizes.back().first > 1 && sizes.back().second > 1;
+       f *= ratio)
+    sizes.push_back({std::max(1, int(std::lround(FW / f))), std::max(1, int(std::lround(FH / f)))});
+  const int n = int(sizes.size());
+  std::reverse(sizes.begin(), sizes.end());  // coarsest first, as the levels are solved
+  while (int(renderers_.size()) < n) renderers_.push_back(std::make_unique<Renderer>(pool_));
+  levels_.assign(std::size_t(n), Level{});
+  around_.assign(std::size_t(n), Surroundings{});
+  auto level_options = [&](int k) {
+    RenderOptions o = options;
+    o.width = sizes[std::size_t(k)].first;
+    o.height = sizes[std::size_t(k)].second;
+    o.window = PixelRect{};
+    o.surroundings = nullptr;
+    if (k + 1 < n) o.solver.on_iteration = nullptr;  // progress lines follow the finest level
+    return o;
+  };
+  auto finish = [&](Renderer& r, int k, std::chrono::steady_clock::time_point t) {
+    Level& L = levels_[std::size_t(k)];
+    L.full_width = sizes[std::size_t(k)].first;
+    L.full_height = sizes[std::size_t(k)].second;
+    L.iterations = r.stats().solve.iterations;
+    L.warm = r.stats().warm;
+    L.ms = ms_since(t);
+  };
+
+  // The coarsest level: the whole (reduced) image. When it is the requested image itself, the
+  // window is cut from the whole render.
+  const auto tb = std::chrono::steady_clock::now();
+  RenderOptions base = level_options(0);
+  Renderer& coarse = *renderers_[0];
+  if (n == 1) {
+    if (Status s = coarse.render_into(doc, base, level_image_); !s) return s;
+  } else if (Status s = coarse.solve(doc, base); !s) {
+    return s;
+  }
+  levels_[0].window = PixelRect{0, 0, sizes[0].first, sizes[0].second};
+  finish(coarse, 0, tb);
+  PixelRect cut = T;  // the window within the finest level's grid
+  if (n > 1) {
+    // The blur's reach: from the largest σ the base level finds over the window (converted to
+    // the finest level's pixels), the coarsest level of the blur stack those pixels use (σ
+    // levels 0.5, 1, 2, 4, …; those from 4 on at 1/2, 1/4, … resolution, blur.h).
+    const auto [bw, bh] = sizes[0];
+    const PixelRect tb_window = covering(T, FW, FH, bw, bh, 1);
+    const double to_fine = double(FW + FH) / double(bw + bh);
+    float smax = 0.0f;
+    for (int y = tb_window.y; y < tb_window.y + tb_window.height; ++y)
+      for (int x = tb_window.x; x < tb_window.x + tb_window.width; ++x)
+        smax = std::max(smax, coarse.solution()[coarse.system().index(x, y)][3]);
+    const double sigma = options.blur ? 1.1 * smax * to_fine + 0.5 : 0.0;
+    int reach = 0, align = 1;
+    if (sigma >= 0.05) {
+      double top = 0.5;
+      while (top < sigma) top *= 2.0;
+      align = top >= 4.0 ? int(top / 2.0) : 1;
+      reach = int(std::ceil(3.0 * top)) + 2 * align + 2;
+    }
+    // The levels' windows, finest first: the finest grows by the blur's reach and the margin,
+    // its corner on the blur pyramid's coarsest grid; each coarser one covers the finer.
+    std::vector<PixelRect> win(static_cast<std::size_t>(n));
+    {
+      const int x0 = std::max(0, floor_to(T.x - margin - reach, align));
+      const int y0 = std::max(0, floor_to(T.y - margin - reach, align));
+      const int x1 = std::min(FW, T.x + T.width + margin + reach);
+      const int y1 = std::min(FH, T.y + T.height + margin + reach);
+      win[std::size_t(n - 1)] = PixelRect{x0, y0, x1 - x0, y1 - y0};
+      cut = PixelRect{T.x - x0, T.y - y0, T.width, T.height};
+    }
+    for (int k = n - 2; k >= 1; --k)
+      win[std::size_t(k)] = covering(win[std::size_t(k + 1)], sizes[std::size_t(k + 1)].first,
+                                     sizes[std::size_t(k + 1)].second, sizes[std::size_t(k)].first,
+                                     sizes[std::size_t(k)].second, margin + 2);
+    win[0] = levels_[0].window;
+    for (int k = 1; k < n; ++k) {
+      const auto tk = std::chrono::steady_clock::now();
+      const auto [pw, ph] = sizes[std::size_t(k - 1)];
+      const auto [cw, ch] = sizes[std::size_t(k)];
+      const PixelRect& pwin = win[std::size_t(k - 1)];
+      const PixelRect& cwin = win[std::size_t(k)];
+      Renderer& parent = *renderers_[std::size_t(k - 1)];
+      Surroundings& a = around_[std::size_t(k)];
+      a.system = &parent.system();
+      a.solution = &parent.solution();
+      // Pixel centre i of this window: (cwin.x + i + 0.5) in this image, × pw / cw in the
+      // parent's, less 0.5 and the parent window's corner as the parent grid's index.
+      a.ax = double(pw) / cw;
+      a.bx = (cwin.x + 0.5) * a.ax - 0.5 - pwin.x;
+      a.ay = double(ph) / ch;
+      a.by = (cwin.y + 0.5) * a.ay - 0.5 - pwin.y;
+      a.sigma_factor = float(double(cw + ch) / double(pw + ph));
+      RenderOptions o = level_options(k);
+      o.window = cwin;
+      o.surroundings = &a;
+      Renderer& r = *renderers_[std::size_t(k)];
+      const Status s = k + 1 < n ? r.solve(doc, o) : r.render_into(doc, o, level_image_);
+      if (!s) return s;
+      levels_[std::size_t(k)].window = cwin;
+      finish(r, k, tk);
+    }
+  }
+  // The cut.
+  if (out.width != T.width || out.height != T.height || out.channels != 3) out = Image(T.width, T.height, 3, pool_.get());
+  for (int y = 0; y < T.height; ++y)
+    std::memcpy(out.pixel(0, y), level_image_.pixel(cut.x, cut.y + y), std::size_t(T.width) * 3 * sizeof(float));
+  stats_ = renderers_[std::size_t(n - 1)]->stats();
+  stats_.total_ms = ms_since(t0);
+  return Status::success();
+}
+
+}  // namespace dcshape
