@@ -6,7 +6,9 @@
 #include <iostream>
 
 #include "dcshape/command.h"
+#include "dcshape/render/png_stream.h"
 #include "dcshape/render/renderer.h"
+#include "dcshape/render/tiled_render.h"
 
 namespace dcshape::cli {
 
@@ -37,15 +39,58 @@ Result<PixelRect> window_pixels(const Document& doc, const RenderOptions& ro, co
   return PixelRect{x0, y0, x1 - x0, y1 - y0};
 }
 
+// Renders the image in tiles, band by band into a streamed PNG: the whole image, or share
+// `share` of `shares` of the bands as a part PNG (with its place in a tEXt chunk).
+template <class Args>
+int render_tiled(const Args& args, const Document& doc, RenderOptions ro, int W, int H, int share, int shares) {
+  const auto start = std::chrono::steady_clock::now();
+  const int bands = tile_band_count(H, args.tile);
+  const int b0 = shares > 0 ? int(std::int64_t(bands) * (share - 1) / shares) : 0;
+  const int b1 = shares > 0 ? int(std::int64_t(bands) * share / shares) : bands;
+  const int y0 = std::min(H, b0 * args.tile), y1 = std::min(H, b1 * args.tile);
+  if (y1 <= y0)
+    return fail(args.file + ": --tiles " + args.tiles + ": the image has only " + std::to_string(bands) +
+                " bands of tiles, so this share is empty");
+  ro.max_pixels = std::max<long long>(ro.max_pixels, 64LL << 20);  // a tile with its margins
+  std::vector<std::pair<std::string, std::string>> text;
+  if (shares > 0)
+    text.push_back({kPartTextKey, std::to_string(y0) + " " + std::to_string(y1 - y0) + " " + std::to_string(W) + " " +
+                                      std::to_string(H)});
+  Renderer renderer(args.threads);
+  Result<std::unique_ptr<PngStreamWriter>> png = PngStreamWriter::open(args.out, W, y1 - y0, text);
+  if (!png) return fail(png.error());
+  int tiles = 0;
+  Status st = render_in_tiles(doc, ro, args.tile, b0, b1, renderer, [&](int first, const Image8& band) {
+    tiles += (W + args.tile - 1) / args.tile;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\rrendering: rows %d–%d of %d in tiles, %.1f s   ", first, first + band.height - 1, H, s);
+    std::fflush(stderr);
+    return (*png)->write_rows(band, &renderer.pool());
+  });
+  std::fprintf(stderr, "\n");
+  if (!st) return fail(args.file + ": " + st.error().message + " (" + args.out + " was not written)");
+  if (Status s = (*png)->finish(); !s) return fail(s.error());
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (args.json) {
+    print_json({{"file", args.file}, {"output", args.out}, {"width", W}, {"height", H}, {"first_row", y0},
+                {"rows", y1 - y0}, {"tile", args.tile}, {"tiles", tiles}, {"total_ms", ms}});
+  } else {
+    std::fprintf(stderr, "wrote %s (%s%d x %d in %d tiles of %d px, %.1f s)\n", args.out.c_str(),
+                 shares > 0 ? ("rows " + std::to_string(y0) + "–" + std::to_string(y1 - 1) + " of ").c_str() : "", W, H,
+                 tiles, args.tile, ms / 1000.0);
+  }
+  return 0;
+}
+
 }  // namespace
 
 Runner add_render_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a document to PNG (converged Laplace solve, blur)");
   struct Args {
-    std::string file, out, window;
-    int width = 0, height = 0, threads = 0;
+    std::string file, out, window, tiles;
+    int width = 0, height = 0, threads = 0, tile = 1024;
     double scale = 1.0;
-    long long max_pixels = RenderOptions{}.max_pixels;
+    long long max_pixels = 1LL << 30, tile_above = 1LL << 22;
     bool no_blur = false, no_aa = false, json = false;
   };
   auto args = std::make_shared<Args>();
@@ -60,9 +105,17 @@ Runner add_render_command(CLI::App& app) {
   s->check(CLI::PositiveNumber);
   cmd->add_option("--window", args->window,
                   "render only this part of the canvas: X,Y,W,H in canvas pixels, at --scale (or --width/--height)");
+  cmd->add_option("--tile", args->tile,
+                  "tile size in pixels for an image over --max-pixels (rendered in tiles, streamed to the PNG)")
+      ->capture_default_str()->check(CLI::Range(16, 1 << 16));
+  cmd->add_option("--tile-above", args->tile_above,
+                  "an image of more pixels than this is rendered in tiles and streamed (bounded memory)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--tiles", args->tiles,
+                  "K/N: render only share K of N of the bands of tiles, as a part PNG for dcshape assemble");
   cmd->add_flag("--no-blur", args->no_blur, "skip the blur stops");
   cmd->add_flag("--no-antialias", args->no_aa, "hard curve edges");
-  cmd->add_option("--max-pixels", args->max_pixels, "largest output width x height accepted (a memory guard)")
+  cmd->add_option("--max-pixels", args->max_pixels, "largest output width x height accepted (a guard against typos)")
       ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", args->json, "Print one JSON object with the timings on stdout");
@@ -81,6 +134,20 @@ Runner add_render_command(CLI::App& app) {
       Result<PixelRect> win = window_pixels(loaded->document, ro, args->window);
       if (!win) return fail(args->file + ": --window " + args->window + ": " + win.error().message);
       ro.window = *win;
+    }
+    int share = 0, shares = 0;
+    if (!args->tiles.empty()) {
+      char tail = 0;
+      if (std::sscanf(args->tiles.c_str(), "%d/%d%c", &share, &shares, &tail) != 2 || shares < 1 || share < 1 ||
+          share > shares)
+        return fail(args->file + ": --tiles " + args->tiles + ": expected K/N with 1 ≤ K ≤ N");
+      if (!args->window.empty()) return fail(args->file + ": --tiles and --window cannot be combined");
+    }
+    if (args->window.empty()) {
+      Result<std::pair<int, int>> size = output_size(loaded->document, ro);
+      if (!size) return fail(args->file + ": " + size.error().message);
+      if (shares > 0 || double(size->first) * size->second > double(args->tile_above))
+        return render_tiled(*args, loaded->document, ro, size->first, size->second, share, shares);
     }
     // A progress line on stderr once a render has taken more than a second.
     const auto start = std::chrono::steady_clock::now();

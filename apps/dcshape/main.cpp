@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   runners["rig"] = add_rig_command(app);
   runners["deform"] = add_deform_command(app);
   runners["bench"] = add_bench_command(app);
+  runners["assemble"] = add_assemble_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/run_cli.h"
+#include "dcshape/render/image.h"
 
 namespace {
 
@@ -129,6 +130,65 @@ TEST(Cli, LimitsSayHowToRaiseThemAndCanBeRaised) {
   EXPECT_EQ(r.status, 1);
   r = run_cli("render " + kPoivron + " -o '" + png + "' --scale 0.25 --max-pixels 20000");
   EXPECT_EQ(r.status, 0) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+// --window renders a part of the canvas at --scale: equal (±1 at 8 bits) to that part of the
+// whole render; --tiles K/N writes parts that `dcshape assemble` joins into the tiled image;
+// bad windows and shares are refused with the flag named and nothing written.
+TEST(Cli, WindowTilesAndAssemble) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dcshape_cli_win_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string whole = (dir / "whole.png").string(), part = (dir / "part.png").string();
+  CliRun r = run_cli("render " + kPoivron + " -o '" + whole + "' --scale 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_cli("render " + kPoivron + " -o '" + part + "' --scale 2 --window 100,150,200,120 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["width"].get<int>() > 0, true);
+  dcshape::Result<dcshape::Image8> a = dcshape::read_png(whole), b = dcshape::read_png(part);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(b->width, 400);
+  ASSERT_EQ(b->height, 240);
+  int worst = 0;
+  for (int y = 0; y < b->height; ++y)
+    for (int x = 0; x < b->width * 3; ++x)
+      worst = std::max(worst, std::abs(int(b->data[std::size_t(y) * b->width * 3 + x]) -
+                                       int(a->data[std::size_t(y + 300) * a->width * 3 + 600 + x])));
+  EXPECT_LE(worst, 1);
+  // Parts of a tiled render (tiles of 256 px: 4 bands), in two shares, then assembled.
+  const std::string tiled = (dir / "tiled.png").string(), p1 = (dir / "p1.png").string(),
+                    p2 = (dir / "p2.png").string(), joined = (dir / "joined.png").string();
+  r = run_cli("render " + kPoivron + " -o '" + tiled + "' --scale 2 --tile 256 --tile-above 1000");
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(run_cli("render " + kPoivron + " -o '" + p2 + "' --scale 2 --tile 256 --tiles 2/2").status, 0);
+  ASSERT_EQ(run_cli("render " + kPoivron + " -o '" + p1 + "' --scale 2 --tile 256 --tiles 1/2").status, 0);
+  r = run_cli("assemble '" + p2 + "' '" + p1 + "' -o '" + joined + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  dcshape::Result<dcshape::Image8> t = dcshape::read_png(tiled), s = dcshape::read_png(joined);
+  ASSERT_TRUE(t.ok() && s.ok());
+  EXPECT_EQ(t->data, s->data);
+  worst = 0;
+  for (std::size_t i = 0; i < t->data.size(); ++i) worst = std::max(worst, std::abs(int(t->data[i]) - int(a->data[i])));
+  EXPECT_LE(worst, 1);
+  // Refusals.
+  const std::string none = (dir / "none.png").string();
+  r = run_cli("render " + kPoivron + " -o '" + none + "' --window 400,400,200,200");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--window"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("inside the 512 × 512 canvas"), std::string::npos) << r.err;
+  r = run_cli("render " + kPoivron + " -o '" + none + "' --window 1,2,x");
+  EXPECT_EQ(r.status, 1);
+  r = run_cli("render " + kPoivron + " -o '" + none + "' --tiles 3/2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--tiles"), std::string::npos) << r.err;
+  r = run_cli("assemble '" + p1 + "' -o '" + none + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("in no part"), std::string::npos) << r.err;
+  r = run_cli("assemble '" + whole + "' -o '" + none + "'");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(whole), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(none));
   std::filesystem::remove_all(dir);
 }
 

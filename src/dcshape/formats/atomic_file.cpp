@@ -81,7 +81,7 @@ std::string resolve_link(const std::string& path) {
 
 }  // namespace
 
-Status write_file_atomically(const std::string& requested_path, std::string_view bytes) {
+Result<std::unique_ptr<AtomicFileWriter>> AtomicFileWriter::open(const std::string& requested_path) {
   if (requested_path.empty()) return Error{"cannot write a file with an empty name"};
   const std::string path = resolve_link(requested_path);
   const auto [folder, file] = split_path(path);
@@ -106,33 +106,65 @@ Status write_file_atomically(const std::string& requested_path, std::string_view
     return Error{"cannot write '" + requested_path + "': cannot create a temporary file in '" +
                  folder + "': " + reason(errno)};
   }
-  temp.assign(name.data());
+  std::unique_ptr<AtomicFileWriter> w(new AtomicFileWriter);
+  w->requested_ = requested_path;
+  w->path_ = path;
+  w->folder_ = folder;
+  w->temp_.assign(name.data());
+  w->fd_ = fd;
+  if (::fchmod(fd, mode) != 0) return w->fail("cannot set permissions", errno).error();
+  return w;
+}
 
-  auto fail = [&](const std::string& step, int e, bool close_fd) -> Status {
-    if (close_fd) ::close(fd);
-    ::unlink(temp.c_str());
-    return Error{"cannot write '" + requested_path + "': " + step + ": " + reason(e)};
-  };
-  if (::fchmod(fd, mode) != 0) return fail("cannot set permissions", errno, true);
-  if (const int e = write_all(fd, bytes); e != 0) return fail("write failed", e, true);
-  if (::fsync(fd) != 0) return fail("fsync failed", errno, true);
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+}
+
+Status AtomicFileWriter::fail(const std::string& step, int e) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+  temp_.clear();
+  return Error{"cannot write '" + requested_ + "': " + step + ": " + reason(e)};
+}
+
+Status AtomicFileWriter::append(std::string_view bytes) {
+  if (fd_ < 0) return Error{"cannot write '" + requested_ + "': the file was already closed"};
+  if (const int e = write_all(fd_, bytes); e != 0) return fail("write failed", e);
+  return Status::success();
+}
+
+Status AtomicFileWriter::commit() {
+  if (fd_ < 0) return Error{"cannot write '" + requested_ + "': the file was already closed"};
+  if (::fsync(fd_) != 0) return fail("fsync failed", errno);
   // close() can report a deferred write error (NFS, quota): it must not be ignored.
-  if (::close(fd) != 0) return fail("close failed", errno, false);
-  if (::rename(temp.c_str(), path.c_str()) != 0) return fail("rename failed", errno, false);
+  const int rc = ::close(fd_);
+  fd_ = -1;
+  if (rc != 0) return fail("close failed", errno);
+  if (::rename(temp_.c_str(), path_.c_str()) != 0) return fail("rename failed", errno);
+  temp_.clear();
 
   // The new file is in place; syncing the folder makes the rename durable. File systems that
   // cannot sync a folder say EINVAL; that is not a failure of this write.
-  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int dir = ::open(folder_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {
-    const int rc = ::fsync(dir);
+    const int r = ::fsync(dir);
     const int e = errno;
     ::close(dir);
-    if (rc != 0 && e != EINVAL && e != EROFS) {
-      return Error{"wrote '" + requested_path + "', but syncing its folder '" + folder +
+    if (r != 0 && e != EINVAL && e != EROFS) {
+      return Error{"wrote '" + requested_ + "', but syncing its folder '" + folder_ +
                    "' failed, so the change may not survive a crash: " + reason(e)};
     }
   }
   return Status::success();
+}
+
+Status write_file_atomically(const std::string& requested_path, std::string_view bytes) {
+  Result<std::unique_ptr<AtomicFileWriter>> w = AtomicFileWriter::open(requested_path);
+  if (!w) return w.error();
+  if (Status s = (*w)->append(bytes); !s) return s;
+  return (*w)->commit();
 }
 
 Result<std::string> read_file(const std::string& path, std::size_t max_bytes) {

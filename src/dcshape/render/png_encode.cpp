@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dcshape/render/image.h"
+#include "dcshape/render/png_stream.h"
 
 namespace dcshape {
 
@@ -50,9 +51,11 @@ struct Strip {
   bool ok = false;
 };
 
-// Filters rows [s.y0, s.y1) with the "up" filter and deflates them (raw stream, level 3).
-void deflate_strip(const Image8& image, Strip& s, bool last) {
-  const std::size_t row_bytes = std::size_t(image.width) * image.channels;
+// Filters rows [s.y0, s.y1) of `rows` (row y at rows + y · row_bytes; `above` is the row
+// before row 0, nullptr for the image's first) with the "up" filter and deflates them (raw
+// stream, level 3): the last strip of the image ends the stream, the others flush to a byte.
+void deflate_strip(const std::uint8_t* rows, std::size_t row_bytes, const std::uint8_t* above0,
+                   Strip& s, bool last) {
   z_stream z{};
   if (deflateInit2(&z, 3, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return;
   std::vector<std::uint8_t> filtered(row_bytes + 1);
@@ -61,8 +64,8 @@ void deflate_strip(const Image8& image, Strip& s, bool last) {
   z.avail_out = uInt(s.deflated.size());
   bool ok = true;
   for (int y = s.y0; y < s.y1 && ok; ++y) {
-    const std::uint8_t* row = image.data.data() + row_bytes * std::size_t(y);
-    const std::uint8_t* above = y > 0 ? row - row_bytes : nullptr;
+    const std::uint8_t* row = rows + row_bytes * std::size_t(y);
+    const std::uint8_t* above = y > 0 ? row - row_bytes : above0;
     filtered[0] = 2;  // filter type "up"
     for (std::size_t i = 0; i < row_bytes; ++i)
       filtered[i + 1] = std::uint8_t(row[i] - (above != nullptr ? above[i] : 0));
@@ -81,6 +84,50 @@ void deflate_strip(const Image8& image, Strip& s, bool last) {
   s.ok = ok;
 }
 
+// Rows [0, n) of `rows` deflated in strips of at least 64 rows, one per thread of `pool`,
+// appended to `stream`; `adler` is combined with theirs. `last`: these rows end the image.
+bool deflate_rows(const std::uint8_t* rows, std::size_t row_bytes, int n, const std::uint8_t* above,
+                  bool last, ThreadPool* pool, std::string& stream, uLong& adler) {
+  const int threads = pool != nullptr ? pool->size() : 1;
+  const int count = std::max(1, std::min(threads, n / 64));
+  std::vector<Strip> strips(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    strips[std::size_t(k)].y0 = int(std::int64_t(n) * k / count);
+    strips[std::size_t(k)].y1 = int(std::int64_t(n) * (k + 1) / count);
+  }
+  auto run = [&](std::int64_t a, std::int64_t b) {
+    for (std::int64_t k = a; k < b; ++k)
+      deflate_strip(rows, row_bytes, above, strips[std::size_t(k)], last && k + 1 == count);
+  };
+  if (pool != nullptr && count > 1)
+    pool->parallel_for(count, run);
+  else
+    run(0, count);
+  for (const Strip& s : strips) {
+    if (!s.ok) return false;
+    stream += s.deflated;
+    adler = adler32_combine(adler, s.adler, z_off_t(s.raw_bytes));
+  }
+  return true;
+}
+
+std::string png_header(int width, int height, int channels) {
+  std::string out = {char(0x89), 'P', 'N', 'G', '\r', '\n', char(0x1a), '\n'};
+  std::string ihdr;
+  put_u32(ihdr, std::uint32_t(width));
+  put_u32(ihdr, std::uint32_t(height));
+  ihdr += {char(8), char(channels == 4 ? 6 : 2), char(0), char(0), char(0)};
+  put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
+  return out;
+}
+
+constexpr std::size_t kIdat = std::size_t(1) << 20;  // IDAT chunks of 1 MiB
+
+void put_idat(std::string& out, const std::string& stream) {
+  for (std::size_t at = 0; at < stream.size(); at += kIdat)
+    put_chunk(out, "IDAT", stream.data() + at, std::min(kIdat, stream.size() - at));
+}
+
 }  // namespace
 
 Result<std::string> encode_png(const Image8& image, ThreadPool* pool) {
@@ -88,43 +135,70 @@ Result<std::string> encode_png(const Image8& image, ThreadPool* pool) {
     return Error{"cannot encode an empty image as PNG"};
   if (image.data.size() != std::size_t(image.width) * image.height * image.channels)
     return Error{"cannot encode an image whose pixel buffer does not match its size"};
-  // Strips of at least 64 rows, as many as the threads (one without a pool).
-  const int threads = pool != nullptr ? pool->size() : 1;
-  const int count = std::max(1, std::min(threads, image.height / 64));
-  std::vector<Strip> strips(static_cast<std::size_t>(count));
-  for (int k = 0; k < count; ++k) {
-    strips[std::size_t(k)].y0 = int(std::int64_t(image.height) * k / count);
-    strips[std::size_t(k)].y1 = int(std::int64_t(image.height) * (k + 1) / count);
-  }
-  auto run = [&](std::int64_t a, std::int64_t b) {
-    for (std::int64_t k = a; k < b; ++k) deflate_strip(image, strips[std::size_t(k)], k + 1 == count);
-  };
-  if (pool != nullptr && count > 1)
-    pool->parallel_for(count, run);
-  else
-    run(0, count);
-
   std::string stream = {char(0x78), char(0x01)};  // zlib header: deflate, 32 KiB window
   uLong adler = 1;
-  for (const Strip& s : strips) {
-    if (!s.ok) return Error{"zlib failed while compressing the PNG"};
-    stream += s.deflated;
-    adler = adler32_combine(adler, s.adler, z_off_t(s.raw_bytes));
-  }
+  if (!deflate_rows(image.data.data(), std::size_t(image.width) * image.channels, image.height, nullptr, true,
+                    pool, stream, adler))
+    return Error{"zlib failed while compressing the PNG"};
   put_u32(stream, std::uint32_t(adler));
-
-  std::string out = {char(0x89), 'P', 'N', 'G', '\r', '\n', char(0x1a), '\n'};
+  std::string out = png_header(image.width, image.height, image.channels);
   out.reserve(stream.size() + 128);
-  std::string ihdr;
-  put_u32(ihdr, std::uint32_t(image.width));
-  put_u32(ihdr, std::uint32_t(image.height));
-  ihdr += {char(8), char(image.channels == 4 ? 6 : 2), char(0), char(0), char(0)};
-  put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
-  constexpr std::size_t kIdat = std::size_t(1) << 20;  // IDAT chunks of 1 MiB
-  for (std::size_t at = 0; at < stream.size(); at += kIdat)
-    put_chunk(out, "IDAT", stream.data() + at, std::min(kIdat, stream.size() - at));
+  put_idat(out, stream);
   put_chunk(out, "IEND", "", 0);
   return out;
+}
+
+Result<std::unique_ptr<PngStreamWriter>> PngStreamWriter::open(const std::string& path, int width, int height,
+                                                               const std::vector<std::pair<std::string, std::string>>& text) {
+  if (width <= 0 || height <= 0 || width > (1 << 24) || height > (1 << 24))
+    return Error{path + ": cannot write a " + std::to_string(width) + " × " + std::to_string(height) + " PNG"};
+  Result<std::unique_ptr<AtomicFileWriter>> file = AtomicFileWriter::open(path);
+  if (!file) return file.error();
+  std::unique_ptr<PngStreamWriter> w(new PngStreamWriter);
+  w->file_ = std::move(*file);
+  w->path_ = path;
+  w->width_ = width;
+  w->height_ = height;
+  std::string head = png_header(width, height, 3);
+  for (const auto& [key, value] : text) {
+    const std::string body = key + std::string(1, '\0') + value;
+    put_chunk(head, "tEXt", body.data(), body.size());
+  }
+  if (Status s = w->file_->append(head); !s) return s.error();
+  return w;
+}
+
+PngStreamWriter::~PngStreamWriter() = default;
+
+Status PngStreamWriter::write_rows(const Image8& rows, ThreadPool* pool) {
+  if (rows.width != width_ || rows.channels != 3 || rows.height <= 0 ||
+      rows.data.size() != std::size_t(rows.width) * rows.height * 3)
+    return Error{path_ + ": a band of rows must be " + std::to_string(width_) + " RGB pixels wide"};
+  if (rows_done_ + rows.height > height_)
+    return Error{path_ + ": more rows than the image's " + std::to_string(height_)};
+  const std::size_t row_bytes = std::size_t(width_) * 3;
+  const bool last = rows_done_ + rows.height == height_;
+  std::string stream;
+  if (rows_done_ == 0) stream = {char(0x78), char(0x01)};
+  if (!deflate_rows(rows.data.data(), row_bytes, rows.height, rows_done_ > 0 ? above_.data() : nullptr, last, pool,
+                    stream, adler_))
+    return Error{path_ + ": zlib failed while compressing the PNG"};
+  if (last) put_u32(stream, std::uint32_t(adler_));
+  above_.assign(rows.data.end() - std::ptrdiff_t(row_bytes), rows.data.end());
+  rows_done_ += rows.height;
+  std::string chunks;
+  put_idat(chunks, stream);
+  return file_->append(chunks);
+}
+
+Status PngStreamWriter::finish() {
+  if (rows_done_ != height_)
+    return Error{path_ + ": only " + std::to_string(rows_done_) + " of " + std::to_string(height_) +
+                 " rows were made; the file was not written"};
+  std::string end;
+  put_chunk(end, "IEND", "", 0);
+  if (Status s = file_->append(end); !s) return s;
+  return file_->commit();
 }
 
 }  // namespace dcshape

@@ -128,31 +128,73 @@ void Renderer::guess_from_surroundings(const Surroundings& around) {
 }
 
 void Renderer::restore_window_edges() {
-  // Backwards: a corner pixel, folded twice, ends with its first record (the rasterizer's).
-  if (system_.dir.size() == system_.padded_size())
-    for (auto t = edge_terms_.rbegin(); t != edge_terms_.rend(); ++t) {
-      system_.dir[t->pixel] = t->dir;
-      system_.rhs[t->pixel] = t->rhs;
+  // Backwards: an entry changed twice ends with its first record (the rasterizer's value).
+  if (system_.dir.size() == system_.padded_size()) {
+    for (auto t = edge_log_.rbegin(); t != edge_log_.rend(); ++t) {
+      switch (t->array) {
+        case EdgeChange::kWx: system_.wx[t->index] = t->value[0]; break;
+        case EdgeChange::kWy: system_.wy[t->index] = t->value[0]; break;
+        case EdgeChange::kDir: system_.dir[t->index] = t->value[0]; break;
+        case EdgeChange::kRhs: system_.rhs[t->index] = t->value; break;
+      }
     }
-  edge_terms_.clear();
+  }
+  edge_log_.clear();
 }
 
 void Renderer::fold_window_edges(const Surroundings& around, PixelRect win, int FW, int FH) {
-  const int W = system_.width, H = system_.height;
+  GridSystem& S = system_;
+  const int W = S.width, H = S.height;
+  const std::size_t st = std::size_t(S.stride);
   const bool left = win.x > 0, right = win.x + W < FW, top = win.y > 0, bottom = win.y + H < FH;
-  auto fold = [&](int x, int y, int gx, int gy) {
-    const std::size_t p = system_.index(x, y);
-    edge_terms_.push_back(EdgeTerm{p, system_.dir[p], system_.rhs[p]});
-    system_.dir[p] += 1.0f;  // a link of conductance 1 to a pixel of known value
-    system_.rhs[p] += around.at(gx, gy);
+  auto ring = [&](int x, int y) {
+    return (left && x == 0) || (right && x == W - 1) || (top && y == 0) || (bottom && y == H - 1);
+  };
+  auto log_float = [&](EdgeChange::Array a, std::vector<float>& v, std::size_t i, float value) {
+    edge_log_.push_back(EdgeChange{a, i, f4{v[i], 0, 0, 0}});
+    v[i] = value;
+  };
+  auto log_rhs = [&](std::size_t i, f4 value) {
+    edge_log_.push_back(EdgeChange{EdgeChange::kRhs, i, S.rhs[i]});
+    S.rhs[i] = value;
+  };
+  // A ring pixel's value is known (the surroundings'): each inner neighbour linked to it takes
+  // that link as a Dirichlet term (a link cut by a curve stays cut: the curve's own term holds),
+  // and the ring pixel is decoupled, its equation u = value.
+  auto fold = [&](int x, int y) {
+    const std::size_t r = S.index(x, y);
+    const f4 g = around.at(x, y);
+    struct Link {
+      std::vector<float>* w;
+      EdgeChange::Array a;
+      std::size_t at;
+      int nx, ny;
+    };
+    const Link links[4] = {{&S.wx, EdgeChange::kWx, r, x + 1, y},
+                           {&S.wx, EdgeChange::kWx, r - 1, x - 1, y},
+                           {&S.wy, EdgeChange::kWy, r, x, y + 1},
+                           {&S.wy, EdgeChange::kWy, r - st, x, y - 1}};
+    for (const Link& l : links) {
+      const float w = (*l.w)[l.at];
+      if (w == 0.0f) continue;  // a ghost, or cut
+      if (!ring(l.nx, l.ny)) {
+        const std::size_t q = S.index(l.nx, l.ny);
+        log_float(EdgeChange::kDir, S.dir, q, S.dir[q] + w);
+        log_rhs(q, S.rhs[q] + w * g);
+      }
+      log_float(l.a, *l.w, l.at, 0.0f);
+    }
+    log_float(EdgeChange::kDir, S.dir, r, 1.0f);
+    log_rhs(r, g);
   };
   for (int y = 0; y < H; ++y) {
-    if (left) fold(0, y, -1, y);
-    if (right) fold(W - 1, y, W, y);
+    if (left) fold(0, y);
+    if (right && W > 1) fold(W - 1, y);
   }
   for (int x = 0; x < W; ++x) {
-    if (top) fold(x, 0, x, -1);
-    if (bottom) fold(x, H - 1, x, H);
+    if ((left && x == 0) || (right && x == W - 1)) continue;
+    if (top) fold(x, 0);
+    if (bottom && H > 1) fold(x, H - 1);
   }
 }
 

@@ -104,9 +104,13 @@ struct RenderOptions {
   /// level below's window (the errors of the coarser boundary fade across it), resolution
   /// ratio `window_ratio` between levels, and the coarsest level is the whole image reduced
   /// by powers of the ratio to at most `window_base_pixels` (docs/rendering.md measures them).
-  int window_margin = 24;
+  int window_margin = 48;
   int window_ratio = 2;
   long long window_base_pixels = 1 << 20;
+  /// The document is unchanged since the last window render of the same image size: its
+  /// coarsest level is reused as it is, not solved again (the tiles of one export, a view that
+  /// only pans). Every window then depends on its own place alone, whatever was rendered before.
+  bool window_reuse_base = false;
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height/scale/offset here are ignored (taken from above)
 };
@@ -176,17 +180,18 @@ class Renderer {
   void cascade_initial_guess(const Document& doc, const RenderOptions& options);
   // A window's starting guess: its surroundings sampled at every pixel.
   void guess_from_surroundings(const Surroundings& around);
-  // Window edges inside the image: each pixel on such an edge gets a Dirichlet term toward the
-  // surroundings' value one pixel beyond it (distance 1). restore_window_edges() undoes it
-  // before the next rasterization (which adds to the terms it leaves).
+  // Window edges inside the image: the outermost row or column of the grid on such an edge is
+  // a ring of known values (the surroundings' there); it is folded into its inner neighbours'
+  // Dirichlet terms and decoupled. restore_window_edges() undoes every change before the next
+  // rasterization (which adds to the terms it leaves and restores only the links it cut).
   void fold_window_edges(const Surroundings& around, PixelRect window, int full_width, int full_height);
   void restore_window_edges();
-  struct EdgeTerm {
-    std::size_t pixel;
-    float dir;  // the rasterizer's terms before the fold
-    f4 rhs;
+  struct EdgeChange {
+    enum Array { kWx, kWy, kDir, kRhs } array;
+    std::size_t index;
+    f4 value;  // before the change (a float array's in value[0])
   };
-  std::vector<EdgeTerm> edge_terms_;
+  std::vector<EdgeChange> edge_log_;
   // The placement of the last frame: the whole image's size and the window solved.
   int frame_full_width_ = 0, frame_full_height_ = 0;
   PixelRect frame_window_;

@@ -89,10 +89,13 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
   const auto tb = std::chrono::steady_clock::now();
   RenderOptions base = level_options(0);
   Renderer& coarse = *renderers_[0];
-  if (n == 1) {
-    if (Status s = coarse.render_into(doc, base, level_image_); !s) return s;
-  } else if (Status s = coarse.solve(doc, base); !s) {
-    return s;
+  const bool reuse = options.window_reuse_base && coarse.system().width == sizes[0].first &&
+                     coarse.system().height == sizes[0].second &&
+                     coarse.solution().size() == coarse.system().padded_size() &&
+                     (n > 1 || (level_image_.width == sizes[0].first && level_image_.height == sizes[0].second));
+  if (!reuse) {
+    const Status s = n == 1 ? coarse.render_into(doc, base, level_image_) : coarse.solve(doc, base);
+    if (!s) return s;
   }
   levels_[0].window = PixelRect{0, 0, sizes[0].first, sizes[0].second};
   finish(coarse, 0, tb);

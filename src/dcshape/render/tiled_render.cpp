@@ -1,0 +1,137 @@
+// Index: rendering band by band · reading a part's rows · assembling the parts.
+#include "dcshape/render/tiled_render.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <limits>
+#include <cstring>
+#include <memory>
+
+#include "dcshape/render/png_stream.h"
+
+namespace dcshape {
+
+Status render_in_tiles(const Document& doc, const RenderOptions& options, int tile, int band_begin, int band_end,
+                       Renderer& renderer, const std::function<Status(int, const Image8&)>& sink) {
+  RenderOptions whole = options;
+  whole.window = PixelRect{};
+  whole.max_pixels = std::numeric_limits<long long>::max();
+  Result<std::pair<int, int>> size = output_size(doc, whole);
+  if (!size) return size.error();
+  const auto [W, H] = *size;
+  if (tile < 16) return Error{"tiles must be at least 16 pixels wide (got " + std::to_string(tile) + ")"};
+  const int bands = tile_band_count(H, tile);
+  if (band_begin < 0 || band_end > bands || band_begin >= band_end)
+    return Error{"no bands " + std::to_string(band_begin) + "…" + std::to_string(band_end) + " in an image of " +
+                 std::to_string(bands)};
+  Image8 band;
+  band.width = W;
+  band.channels = 3;
+  Image part;
+  for (int b = band_begin; b < band_end; ++b) {
+    const int y0 = b * tile, h = std::min(tile, H - y0);
+    band.height = h;
+    band.data.assign(std::size_t(W) * h * 3, 0);
+    for (int x0 = 0; x0 < W; x0 += tile) {
+      RenderOptions o = options;
+      o.window = PixelRect{x0, y0, std::min(tile, W - x0), h};
+      o.window_reuse_base = b > band_begin || x0 > 0;  // solved for the first tile, then kept
+      if (Status s = renderer.render_into(doc, o, part); !s) return s;
+      const Image8 rgb = to_rgb8(part, &renderer.pool());
+      for (int y = 0; y < h; ++y)
+        std::memcpy(&band.data[(std::size_t(y) * W + x0) * 3], &rgb.data[std::size_t(y) * rgb.width * 3],
+                    std::size_t(rgb.width) * 3);
+    }
+    if (Status s = sink(y0, band); !s) return s;
+  }
+  return Status::success();
+}
+
+namespace {
+
+// A part PNG opened for reading row by row (libpng), with its place in the image.
+struct PartReader {
+  std::string path;
+  FILE* file = nullptr;
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  int first_row = 0, rows = 0, image_width = 0, image_height = 0;
+  ~PartReader() {
+    if (png != nullptr) png_destroy_read_struct(&png, &info, nullptr);
+    if (file != nullptr) std::fclose(file);
+  }
+};
+
+// Opens `path` and reads its header and dcshape-part text; an Error names what is wrong.
+Status open_part(const std::string& path, PartReader& r) {
+  r.path = path;
+  r.file = std::fopen(path.c_str(), "rb");
+  if (r.file == nullptr) return Error{path + ": cannot open: " + std::strerror(errno)};
+  r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  r.info = r.png != nullptr ? png_create_info_struct(r.png) : nullptr;
+  if (r.png == nullptr || r.info == nullptr) return Error{"libpng could not be initialized"};
+  if (setjmp(png_jmpbuf(r.png))) return Error{path + ": not a PNG, or a corrupt one"};
+  png_init_io(r.png, r.file);
+  png_read_info(r.png, r.info);
+  png_textp text = nullptr;
+  int count = 0;
+  png_get_text(r.png, r.info, &text, &count);
+  bool found = false;
+  for (int i = 0; i < count && !found; ++i)
+    if (std::strcmp(text[i].key, kPartTextKey) == 0)
+      found = std::sscanf(text[i].text, "%d %d %d %d", &r.first_row, &r.rows, &r.image_width, &r.image_height) == 4;
+  if (!found) return Error{path + ": not a part made by dcshape render --tiles (no " + std::string(kPartTextKey) + " text)"};
+  const int w = int(png_get_image_width(r.png, r.info)), h = int(png_get_image_height(r.png, r.info));
+  if (png_get_bit_depth(r.png, r.info) != 8 || png_get_color_type(r.png, r.info) != PNG_COLOR_TYPE_RGB ||
+      png_get_interlace_type(r.png, r.info) != PNG_INTERLACE_NONE || w != r.image_width || h != r.rows ||
+      r.first_row < 0 || r.first_row + r.rows > r.image_height)
+    return Error{path + ": its rows do not match its " + std::string(kPartTextKey) + " text"};
+  return Status::success();
+}
+
+}  // namespace
+
+Status assemble_parts(const std::vector<std::string>& paths, const std::string& output, ThreadPool* pool) {
+  if (paths.empty()) return Error{"no parts to assemble"};
+  std::vector<std::unique_ptr<PartReader>> parts;
+  for (const std::string& p : paths) {
+    parts.push_back(std::make_unique<PartReader>());
+    if (Status s = open_part(p, *parts.back()); !s) return s;
+  }
+  std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a->first_row < b->first_row; });
+  const int W = parts[0]->image_width, H = parts[0]->image_height;
+  int next = 0;
+  for (const auto& p : parts) {
+    if (p->image_width != W || p->image_height != H)
+      return Error{p->path + ": a part of a " + std::to_string(p->image_width) + " × " + std::to_string(p->image_height) +
+                   " image, not of the " + std::to_string(W) + " × " + std::to_string(H) + " image of " + parts[0]->path};
+    if (p->first_row != next)
+      return Error{p->first_row > next ? "rows " + std::to_string(next) + "–" + std::to_string(p->first_row - 1) +
+                                             " are in no part (before " + p->path + ")"
+                                       : p->path + ": its rows overlap the part before"};
+    next = p->first_row + p->rows;
+  }
+  if (next != H) return Error{"rows " + std::to_string(next) + "–" + std::to_string(H - 1) + " are in no part"};
+  Result<std::unique_ptr<PngStreamWriter>> out = PngStreamWriter::open(output, W, H);
+  if (!out) return out.error();
+  Image8 band;
+  band.width = W;
+  band.channels = 3;
+  constexpr int kBand = 256;
+  for (const auto& p : parts) {
+    PartReader& r = *p;
+    if (setjmp(png_jmpbuf(r.png))) return Error{r.path + ": corrupt PNG data"};
+    for (int y = 0; y < r.rows; y += kBand) {
+      band.height = std::min(kBand, r.rows - y);
+      band.data.resize(std::size_t(W) * band.height * 3);
+      for (int k = 0; k < band.height; ++k) png_read_row(r.png, &band.data[std::size_t(k) * W * 3], nullptr);
+      if (Status s = (*out)->write_rows(band, pool); !s) return s;
+    }
+  }
+  return (*out)->finish();
+}
+
+}  // namespace dcshape
