@@ -169,8 +169,8 @@ Runner add_render_command(CLI::App& app) {
     if (args->json) {
       print_json({{"file", args->file},
                   {"output", args->out},
-                  {"width", rs.width},
-                  {"height", rs.height},
+                  {"width", img->width},
+                  {"height", img->height},
                   {"iterations", rs.solve.iterations},
                   {"levels", rs.solve.levels},
                   {"crossings", rs.crossings},
@@ -180,8 +180,8 @@ Runner add_render_command(CLI::App& app) {
                   {"finish_ms", rs.finish_ms},
                   {"total_ms", rs.total_ms}});
     } else {
-      std::fprintf(stderr, "wrote %s (%d x %d, %d iterations, %.1f ms)\n", args->out.c_str(), rs.width,
-                   rs.height, rs.solve.iterations, rs.total_ms);
+      std::fprintf(stderr, "wrote %s (%d x %d, %d iterations, %.1f ms)\n", args->out.c_str(), img->width,
+                   img->height, rs.solve.iterations, rs.total_ms);
     }
     return 0;
   };

@@ -65,6 +65,7 @@ bool EditorApp::animating(double* seconds) const {
   auto soon = [&](double s) { wait = std::min(wait, std::max(0.0, s)); };
   // Binding and exporting report progress; a preview waits for its full-size frame.
   if (session_->bind_state() == BindState::kRunning || export_ || image_dirty_ || image_preview_) soon(0.1);
+  if (last_view_change_ >= 0) soon(last_view_change_ + kViewSettleSeconds - clock() + 0.01);  // a view to render
   if (message_visible()) soon(message_.at + (message_.error ? kErrorSeconds : kInfoSeconds) - clock() + 0.01);
   if (wheel_gesture_) soon(wheel_gesture_end_ - clock() + 0.01);
   if (autosave_seconds_ > 0 && session_->modified() && session_->generation() != autosaved_generation_) soon(0.0);
@@ -243,7 +244,8 @@ Status EditorApp::load_rig(const std::string& path) {
 }
 
 bool EditorApp::busy() const {
-  return session_->bind_state() == BindState::kRunning || image_dirty_ || image_preview_ || export_ != nullptr;
+  return session_->bind_state() == BindState::kRunning || image_dirty_ || image_preview_ || export_ != nullptr ||
+         last_view_change_ >= 0;
 }
 
 void EditorApp::fit() {
@@ -312,11 +314,10 @@ void EditorApp::frame(int window_w, int window_h) {
 
   // The image, then the overlays, behind every ImGui window.
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
-  const Document& d = session_->document();
   bg->AddRectFilled(ImVec2(0, 0), ImVec2(float(win_w_), float(win_h_)), IM_COL32(60, 60, 64, 255));
   if (texture_) {
-    bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), iv(view_.to_window({0, 0})),
-                 iv(view_.to_window({double(d.width), double(d.height)})));
+    bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), iv(view_.to_window(tex_box_.first)),
+                 iv(view_.to_window(tex_box_.second)));
   }
   if (show_weights_) {
     update_weights_texture();

@@ -102,6 +102,25 @@ class EditorApp {
   void run_pending();
   void update_image();
   void upload_texture();
+  // What the image on screen shows: the whole image's size at `scale` and the window of it
+  // that the view shows.
+  struct ViewRender {
+    double scale = 0;
+    int full_w = 0, full_h = 0;
+    PixelRect window;
+  };
+  ViewRender view_render(double scale) const;
+  static constexpr double kMinViewScale = 1.0 / 16.0, kMaxViewScale = 64.0;
+  // A drag renders at full resolution while its frames take at most this (ms), else a preview.
+  static constexpr double kDragBudgetMs = 25.0;
+  // After a zoom or pan the view is rendered once it has been still this long (seconds); until
+  // then the last image is drawn stretched into place.
+  static constexpr double kViewSettleSeconds = 0.12;
+  ViewRender shown_, view_changed_to_;
+  double last_view_change_ = -1;
+  double drag_full_ms_ = -1;  // the last full-resolution drag frame's render, −1: none yet
+  std::uint64_t rendered_generation_ = ~std::uint64_t(0);
+  std::pair<Vec2, Vec2> tex_box_;  // canvas pixels the image covers (top left, bottom right)
   bool save(const std::string& path);
   void fit();
 

@@ -73,6 +73,15 @@ void EditorApp::handle_shortcuts() {
     const Document& d = session_->document();
     view_.actual_size(d.width, d.height, win_w_, win_h_);
   }
+  // + / − (= and - on the main keys, or the keypad's): zoom 2× in / out about the cursor (or
+  // the window's centre when the cursor is outside it); the view re-renders at the new scale.
+  const bool zoom_in = pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD);
+  const bool zoom_out = pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT);
+  if (zoom_in || zoom_out) {
+    const ImVec2 m = ImGui::GetIO().MousePos;
+    const bool inside = m.x >= 0 && m.y >= 0 && m.x < win_w_ && m.y < win_h_;
+    view_.zoom_about(inside ? Vec2{m.x, m.y} : Vec2{win_w_ / 2.0, win_h_ / 2.0}, zoom_in ? 2.0 : 0.5);
+  }
   if (pressed(GLFW_KEY_P)) show_paths_ = !show_paths_;
   if (pressed(GLFW_KEY_N)) show_numbers_ = !show_numbers_;
   if (pressed(GLFW_KEY_C)) show_points_ = !show_points_;

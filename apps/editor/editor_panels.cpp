@@ -83,6 +83,8 @@ void EditorApp::draw_menu() {
       const Document& d = session_->document();
       view_.actual_size(d.width, d.height, win_w_, win_h_);
     }
+    if (ImGui::MenuItem("Zoom in", "+")) view_.zoom_about(Vec2{win_w_ / 2.0, win_h_ / 2.0}, 2.0);
+    if (ImGui::MenuItem("Zoom out", "-")) view_.zoom_about(Vec2{win_w_ / 2.0, win_h_ / 2.0}, 0.5);
     ImGui::MenuItem("Paths", "P", &show_paths_);
     ImGui::MenuItem("Control points", "C", &show_points_);
     ImGui::MenuItem("Junctions", "J", &show_junctions_);
@@ -150,9 +152,15 @@ void EditorApp::draw_status(int window_w, int window_h) {
     if (ImGui::SmallButton("Cancel export")) cancel_export();
     ImGui::SameLine();
   }
-  ImGui::Text("| bind %.2f s | update %.3f ms | render %.1f ms%s | %.0f FPS%s |", session_->last_bind_seconds(),
-              session_->last_update_ms(), render_ms_, image_preview_ ? " (preview)" : "", fps_,
-              session_->modified() ? " | modified" : "");
+  // The image's resolution: the view's (its zoom), or a preview of it while dragging.
+  char resolution[64];
+  const double full_scale = std::clamp(view_.zoom, kMinViewScale, kMaxViewScale);
+  if (image_preview_ && full_scale > 0)
+    std::snprintf(resolution, sizeof resolution, "preview %.0f %%", 100.0 * shown_.scale / full_scale);
+  else
+    std::snprintf(resolution, sizeof resolution, "%s %.0f %%", dragging() ? "full resolution" : "view", 100.0 * shown_.scale);
+  ImGui::Text("| bind %.2f s | update %.3f ms | render %.1f ms, %s | %.0f FPS%s |", session_->last_bind_seconds(),
+              session_->last_update_ms(), render_ms_, resolution, fps_, session_->modified() ? " | modified" : "");
   // What goes on now, the bind's failure (until a bind succeeds), or the last message (until
   // it fades): one line cut to the room left, the whole text on hover and in View > Messages.
   std::string text = activity();
@@ -217,7 +225,7 @@ void EditorApp::draw_help() {
       {"L", "local edit tool: drag near a curve or a junction (what it would take is marked under the cursor)"},
       {"M", "local edits: follow mode (default) / paper mode (simulation points t = 1/3, 2/3)"},
       {"B", "bind now (the handle and cage tools bind by themselves when needed)"},
-      {"wheel", "zoom about the cursor"},
+      {"wheel, + / -", "zoom about the cursor (+ and - by 2×); the image is rendered at the zoom, 1/16× to 64×"},
       {"middle drag, Space + drag", "pan"},
       {"F / 1", "fit to window / 100 %"},
       {"P / C / J / N", "toggle paths / control points / junctions / handle numbers"},

@@ -43,7 +43,8 @@ int key_code(const std::string& name) {
   }
   static const std::map<std::string, int> named = {{"Delete", GLFW_KEY_DELETE}, {"Backspace", GLFW_KEY_BACKSPACE},
                                                    {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},
-                                                   {"Enter", GLFW_KEY_ENTER}};
+                                                   {"Enter", GLFW_KEY_ENTER}, {"Plus", GLFW_KEY_EQUAL},
+                                                   {"Minus", GLFW_KEY_MINUS}};
   auto it = named.find(name);
   return it == named.end() ? -1 : it->second;
 }
@@ -55,7 +56,7 @@ const std::vector<std::pair<std::string, int>>& named_keys() {
     for (char c = 'A'; c <= 'Z'; ++c) k.emplace_back(std::string(1, c), GLFW_KEY_A + (c - 'A'));
     for (char c = '0'; c <= '9'; ++c) k.emplace_back(std::string(1, c), GLFW_KEY_0 + (c - '0'));
     for (int n = 1; n <= 12; ++n) k.emplace_back("F" + std::to_string(n), GLFW_KEY_F1 + n - 1);
-    for (const char* n : {"Delete", "Backspace", "Escape", "Space", "Enter"}) k.emplace_back(n, key_code(n));
+    for (const char* n : {"Delete", "Backspace", "Escape", "Space", "Enter", "Plus", "Minus"}) k.emplace_back(n, key_code(n));
     return k;
   }();
   return keys;

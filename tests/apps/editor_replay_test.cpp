@@ -112,6 +112,37 @@ TEST_F(EditorReplay, HandlesBindDragSaveMatchTheCommandLine) {
   EXPECT_EQ(differing, 0) << "of 512 × 512 pixels differ from dcshape render's, by up to " << max_diff << "/255";
 }
 
+// Zoomed 8× into poivron (1 for 100 %, then + three times about the canvas point (256, 256) at
+// window pixel (500, 350)): the editor renders the view at 8×, and its canvas is what
+// `dcshape render --scale 8 --window` gives for the same part of the canvas, within 1/255 (the
+// two windows differ by a pixel, so their margins do: both are within 1/255 of the whole
+// 4096² render).
+TEST_F(EditorReplay, ZoomedInViewIsTheCommandLineWindowRender) {
+  const std::string shot = (dir_ / "shot.png").string();
+  ASSERT_EQ(run_editor("zoom8.json", shot), 0) << slurp((dir_ / "err.txt").string());
+  // The canvas point (256, 256) stays at window pixel (500, 350): window pixel (x, y) shows
+  // canvas (256 + (x − 500) / 8, 256 + (y − 350) / 8), so the window is canvas
+  // (193.5, 212.25) to (318.5, 299.75).
+  const std::string cli = (dir_ / "cli.png").string();
+  testing::CliRun r = testing::run_cli("render '" + std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml' -o '" + cli +
+                                       "' --scale 8 --window 193.5,212.25,125,87.5");
+  ASSERT_EQ(r.status, 0) << r.err;
+  Result<Image8> s = read_png(shot), c = read_png(cli);
+  ASSERT_TRUE(s.ok() && c.ok());
+  ASSERT_EQ(c->width, 1000);
+  ASSERT_EQ(c->height, 700);
+  // Below the menu bar and above the status bar.
+  int max_diff = 0;
+  for (int y = 40; y < 640; ++y)
+    for (int x = 0; x < 1000; ++x)
+      for (int k = 0; k < 3; ++k) {
+        const int a = s->data[(std::size_t(y) * s->width + x) * s->channels + k];
+        const int b = c->data[(std::size_t(y) * c->width + x) * c->channels + k];
+        max_diff = std::max(max_diff, std::abs(a - b));
+      }
+  EXPECT_LE(max_diff, 1) << "the zoomed view differs from dcshape render --window by up to " << max_diff << "/255";
+}
+
 TEST_F(EditorReplay, LocalDragsAndUndoMatchTheCommandLine) {
   ASSERT_EQ(run_editor("local_then_undo.json", (dir_ / "shot.png").string()), 0) << slurp((dir_ / "err.txt").string());
   const std::string cli = (dir_ / "cli.xml").string();
