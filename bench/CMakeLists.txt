@@ -21,3 +21,7 @@ if(DCSHAPE_HAVE_EDITOR)
   target_compile_definitions(editor_fps_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}"
     DCSHAPE_EDITOR_PATH="$<TARGET_FILE:dcshape-editor>")
 endif()
+add_executable(view_bench view_bench.cpp)
+target_link_libraries(view_bench PRIVATE dcshape::core)
+target_compile_definitions(view_bench PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}")
+add_dependencies(view_bench dcshape)

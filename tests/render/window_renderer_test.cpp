@@ -30,10 +30,12 @@ double window_difference(const Image& whole, const Image& window, PixelRect at) 
 
 // Both renders converge to the solver's default tolerance (0.5/255 per iteration); the window's
 // largest difference is printed beside the bound.
-void expect_window_matches(const char* file, double scale, std::vector<PixelRect> windows, long long base_pixels) {
+void expect_window_matches(const char* file, double scale, std::vector<PixelRect> windows, long long base_pixels,
+                           bool blur = true) {
   const Document doc = load_example(file);
   RenderOptions o;
   o.scale = scale;
+  o.blur = blur;
   Renderer whole_renderer;
   Result<Image> whole = whole_renderer.render(doc, o);
   ASSERT_TRUE(whole.ok()) << whole.error().message;
@@ -47,8 +49,8 @@ void expect_window_matches(const char* file, double scale, std::vector<PixelRect
     ASSERT_EQ(part->width, w.width);
     ASSERT_EQ(part->height, w.height);
     const double d = window_difference(*whole, *part, w);
-    std::printf("%s ×%g window %d×%d at (%d, %d): largest difference %.3f/255\n", file, scale, w.width, w.height,
-                w.x, w.y, d * 255.0);
+    std::printf("%s ×%g%s window %d×%d at (%d, %d): largest difference %.3f/255\n", file, scale,
+                blur ? "" : " without blur", w.width, w.height, w.x, w.y, d * 255.0);
     EXPECT_LE(d, 1.0 / 255) << file << " window at (" << w.x << ", " << w.y << ")";
   }
 }
@@ -59,6 +61,14 @@ TEST(WindowRenderer, PoivronWindowsEqualTheWholeRender) {
   expect_window_matches("poivron.xml", 4.0,
                         {{700, 500, 640, 400}, {0, 0, 300, 260}, {1500, 900, 548, 300}, {1000, 1800, 333, 248}},
                         512 * 512);
+}
+
+// Without the blur the finest level has only its margin around the window (no blur reach): the
+// edges' errors must fade across it. The default levels (a 512² base for poivron at 4×).
+TEST(WindowRenderer, PoivronWindowsWithoutBlurEqualTheWholeRender) {
+  expect_window_matches("poivron.xml", 4.0,
+                        {{700, 500, 640, 400}, {350, 800, 512, 512}, {1024, 512, 512, 512}, {0, 1500, 512, 548}},
+                        RenderOptions{}.window_base_pixels, false);
 }
 
 // Roses (800 × 642, 3 765 segments) at 2× from its own size.

@@ -104,9 +104,9 @@ struct RenderOptions {
   /// level below's window (the errors of the coarser boundary fade across it), resolution
   /// ratio `window_ratio` between levels, and the coarsest level is the whole image reduced
   /// by powers of the ratio to at most `window_base_pixels` (docs/rendering.md measures them).
-  int window_margin = 48;
+  int window_margin = 96;
   int window_ratio = 2;
-  long long window_base_pixels = 1 << 20;
+  long long window_base_pixels = 1 << 18;
   /// The document is unchanged since the last window render of the same image size: its
   /// coarsest level is reused as it is, not solved again (the tiles of one export, a view that
   /// only pans). Every window then depends on its own place alone, whatever was rendered before.

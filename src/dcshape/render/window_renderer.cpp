@@ -31,11 +31,18 @@ PixelRect covering(PixelRect child, int child_w, int child_h, int w, int h, int 
 
 }  // namespace
 
-double max_blur_sigma(const Document& doc) {
-  double m = 0.0;
-  for (const Path& p : doc.paths)
-    for (const BlurStop& b : p.blur) m = std::max(m, b.sigma);
-  return m;
+int blur_reach(double sigma, int* align) {
+  *align = 1;
+  if (!(sigma >= 0.05)) return 0;
+  // The levels σ = 0.5, 1, 2, 4, … up to the first at or above σ; from 4 on they are stored at
+  // 1/2, 1/4, … resolution (f pixels each, blur.h). Composed, a level is a Gaussian of its σ:
+  // beyond 3 σ its weight is 0.3 %, and the clamped edge repeats a pixel near the right value.
+  // Windows cut with this reach are within 0.25/255 of the whole render (window_renderer_test);
+  // the kernels' truncated supports added up reach about 5 σ, which costs twice the pixels.
+  double top = 0.5;
+  while (top < sigma) top *= 2.0;
+  *align = top >= 4.0 ? int(top / 2.0) : 1;
+  return int(std::ceil(3.0 * top)) + 2 * *align + 2;
 }
 
 WindowRenderer::WindowRenderer(std::shared_ptr<ThreadPool> pool) : pool_(std::move(pool)) {}
@@ -101,32 +108,41 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
   finish(coarse, 0, tb);
   PixelRect cut = T;  // the window within the finest level's grid
   if (n > 1) {
-    // The blur's reach: from the largest σ the base level finds over the window (converted to
-    // the finest level's pixels), the coarsest level of the blur stack those pixels use (σ
-    // levels 0.5, 1, 2, 4, …; those from 4 on at 1/2, 1/4, … resolution, blur.h).
+    // The blur's reach on each side: a pixel of σ uses the blur stack's levels up to the first
+    // at or above σ, and that level depends on the image within blur_reach pixels of it. Over
+    // the base level's pixels under the window (σ the largest of each pixel and its 8
+    // neighbours, converted to the finest level's pixels, × 1.1 + 0.5), each side takes the
+    // most any pixel needs beyond its distance to that side.
     const auto [bw, bh] = sizes[0];
     const PixelRect tb_window = covering(T, FW, FH, bw, bh, 1);
-    const double to_fine = double(FW + FH) / double(bw + bh);
-    float smax = 0.0f;
-    for (int y = tb_window.y; y < tb_window.y + tb_window.height; ++y)
-      for (int x = tb_window.x; x < tb_window.x + tb_window.width; ++x)
-        smax = std::max(smax, coarse.solution()[coarse.system().index(x, y)][3]);
-    const double sigma = options.blur ? 1.1 * smax * to_fine + 0.5 : 0.0;
-    int reach = 0, align = 1;
-    if (sigma >= 0.05) {
-      double top = 0.5;
-      while (top < sigma) top *= 2.0;
-      align = top >= 4.0 ? int(top / 2.0) : 1;
-      reach = int(std::ceil(3.0 * top)) + 2 * align + 2;
-    }
+    const double qx = double(FW) / bw, qy = double(FH) / bh, to_fine = double(FW + FH) / double(bw + bh);
+    const GridSystem& bs = coarse.system();
+    const std::vector<f4>& bu = coarse.solution();
+    int reach_l = 0, reach_r = 0, reach_t = 0, reach_b = 0, align = 1;
+    for (int y = tb_window.y; options.blur && y < tb_window.y + tb_window.height; ++y)
+      for (int x = tb_window.x; x < tb_window.x + tb_window.width; ++x) {
+        float sg = 0.0f;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            sg = std::max(sg, bu[bs.index(std::clamp(x + dx, 0, bw - 1), std::clamp(y + dy, 0, bh - 1))][3]);
+        int a = 1;
+        const int need = blur_reach(1.1 * sg * to_fine + 0.5, &a);
+        if (need == 0) continue;
+        align = std::max(align, a);
+        const double fx0 = x * qx, fx1 = (x + 1) * qx, fy0 = y * qy, fy1 = (y + 1) * qy;
+        reach_l = std::max(reach_l, need - int(std::max(0.0, std::floor(fx0 - T.x))));
+        reach_r = std::max(reach_r, need - int(std::max(0.0, std::floor(T.x + T.width - fx1))));
+        reach_t = std::max(reach_t, need - int(std::max(0.0, std::floor(fy0 - T.y))));
+        reach_b = std::max(reach_b, need - int(std::max(0.0, std::floor(T.y + T.height - fy1))));
+      }
     // The levels' windows, finest first: the finest grows by the blur's reach and the margin,
     // its corner on the blur pyramid's coarsest grid; each coarser one covers the finer.
     std::vector<PixelRect> win(static_cast<std::size_t>(n));
     {
-      const int x0 = std::max(0, floor_to(T.x - margin - reach, align));
-      const int y0 = std::max(0, floor_to(T.y - margin - reach, align));
-      const int x1 = std::min(FW, T.x + T.width + margin + reach);
-      const int y1 = std::min(FH, T.y + T.height + margin + reach);
+      const int x0 = std::max(0, floor_to(T.x - margin - reach_l, align));
+      const int y0 = std::max(0, floor_to(T.y - margin - reach_t, align));
+      const int x1 = std::min(FW, T.x + T.width + margin + reach_r);
+      const int y1 = std::min(FH, T.y + T.height + margin + reach_b);
       win[std::size_t(n - 1)] = PixelRect{x0, y0, x1 - x0, y1 - y0};
       cut = PixelRect{T.x - x0, T.y - y0, T.width, T.height};
     }

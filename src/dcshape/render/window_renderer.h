@@ -53,7 +53,11 @@ class WindowRenderer {
   RenderStats stats_;
 };
 
-/// The largest blur σ of any stop of `doc`, canvas pixels (0 without blur stops).
-double max_blur_sigma(const Document& doc);
+/// How far (pixels) the blur of a pixel whose σ is `sigma` (pixels) reaches into the image
+/// around it: 3 σ of the coarsest level of VariableBlur's stack it uses, and two of that level's
+/// pixels; 0 when σ < 0.05 (no blur).
+/// `align` receives the resolution factor of the coarsest level used (a window's corner on a
+/// multiple of it takes the same 2 × 2 steps as the whole image).
+int blur_reach(double sigma, int* align);
 
 }  // namespace dcshape
