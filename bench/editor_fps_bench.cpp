@@ -1,8 +1,9 @@
 // Frames per second while dragging in the editor, measured by replays: for each case the
 // editor opens a bundled example with a rig, binds, and a replay drags one handle (or cage
-// vertex) around a circle for 120 frames; the editor's --frame-stats gives every frame's time.
-// Baseline in the same run: the same drag rendering every frame at full resolution
-// (--preview-scale 1) instead of the preview.
+// vertex) around a circle for 120 frames at 100 % zoom; the editor's --frame-stats gives every frame's time.
+// Two runs of each drag: the editor's automatic choice (full resolution while a frame's render
+// takes at most 25 ms, else a preview of about 256² pixels; the preview size is printed), and
+// the baseline, full resolution on every frame (--preview-scale 1).
 //
 // Usage: editor_fps_bench [--frames N] [--only NAME] [--xvfb | --display]
 // Runs under xvfb-run (Mesa's software OpenGL: the window's drawing is on the CPU too) unless
@@ -39,6 +40,11 @@ struct Figures {
   std::string error;
   int frames = 0;
   double median_ms = 0, fps = 0, render_ms = 0;
+  // Medians over the drag's frames of the frame's parts: the deformation update, the render,
+  // the texture upload, the rest of the editor's frame (input, overlays, ImGui), the OpenGL
+  // drawing (to glFinish) and the buffer swap.
+  double update_ms = 0, all_render_ms = 0, upload_ms = 0, app_rest_ms = 0, draw_ms = 0, swap_ms = 0;
+  int preview_frames = 0;  // drag frames shown as a preview
 };
 
 std::string slurp(const std::string& path) {
@@ -49,15 +55,17 @@ std::string slurp(const std::string& path) {
 // The drag: press on `at` (canvas pixels), circle of 30 px radius around it, release.
 std::string drag_replay(Vec2 at, int frames, const std::vector<std::string>& keys) {
   nlohmann::json ev = nlohmann::json::array();
-  for (std::size_t k = 0; k < keys.size(); ++k) ev.push_back({{"frame", 1 + int(k) % 2}, {"type", "key"}, {"key", keys[k]}});
-  ev.push_back({{"frame", 3}, {"type", "mouse_move"}, {"canvas", {at.x, at.y}}});
-  ev.push_back({{"frame", 4}, {"type", "mouse_down"}, {"button", "left"}});
+  // 100 % first (the targets' zoom: one canvas pixel per screen pixel), then the overlay keys.
+  ev.push_back({{"frame", 1}, {"type", "key"}, {"key", "1"}});
+  for (std::size_t k = 0; k < keys.size(); ++k) ev.push_back({{"frame", 2 + int(k) % 2}, {"type", "key"}, {"key", keys[k]}});
+  ev.push_back({{"frame", 4}, {"type", "mouse_move"}, {"canvas", {at.x, at.y}}});
+  ev.push_back({{"frame", 5}, {"type", "mouse_down"}, {"button", "left"}});
   for (int k = 1; k <= frames; ++k) {
     const double a = 2 * M_PI * k / frames;
     const Vec2 p = at + Vec2{30 * (1 - std::cos(a)), 30 * std::sin(a)};
-    ev.push_back({{"frame", 4 + k}, {"type", "mouse_move"}, {"canvas", {p.x, p.y}}});
+    ev.push_back({{"frame", 5 + k}, {"type", "mouse_move"}, {"canvas", {p.x, p.y}}});
   }
-  ev.push_back({{"frame", 5 + frames}, {"type", "mouse_up"}, {"button", "left"}});
+  ev.push_back({{"frame", 6 + frames}, {"type", "mouse_up"}, {"button", "left"}});
   return nlohmann::json({{"version", 1}, {"window", {1280, 800}}, {"events", ev}}).dump();
 }
 
@@ -77,9 +85,25 @@ Figures run(const std::string& editor, const std::string& doc, const std::string
     f.error = "no frame stats";
     return f;
   }
-  std::vector<double> render;
-  for (const auto& fr : j["frames"])
-    if (fr["dragging"].get<bool>() && fr["render_ms"].get<double>() > 0) render.push_back(fr["render_ms"].get<double>());
+  std::vector<double> render, update, all_render, upload, rest, draw, swap;
+  for (const auto& fr : j["frames"]) {
+    if (!fr["dragging"].get<bool>()) continue;
+    f.preview_frames += fr["preview"].get<bool>();
+    const double r = fr["render_ms"].get<double>(), up = fr["upload_ms"].get<double>();
+    if (r > 0) render.push_back(r);
+    update.push_back(fr["update_ms"].get<double>());
+    all_render.push_back(r);
+    upload.push_back(up);
+    rest.push_back(fr["app_ms"].get<double>() - r - up - fr["update_ms"].get<double>());
+    draw.push_back(fr["draw_ms"].get<double>());
+    swap.push_back(fr["swap_ms"].get<double>());
+  }
+  f.update_ms = median(update);
+  f.all_render_ms = median(all_render);
+  f.upload_ms = median(upload);
+  f.app_rest_ms = median(rest);
+  f.draw_ms = median(draw);
+  f.swap_ms = median(swap);
   f.frames = j["dragging_frames"].get<int>();
   f.median_ms = j["dragging_median_ms"].get<double>();
   f.fps = j["dragging_fps"].get<double>();
@@ -125,9 +149,10 @@ int main(int argc, char** argv) {
   fs::create_directories(dir);
   std::printf("editor_fps_bench: machine %s, %s build, window 1280x800 under %s, drag of %d frames\n",
               machine_name().c_str(), kBuildType, xvfb ? "xvfb-run (Mesa llvmpipe)" : "the display", frames);
-  std::printf("%-11s %9s %17s | %-26s | %-26s | %s\n", "file", "segments", "rig (drag the first)", "preview: size  frame ms  FPS",
+  std::printf("%-11s %9s %17s | %-26s | %-26s | %s\n", "file", "segments", "rig (drag the first)", "automatic: preview frame ms FPS",
               "full size: frame ms  FPS", "preview render ms");
   int failures = 0;
+  std::vector<std::pair<std::string, Figures>> parts;
   for (const Case& c : cases) {
     if (!only.empty() && c.name.rfind(only, 0) != 0) continue;
     const std::string doc = data + "/examples/" + c.file;
@@ -169,9 +194,17 @@ int main(int argc, char** argv) {
     std::printf("%-11s %9d %17s | %9s %8.1f %5.0f | %13.1f %10.0f | %.1f (frames %.2fx faster than full)\n", c.name.c_str(),
                 d->document.segment_count(), what.c_str(), size, prev.median_ms, prev.fps, full.median_ms, full.fps,
                 prev.render_ms, full.median_ms / prev.median_ms);
+    std::printf("%-11s automatic run: %d of %d drag frames were previews\n", "", prev.preview_frames, prev.frames);
+    parts.push_back({c.name, full});
   }
   std::printf("Frame ms: median wall time of the frames during the drag (input, deformation update, render,\n"
-              "texture upload, overlays, OpenGL). Targets (issue 7): poivron >= 60 FPS, roses >= 30 FPS.\n");
+              "texture upload, overlays, OpenGL). Targets (issue 7): poivron >= 60 FPS, roses >= 30 FPS;\n"
+              "issue 21: the same at full resolution (the full-size column).\n\n");
+  std::printf("Full-size drag frames by part (medians, ms): update, render, texture upload, rest of the editor's frame,\n"
+              "OpenGL drawing (to glFinish), buffer swap\n");
+  for (const auto& [name, f] : parts)
+    std::printf("%-11s update %.2f  render %.1f  upload %.2f  rest %.2f  draw %.2f  swap %.2f\n", name.c_str(), f.update_ms,
+                f.all_render_ms, f.upload_ms, f.app_rest_ms, f.draw_ms, f.swap_ms);
   fs::remove_all(dir);
   return failures ? 1 : 0;
 }

@@ -314,10 +314,14 @@ void EditorApp::frame(int window_w, int window_h) {
 
   // The image, then the overlays, behind every ImGui window.
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
-  bg->AddRectFilled(ImVec2(0, 0), ImVec2(float(win_w_), float(win_h_)), IM_COL32(60, 60, 64, 255));
+  // The window's grey is the framebuffer's clear colour (main.cpp): no full-window fill. The
+  // image is opaque: drawn without blending (half the cost of its pixels under Mesa's software
+  // OpenGL), the backend's state restored after it.
   if (texture_) {
+    bg->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
     bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture_)), iv(view_.to_window(tex_box_.first)),
                  iv(view_.to_window(tex_box_.second)));
+    bg->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   }
   if (show_weights_) {
     update_weights_texture();

@@ -63,6 +63,8 @@ class EditorApp {
   /// (min(0.5, √(65536 / canvas pixels)): about 256² pixels).
   void set_preview_scale(double s) { preview_scale_ = s; }
   double last_render_ms() const { return render_ms_; }
+  /// The last texture upload (8-bit conversion and glTexSubImage2D), ms; 0 in a frame without.
+  double last_upload_ms() const { return upload_ms_; }
   bool showing_preview() const { return image_preview_; }
   bool dragging() const { return session_->dragging_handle() || session_->dragging_local(); }
 
@@ -118,7 +120,8 @@ class EditorApp {
   static constexpr double kViewSettleSeconds = 0.12;
   ViewRender shown_, view_changed_to_;
   double last_view_change_ = -1;
-  double drag_full_ms_ = -1;  // the last full-resolution drag frame's render, −1: none yet
+  double drag_full_ms_ = -1;  // full-resolution drag renders, running average; −1: none yet
+  int preview_frames_ = 0;    // preview frames of this drag
   std::uint64_t rendered_generation_ = ~std::uint64_t(0);
   std::pair<Vec2, Vec2> tex_box_;  // canvas pixels the image covers (top left, bottom right)
   bool save(const std::string& path);
@@ -134,7 +137,8 @@ class EditorApp {
   int tex_w_ = 0, tex_h_ = 0;
   bool image_dirty_ = true;
   bool image_preview_ = false;  // the image on screen is the preview resolution
-  double render_ms_ = 0;
+  double render_ms_ = 0, upload_ms_ = 0;
+  std::vector<std::uint8_t> upload_rgb_;  // the 8-bit pixels uploaded, kept between frames
   double preview_scale_ = 0;  // ≤ 0: about 256² pixels
   View view_;
   bool need_fit_ = true;

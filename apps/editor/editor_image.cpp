@@ -36,6 +36,7 @@ EditorApp::ViewRender EditorApp::view_render(double scale) const {
 }
 
 void EditorApp::update_image() {
+  upload_ms_ = 0;
   const bool dragging = session_->dragging_handle() || session_->dragging_local();
   const Document& d = session_->document();
   if (d.width <= 0 || d.height <= 0 || d.paths.empty()) {
@@ -55,7 +56,11 @@ void EditorApp::update_image() {
   if (dragging) {
     const double view_pixels = double(full.window.width) * full.window.height;
     preview_factor = preview_scale_ > 0 ? preview_scale_ : std::min(0.5, std::sqrt(65536.0 / view_pixels));
-    use_preview = preview_scale_ > 0 ? preview_scale_ < 1.0 : drag_full_ms_ > kDragBudgetMs;
+    // Automatic: the full resolution while the full-resolution frames' render time (a running
+    // average) stays within the budget; while previewing, every 15th frame tries the full
+    // resolution again, so that one slow frame does not end it for the rest of the drag.
+    use_preview = preview_scale_ > 0 ? preview_scale_ < 1.0
+                                     : drag_full_ms_ > kDragBudgetMs && ++preview_frames_ % 15 != 0;
   }
   const ViewRender want = use_preview ? view_render(full.scale * preview_factor) : full;
   const bool view_changed = !(want.window == shown_.window && want.full_w == shown_.full_w && want.full_h == shown_.full_h);
@@ -108,23 +113,35 @@ void EditorApp::update_image() {
     const double sx = double(want.full_w) / d.width, sy = double(want.full_h) / d.height;
     tex_box_ = {Vec2{want.window.x / sx, want.window.y / sy},
                 Vec2{(want.window.x + want.window.width) / sx, (want.window.y + want.window.height) / sy}};
-    if (dragging && !use_preview) drag_full_ms_ = render_ms_;
+    if (dragging && !use_preview) drag_full_ms_ = drag_full_ms_ < 0 ? render_ms_ : 0.7 * drag_full_ms_ + 0.3 * render_ms_;
   }
-  if (!dragging) drag_full_ms_ = -1;  // the next drag tries the full resolution first
+  if (!dragging) {
+    drag_full_ms_ = -1;  // the next drag tries the full resolution first
+    preview_frames_ = 0;
+  }
   image_dirty_ = false;
   image_preview_ = use_preview;
 }
 
+// The image as 8-bit RGB into the texture: the same storage every frame (glTexSubImage2D) while
+// the size stays; a new size allocates the texture again.
 void EditorApp::upload_texture() {
-  const Image8 rgb = to_rgb8(image_);
-  if (!texture_) glGenTextures(1, &texture_);
+  const double t0 = now_s();
+  to_rgb8_into(image_, upload_rgb_, &renderer_.pool());
+  const bool fresh = !texture_;
+  if (fresh) glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, rgb.width, rgb.height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data.data());
-  tex_w_ = rgb.width;
-  tex_h_ = rgb.height;
+  if (fresh || tex_w_ != image_.width || tex_h_ != image_.height) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, image_.width, image_.height, 0, GL_RGB, GL_UNSIGNED_BYTE, upload_rgb_.data());
+    tex_w_ = image_.width;
+    tex_h_ = image_.height;
+  } else {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, image_.width, image_.height, GL_RGB, GL_UNSIGNED_BYTE, upload_rgb_.data());
+  }
+  upload_ms_ = (now_s() - t0) * 1000.0;
 }
 
 }  // namespace dcshape::editor

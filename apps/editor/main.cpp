@@ -184,6 +184,7 @@ void record_frame(dcshape::editor::EditorApp& editor) {
 struct FrameStats {
   struct Frame {
     double t, ms, render_ms, update_ms;
+    double upload_ms, app_ms, draw_ms, swap_ms;  // the frame's parts (see run)
     bool dragging, preview, idle;
     std::string status;
   };
@@ -198,6 +199,7 @@ struct FrameStats {
     int idle = 0;
     for (const Frame& f : frames) {
       fr.push_back({{"t", f.t}, {"ms", f.ms}, {"render_ms", f.render_ms}, {"update_ms", f.update_ms},
+                    {"upload_ms", f.upload_ms}, {"app_ms", f.app_ms}, {"draw_ms", f.draw_ms}, {"swap_ms", f.swap_ms},
                     {"dragging", f.dragging}, {"preview", f.preview}, {"idle", f.idle}, {"status", f.status}});
       if (f.dragging) drag.push_back(f.ms);
       idle += f.idle;
@@ -299,12 +301,16 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
     }
     ImGui::NewFrame();
     if (editor.recording()) record_frame(editor);
+    const Clock::time_point app_start = Clock::now();
     editor.frame(fw, fh);
     ImGui::Render();
+    const Clock::time_point draw_start = Clock::now();
     glViewport(0, 0, fw, fh);
-    glClearColor(0.2f, 0.2f, 0.22f, 1.0f);
+    glClearColor(60 / 255.0f, 60 / 255.0f, 64 / 255.0f, 1.0f);  // the window's grey around the canvas
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glFinish();  // the drawing's own time (else it lands in the next call that waits for it)
+    const Clock::time_point draw_end = Clock::now();
     if (replaying && !idling && Clock::now() >= idle_until) {
       // A patient user: a bind started by this frame has finished before the next one.
       if (editor.session()->bind_state() == dcshape::BindState::kRunning) editor.session()->wait_for_bind();
@@ -320,10 +326,12 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
     }
     glfwSwapBuffers(window);
     if (replaying && !idling) ++replay_frame;
+    auto ms = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
     if (!o.stats.empty())
       stats.frames.push_back({std::chrono::duration<double>(frame_start - start).count(),
-                              std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count(),
-                              editor.last_render_ms(), editor.session()->last_update_ms(), editor.dragging(),
+                              ms(frame_start, Clock::now()), editor.last_render_ms(),
+                              editor.session()->last_update_ms(), editor.last_upload_ms(), ms(app_start, draw_start),
+                              ms(draw_start, draw_end), ms(draw_end, Clock::now()), editor.dragging(),
                               editor.showing_preview(), idling, editor.status_message()});
   }
   // A recording started with --record is written at exit; one started from the menu and not

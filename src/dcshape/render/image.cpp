@@ -13,25 +13,30 @@
 
 namespace dcshape {
 
-Image8 to_rgb8(const Image& image, ThreadPool* pool) {
-  Image8 out;
-  out.width = image.width;
-  out.height = image.height;
-  out.channels = 3;
-  assign_big(out.data, std::size_t(image.width) * image.height * 3, std::uint8_t(0), pool);
+void to_rgb8_into(const Image& image, std::vector<std::uint8_t>& out, ThreadPool* pool) {
+  const std::size_t n = std::size_t(image.width) * image.height * 3;
+  if (out.size() != n) assign_big(out, n, std::uint8_t(0), pool);
   const int C = image.channels;
   auto rows = [&](std::int64_t y0, std::int64_t y1) {
     for (std::size_t i = std::size_t(y0) * image.width; i < std::size_t(y1) * image.width; ++i)
       for (int c = 0; c < 3; ++c) {
         const float f = image.data[i * C + c];
         const float v = f > 0.0f ? std::min(f, 1.0f) : 0.0f;  // NaN → 0
-        out.data[i * 3 + c] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);  // round half up
+        out[i * 3 + c] = static_cast<std::uint8_t>(v * 255.0f + 0.5f);  // round half up
       }
   };
   if (pool != nullptr)
     pool->parallel_for(image.height, rows, 64);
   else
     rows(0, image.height);
+}
+
+Image8 to_rgb8(const Image& image, ThreadPool* pool) {
+  Image8 out;
+  out.width = image.width;
+  out.height = image.height;
+  out.channels = 3;
+  to_rgb8_into(image, out.data, pool);
   return out;
 }
 

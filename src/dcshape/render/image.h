@@ -39,6 +39,9 @@ struct Image8 {
 /// Rounds an RGB(A) float image (values clamped to [0, 1]) to 8 bits; keeps the first 3 channels.
 /// Rows in parallel on `pool` when given.
 Image8 to_rgb8(const Image& image, ThreadPool* pool = nullptr);
+/// The same pixels into `out` (width · height · 3 bytes, RGB rows), reusing its storage when
+/// the size is unchanged: what a live view uploads every frame.
+void to_rgb8_into(const Image& image, std::vector<std::uint8_t>& out, ThreadPool* pool = nullptr);
 
 /// PNG bytes of an 8-bit RGB or RGBA image: "up" filter, zlib level 3, compressed in one strip
 /// of rows per thread of `pool` (png_encode.cpp; any reader decodes it the same).
