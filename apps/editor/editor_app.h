@@ -59,8 +59,9 @@ class EditorApp {
   bool busy() const;
   EditorSession* session() { return session_.get(); }
   void set_tool(Tool t) { tool_ = t; }
-  /// Resolution of the image while dragging, relative to full size (0, 1]; ≤ 0: automatic
-  /// (min(0.5, √(65536 / canvas pixels)): about 256² pixels).
+  /// Resolution of the image while dragging, relative to the view's (0, 1]; ≤ 0: automatic
+  /// (the full resolution while its renders take at most kDragBudgetMs, else min(0.5,
+  /// √(65536 / view pixels)): about 256² pixels).
   void set_preview_scale(double s) { preview_scale_ = s; }
   double last_render_ms() const { return render_ms_; }
   /// The last texture upload (8-bit conversion and glTexSubImage2D), ms; 0 in a frame without.
@@ -113,8 +114,9 @@ class EditorApp {
   };
   ViewRender view_render(double scale) const;
   static constexpr double kMinViewScale = 1.0 / 16.0, kMaxViewScale = 64.0;
-  // A drag renders at full resolution while its frames take at most this (ms), else a preview.
-  static constexpr double kDragBudgetMs = 25.0;
+  // A drag renders at full resolution while its renders take at most this (ms): a frame of 30 FPS
+  // less the ~5 ms the rest of a frame takes (docs/performance.md); else a preview.
+  static constexpr double kDragBudgetMs = 28.0;
   // After a zoom or pan the view is rendered once it has been still this long (seconds); until
   // then the last image is drawn stretched into place.
   static constexpr double kViewSettleSeconds = 0.12;

@@ -356,7 +356,7 @@ int main(int argc, char** argv) {
   app.add_option("--frame-stats", o.stats,
                  "Write every frame's time, status message and what it did (dragging, preview, idle) as JSON at exit");
   app.add_option("--preview-scale", o.preview_scale,
-                 "Resolution of the image while dragging, relative to full size (default 0: about 256x256 pixels, at most half size)")
+                 "Resolution of the image while dragging, relative to the view's (default 0: automatic, full resolution while its renders take at most 28 ms, else about 256x256 pixels; 1: always full)")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--recovery-dir", o.recovery_dir, "Folder of the autosaves (default: $DCSHAPE_RECOVERY_DIR, else ~/.local/state/dcshape/recovery)");
   app.add_option("--autosave-interval", o.autosave_interval,
