@@ -73,6 +73,7 @@ void EditorApp::update_image() {
     }
     if (clock() - last_view_change_ < kViewSettleSeconds) return;
   }
+  if (!view_changed) last_view_change_ = -1;  // back where it was before it settled: nothing to wait for
   if (!image_dirty_ && !view_changed && !(image_preview_ && !dragging)) return;
   last_view_change_ = -1;
   // The junction overlay follows the document's own structure (kept by every edit): during a
