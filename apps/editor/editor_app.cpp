@@ -13,6 +13,8 @@
 #include "dcshape/formats/document_io.h"
 #include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/scalar_raster.h"
+#include "dcshape/render/png_stream.h"
+#include "dcshape/render/tiled_render.h"
 #include "editor_app.h"
 #include "editor_common.h"
 #include <imgui_internal.h>
@@ -138,14 +140,18 @@ void EditorApp::run_pending() {
 
 
 // The export renders a copy of the document on a thread of its own, so that editing goes on;
-// Cancel (or a new export) stops the render (RenderOptions::cancel) and nothing is written.
+// Cancel (or a new export) stops the render (RenderOptions::cancel) and nothing is written. An
+// image over 4 Mpx is rendered in tiles and streamed to its file (bounded memory, the file
+// appears when the last row is written); a smaller one is encoded whole and written by the UI
+// thread.
 struct EditorApp::ExportJob {
   std::thread worker;
   std::atomic<bool> done{false};
   std::atomic<bool> cancel{false};
   std::string path, error;
   int width = 0, height = 0;
-  std::string png;  // the encoded file, written by the UI thread unless cancelled
+  bool streamed = false;  // the worker wrote the file itself
+  std::string png;        // else the encoded file, written by the UI thread unless cancelled
   ~ExportJob() {
     if (worker.joinable()) worker.join();
   }
@@ -159,18 +165,37 @@ void EditorApp::start_export(const std::string& path) {
   ro.scale = export_scale_;
   ro.keep_work_memory = false;  // one image: free the scratch as soon as it is done with
   ro.cancel = &job->cancel;     // the job outlives its worker (its destructor joins)
+  ro.max_pixels = 1LL << 30;
   ExportJob* j = job.get();
   job->worker = std::thread([j, doc = session_->document(), ro] {
     Renderer r(2);
-    Result<Image> img = r.render(doc, ro);
-    Result<std::string> png = img ? encode_png(to_rgb8(*img, &r.pool()), &r.pool())
-                                  : Result<std::string>(img.error());
-    if (png) {
-      j->width = img->width;
-      j->height = img->height;
-      j->png = std::move(*png);
+    Result<std::pair<int, int>> size = output_size(doc, ro);
+    if (!size) {
+      j->error = size.error().message;
+    } else if (double(size->first) * size->second > double(1 << 22)) {
+      constexpr int kTile = 1024;
+      j->width = size->first;
+      j->height = size->second;
+      j->streamed = true;
+      Result<std::unique_ptr<PngStreamWriter>> w = PngStreamWriter::open(j->path, size->first, size->second);
+      Status s = w ? render_in_tiles(doc, ro, kTile, 0, tile_band_count(size->second, kTile), r,
+                                     [&](int, const Image8& band) { return (*w)->write_rows(band, &r.pool()); })
+                   : Status(w.error());
+      if (s) s = (*w)->finish();
+      if (!s) j->error = s.error().message;
     } else {
-      j->error = png.error().message;
+      RenderOptions one = ro;
+      one.max_pixels = RenderOptions{}.max_pixels;
+      Result<Image> img = r.render(doc, one);
+      Result<std::string> png = img ? encode_png(to_rgb8(*img, &r.pool()), &r.pool())
+                                    : Result<std::string>(img.error());
+      if (png) {
+        j->width = img->width;
+        j->height = img->height;
+        j->png = std::move(*png);
+      } else {
+        j->error = png.error().message;
+      }
     }
     j->done.store(true);
   });
@@ -192,7 +217,7 @@ void EditorApp::poll_export() {
     say_error(job->error);
     return;
   }
-  const Status s = write_file_atomically(job->path, job->png);
+  const Status s = job->streamed ? Status::success() : write_file_atomically(job->path, job->png);
   if (s)
     say("exported " + job->path + " (" + std::to_string(job->width) + " x " + std::to_string(job->height) + ")");
   else

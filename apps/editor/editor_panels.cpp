@@ -260,7 +260,7 @@ void EditorApp::draw_path_prompt() {
       const Document& d = session_->document();
       ImGui::SetNextItemWidth(120);
       ImGui::InputDouble("scale", &export_scale_, 0.5, 1.0, "%.2f");
-      export_scale_ = std::clamp(export_scale_, 0.05, 16.0);
+      export_scale_ = std::clamp(export_scale_, 0.05, 64.0);  // over 4 Mpx: rendered in tiles
       ImGui::SameLine();
       ImGui::Text("%d x %d pixels", int(std::lround(d.width * export_scale_)), int(std::lround(d.height * export_scale_)));
     }
