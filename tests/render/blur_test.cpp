@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -222,6 +223,77 @@ TEST(Blur, VariableBlurMatchesThePlainBlurStack) {
         ASSERT_EQ(got.data[i], img.data[i]);
       }
       EXPECT_LT(worst, 1e-5) << w << "×" << h << ", threads " << threads;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Shared coarse levels (a poster's tiles): windows of an image, each with a margin that holds the
+// finer levels' reach (σ ≤ 16: blur_reach(16) = 66 px; here 80), blurred in two passes with the
+// levels from σ = 32 on shared, equal the whole image's blur. The image: smooth colour plus sharp
+// steps; σ rising across it from 0 to 90 px, so that every level, local and shared, is used.
+TEST(Blur, WindowsWithSharedCoarseLevelsEqualTheWholeBlur) {
+  const int W = 600, H = 520, tile = 192, margin = 80;
+  Image img(W, H, 3);
+  std::vector<float> sigma(std::size_t(W) * H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      float* p = img.pixel(x, y);
+      p[0] = float(0.5 + 0.5 * std::sin(x * 0.05) * std::cos(y * 0.03));
+      p[1] = ((x / 37 + y / 23) % 2) ? 0.9f : 0.1f;
+      p[2] = float(x + y) / float(W + H);
+      sigma[std::size_t(y) * W + x] = 90.0f * float(x) / W * float(y + H / 4) / float(H + H / 4);
+    }
+  Image whole = img;
+  VariableBlur().apply(whole, sigma);
+  auto window_of = [&](PixelRect r, Image& part, std::vector<float>& sg) {
+    part = Image(r.width, r.height, 3);
+    sg.assign(std::size_t(r.width) * r.height, 0.0f);
+    for (int y = 0; y < r.height; ++y)
+      for (int x = 0; x < r.width; ++x) {
+        for (int c = 0; c < 3; ++c) part.pixel(x, y)[c] = img.pixel(r.x + x, r.y + y)[c];
+        sg[std::size_t(y) * r.width + x] = sigma[std::size_t(r.y + y) * W + r.x + x];
+      }
+  };
+  SharedBlurLevels shared;
+  shared.start(W, H);
+  const int align = blur_level_factor(shared.first);
+  auto grown = [&](PixelRect t) {
+    const int x0 = std::max(0, (t.x - margin) / align * align), y0 = std::max(0, (t.y - margin) / align * align);
+    const int x1 = std::min(W, t.x + t.width + margin), y1 = std::min(H, t.y + t.height + margin);
+    return PixelRect{x0, y0, x1 - x0, y1 - y0};
+  };
+  VariableBlur blur;
+  Image part;
+  std::vector<float> sg;
+  for (int pass = 1; pass <= 2; ++pass) {
+    double worst = 0.0;
+    for (int ty = 0; ty < H; ty += tile)
+      for (int tx = 0; tx < W; tx += tile) {
+        const PixelRect t{tx, ty, std::min(tile, W - tx), std::min(tile, H - ty)};
+        const PixelRect g = grown(t);
+        window_of(g, part, sg);
+        BlurWindow bw{g.x, g.y, pass == 1 ? &shared : nullptr, t, pass == 2 ? &shared : nullptr};
+        blur.apply(part, sg, nullptr, bw);
+        if (pass == 1) continue;
+        for (int y = 0; y < t.height; ++y)
+          for (int x = 0; x < t.width; ++x)
+            for (int c = 0; c < 3; ++c)
+              worst = std::max(worst, double(std::fabs(part.pixel(t.x - g.x + x, t.y - g.y + y)[c] -
+                                                       whole.pixel(t.x + x, t.y + y)[c])));
+      }
+    if (pass == 1) {
+      EXPECT_NEAR(shared.max_sigma, 90.0f * float(W - 1) / W, 1.0f);
+      shared.finish();
+      ASSERT_GE(shared.levels.size(), 3u);  // σ = 32, 64, 128
+    } else {
+      std::printf("windows with shared levels: largest difference %.4f/255\n", worst * 255);
+      EXPECT_LE(worst, 0.25 / 255);
     }
   }
 }

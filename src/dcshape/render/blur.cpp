@@ -221,6 +221,17 @@ void weighted_row(float* out, const float* row, const float* position, int level
   }
 }
 
+// Level k (reduced: f(k) ≥ 2) from the 2 × 2 averages of level k − 1 already in L: blurred so
+// that its variance (full-resolution pixels², `variance` on entry: level k − 1's) reaches σ_k²,
+// counting the averaging's own (a 2-tap box at the old spacing).
+void blur_reduced_level(Image& L, int k, double& variance, ThreadPool* pool) {
+  const double fp = blur_level_factor(k - 1), sk = blur_level_sigma(k);
+  variance += 0.25 * fp * fp;
+  const double step = sk * sk - variance;
+  if (step > 0.0) separable_blur(L, std::sqrt(step) / blur_level_factor(k), pool, nullptr);
+  variance = sk * sk;
+}
+
 }  // namespace
 
 void gaussian_blur(Image& img, double sigma, ThreadPool* pool) {
@@ -236,7 +247,39 @@ void variable_blur(Image& img, const std::vector<float>& sigma, ThreadPool* pool
 // times the levels, so each level is added into the result as soon as it is made (in the
 // vertical pass, while its rows are in cache), and the full-resolution levels are blurred one
 // from the other in place. Memory: the result and one scratch image besides the input.
+void SharedBlurLevels::start(int width, int height, ThreadPool* pool) {
+  image_width = width;
+  image_height = height;
+  int w = width, h = height;
+  for (int k = 4; k <= first; ++k) {  // levels 4, 5, … halve the size, rounding up
+    w = (w + 1) / 2;
+    h = (h + 1) / 2;
+  }
+  input = Image(w, h, 3, pool);
+  max_sigma = 0.0f;
+  levels.clear();
+}
+
+void SharedBlurLevels::finish(ThreadPool* pool) {
+  levels.clear();
+  levels.push_back(std::move(input));
+  input = Image();
+  const double s_prev = blur_level_sigma(first - 1);
+  double variance = s_prev * s_prev;
+  blur_reduced_level(levels.back(), first, variance, pool);
+  for (int k = first + 1; blur_level_sigma(k - 1) < max_sigma; ++k) {
+    Image next;
+    downsample(levels.back(), next, pool);
+    blur_reduced_level(next, k, variance, pool);
+    levels.push_back(std::move(next));
+  }
+}
+
 void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool* pool) {
+  apply(img, sigma, pool, BlurWindow{});
+}
+
+void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool* pool, const BlurWindow& win) {
   const int W = img.width, H = img.height, C = img.channels;
   const std::size_t n = std::size_t(W) * H;
   // Every pixel's hat position once, and per row the range of levels it takes a weight from
@@ -261,11 +304,16 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   });
   float smax = 0.0f;
   for (float m : row_max) smax = std::max(smax, m);
-  if (smax < 0.05f) return;
+  // Shared levels (a window of a larger image): from `first` on they are the whole image's.
+  const int first = win.from != nullptr ? win.from->first : win.into != nullptr ? win.into->first : 1 << 30;
+  if (win.into != nullptr) win.into->max_sigma = std::max(win.into->max_sigma, smax);
+  if (smax < 0.05f && win.into == nullptr) return;
 
-  // σ of each level and its resolution factor f (the level is stored at W/f × H/f).
+  // σ of each level and its resolution factor f (the level is stored at W/f × H/f). Pass 1 of
+  // shared levels needs the level before the first whatever this window's σ.
   std::vector<float> s{0.0f, 0.5f};
-  while (s.back() < smax) s.push_back(s.back() * 2.0f);
+  while (s.back() < smax || (win.into != nullptr && int(s.size()) < first)) s.push_back(s.back() * 2.0f);
+  if (win.into != nullptr) s.resize(std::size_t(first));
   std::vector<int> f(s.size(), 1);
   for (std::size_t k = 1; k < s.size(); ++k) f[k] = s[k] >= 4.0f ? f[k - 1] * 2 : 1;
 
@@ -287,7 +335,7 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   });
 
   double variance = 0.0;  // of the current level, in full-resolution pixels²
-  for (std::size_t k = 1; k < s.size(); ++k) {
+  for (std::size_t k = 1; k < s.size() && int(k) < first; ++k) {
     if (f[k] == 1) {
       // Full resolution: blur the previous level in place and add this one as its rows are done.
       const double step = double(s[k]) * s[k] - variance;
@@ -308,12 +356,29 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
     }
     // Reduced resolution: 2 × 2 averages of the previous level, blurred to σ (added below).
     const Image& prev = f[k - 1] == 1 ? img : levels_[k - 1];
-    Image& L = levels_[k];
-    downsample(prev, L, pool);
-    variance += 0.25 * double(f[k - 1]) * f[k - 1];  // the 2-tap box at the old spacing
-    const double step = double(s[k]) * s[k] - variance;
-    if (step > 0.0) separable_blur(L, std::sqrt(step) / f[k], pool, nullptr);
-    variance = double(s[k]) * s[k];
+    downsample(prev, levels_[k], pool);
+    blur_reduced_level(levels_[k], int(k), variance, pool);
+  }
+
+  if (win.into != nullptr) {
+    // Pass 1 of shared levels: the first shared level's input over the tile, the 2 × 2 averages
+    // of level first − 1 (this window's own, exact where the window holds the level's reach).
+    const Image& prev = levels_[std::size_t(first - 1)];
+    const int fp = f[std::size_t(first - 1)], fs = 2 * fp;
+    SharedBlurLevels& sh = *win.into;
+    const int ox = win.x / fp, oy = win.y / fp;  // the window's corner in that level's pixels
+    const int gx0 = win.tile.x / fs, gy0 = win.tile.y / fs;
+    const int gx1 = std::min(sh.input.width, (win.tile.x + win.tile.width + fs - 1) / fs);
+    const int gy1 = std::min(sh.input.height, (win.tile.y + win.tile.height + fs - 1) / fs);
+    for (int gy = gy0; gy < gy1; ++gy)
+      for (int gx = gx0; gx < gx1; ++gx) {
+        const int x0 = std::clamp(2 * gx - ox, 0, prev.width - 1), y0 = std::clamp(2 * gy - oy, 0, prev.height - 1);
+        const int x1 = std::min(x0 + 1, prev.width - 1), y1 = std::min(y0 + 1, prev.height - 1);
+        const float *a = prev.pixel(x0, y0), *b = prev.pixel(x1, y0), *c = prev.pixel(x0, y1), *e = prev.pixel(x1, y1);
+        float* d = sh.input.pixel(gx, gy);
+        for (int ch = 0; ch < C; ++ch) d[ch] = 0.25f * (a[ch] + b[ch] + c[ch] + e[ch]);
+      }
+    return;
   }
 
   // The reduced-resolution levels, read bilinearly, in one pass: only pixels whose σ lies
@@ -327,19 +392,30 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
       int i0, i1;
       float t;
     };
-    auto taps_of = [](int full, int f, int size) {
+    // `offset`: the window's corner in the image the level was made for (shared levels).
+    auto taps_of = [](int full, int f, int size, int offset) {
       std::vector<Tap> taps(static_cast<std::size_t>(full));
       for (int x = 0; x < full; ++x) {
-        const float fx = (x + 0.5f) / f - 0.5f;
+        const float fx = (float(offset + x) + 0.5f) / f - 0.5f;
         const int x0 = std::clamp(int(std::floor(fx)), 0, size - 1);
         taps[std::size_t(x)] = Tap{x0, std::min(x0 + 1, size - 1), std::clamp(fx - x0, 0.0f, 1.0f)};
       }
       return taps;
     };
     std::vector<std::vector<Tap>> xtaps(s.size()), ytaps(s.size());
+    // Level j: this image's own, or from `first` on the shared one (it may end before s does
+    // only if a window's σ exceeds every σ of pass 1: those pixels then stop at its last level).
+    auto level = [&](std::size_t j) -> const Image* {
+      if (int(j) < first) return &levels_[j];
+      const std::size_t i = j - std::size_t(first);
+      return i < win.from->levels.size() ? &win.from->levels[i] : nullptr;
+    };
     for (std::size_t j = first_reduced; j < s.size(); ++j) {
-      xtaps[j] = taps_of(W, f[j], levels_[j].width);
-      ytaps[j] = taps_of(H, f[j], levels_[j].height);
+      const Image* L = level(j);
+      if (L == nullptr) continue;
+      const bool shared = int(j) >= first;
+      xtaps[j] = taps_of(W, f[j], L->width, shared ? win.x : 0);
+      ytaps[j] = taps_of(H, f[j], L->height, shared ? win.y : 0);
     }
     rows(pool, H, [&](int y0, int y1) {
       for (int y = y0; y < y1; ++y) {
@@ -353,7 +429,9 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
             if (j < first_reduced || j >= s.size()) continue;
             const float w = hat_weight(pos[x], float(j));
             if (w == 0.0f) continue;
-            const Image& L = levels_[j];
+            const Image* Lp = level(j);
+            if (Lp == nullptr) continue;
+            const Image& L = *Lp;
             const Tap tx = xtaps[j][std::size_t(x)], ty = ytaps[j][std::size_t(y)];
             const float *a = L.pixel(tx.i0, ty.i0), *b = L.pixel(tx.i1, ty.i0);
             const float *c = L.pixel(tx.i0, ty.i1), *d = L.pixel(tx.i1, ty.i1);

@@ -11,6 +11,13 @@
 
 namespace dcshape {
 
+/// A rectangle of an image's pixels: columns x … x + width − 1, rows y … y + height − 1.
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+  friend bool operator==(const PixelRect&, const PixelRect&) = default;
+};
+
 /// width × height pixels, `channels` floats each, row-major from the top-left pixel.
 /// Colour values are in [0, 1].
 struct Image {

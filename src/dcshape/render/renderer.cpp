@@ -284,8 +284,11 @@ Status Renderer::render_into(const Document& doc, const RenderOptions& options, 
   if (Status s = solve_frame(doc, options); !s) return s;
   if (cancelled(options)) return stop_cancelled();
   const auto t3 = std::chrono::steady_clock::now();
+  BlurWindow bw = options.blur_window;
+  bw.x = frame_window_.x;
+  bw.y = frame_window_.y;
   compose_image(system_, solution_, options.antialias ? &coverage_ : nullptr,
-                options.blur ? &blur_ : nullptr, pool_.get(), out, sigma_);
+                options.blur ? &blur_ : nullptr, pool_.get(), out, sigma_, bw);
   stats_.finish_ms = ms_since(t3);
   stats_.total_ms = ms_since(t0);
   return Status::success();
@@ -382,7 +385,8 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
 }
 
 void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCoverage* cov,
-                   VariableBlur* blurrer, ThreadPool* pool, Image& img, std::vector<float>& sigma) {
+                   VariableBlur* blurrer, ThreadPool* pool, Image& img, std::vector<float>& sigma,
+                   const BlurWindow& bw) {
   const bool blur = blurrer != nullptr;
   const int W = sys.width, H = sys.height;
   if (img.width != W || img.height != H || img.channels != 3) img = Image(W, H, 3, pool);
@@ -411,7 +415,7 @@ void compose_image(const GridSystem& sys, const std::vector<f4>& u, const EdgeCo
     pool->parallel_for(H, compose_rows);
   else
     compose_rows(0, H);
-  if (blur) blurrer->apply(img, sigma, pool);
+  if (blur) blurrer->apply(img, sigma, pool, bw);
 }
 
 }  // namespace dcshape

@@ -22,13 +22,6 @@ namespace dcshape {
 
 class WindowRenderer;
 
-/// A rectangle of an image's pixels: columns x … x + width − 1, rows y … y + height − 1.
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-  bool empty() const { return width <= 0 || height <= 0; }
-  friend bool operator==(const PixelRect&, const PixelRect&) = default;
-};
-
 /// What lies around a window of a larger image: the solution of a render of the same document
 /// that covers the window and a pixel beyond it, usually at a coarser resolution. A window
 /// render takes the colour (and σ) just outside its edges from it, as Dirichlet values, and
@@ -111,6 +104,15 @@ struct RenderOptions {
   /// coarsest level is reused as it is, not solved again (the tiles of one export, a view that
   /// only pans). Every window then depends on its own place alone, whatever was rendered before.
   bool window_reuse_base = false;
+  /// The tiles of a poster (render_in_tiles): the blur stack's coarse levels (σ ≥ 32 px) made
+  /// once for the whole image, so that a tile holds only the finer levels' reach (about 66 px)
+  /// around it. With `blur_into`, a window render only adds its part of their input (pass 1;
+  /// the image it returns is not the final one); with `blur_from`, it reads them (pass 2).
+  SharedBlurLevels* blur_into = nullptr;
+  const SharedBlurLevels* blur_from = nullptr;
+  /// Set by WindowRenderer for its finest level: what compose_image's blur does (its x, y are
+  /// the grid's corner, filled in by the renderer). Leave it empty.
+  BlurWindow blur_window;
   MultigridOptions solver;
   RasterOptions raster;    ///< width/height/scale/offset here are ignored (taken from above)
 };
@@ -222,10 +224,11 @@ class Renderer {
 };
 
 /// Composes the final image from a solution into `out` (resized to width × height × 3):
-/// anti-aliased edges (if `coverage`), then the blur (if `blur`). `solution` is in the padded
-/// layout of `system`; `sigma` is scratch space (width·height floats when blurring).
+/// anti-aliased edges (if `coverage`), then the blur (if `blur`; `blur_window` for a window
+/// whose coarse blur levels are shared). `solution` is in the padded layout of `system`;
+/// `sigma` is scratch space (width·height floats when blurring).
 void compose_image(const GridSystem& system, const std::vector<f4>& solution,
                    const EdgeCoverage* coverage, VariableBlur* blur, ThreadPool* pool, Image& out,
-                   std::vector<float>& sigma);
+                   std::vector<float>& sigma, const BlurWindow& blur_window = {});
 
 }  // namespace dcshape

@@ -27,24 +27,54 @@ Status render_in_tiles(const Document& doc, const RenderOptions& options, int ti
   if (band_begin < 0 || band_end > bands || band_begin >= band_end)
     return Error{"no bands " + std::to_string(band_begin) + "…" + std::to_string(band_end) + " in an image of " +
                  std::to_string(bands)};
+  // Blur levels above σ = 16 px reach far (3 σ): when the image has them, they are made once
+  // for the whole image from every tile's level 16 (pass 1), and each tile then reads them
+  // (pass 2), so that a tile holds only the finer levels' reach. The largest σ of the image is
+  // at most its largest blur stop's (the diffused σ keeps within its boundary values).
+  double max_stop = 0.0;
+  for (const Path& p : doc.paths)
+    for (const BlurStop& s : p.blur) max_stop = std::max(max_stop, s.sigma);
+  const double blur_scale = 0.5 * (double(W) / std::max(1, doc.width) + double(H) / std::max(1, doc.height));
+  SharedBlurLevels shared;
+  const bool share = options.blur && max_stop * blur_scale > blur_level_sigma(shared.first - 1);
+  Image part;
+  bool base_solved = false;  // the coarsest level is solved for the first tile, then kept
+  auto each_tile = [&](int b0, int b1, const std::function<Status(int x0, int y0, const Image& part)>& done) -> Status {
+    for (int b = b0; b < b1; ++b) {
+      const int y0 = b * tile, h = std::min(tile, H - y0);
+      for (int x0 = 0; x0 < W; x0 += tile) {
+        RenderOptions o = options;
+        o.window = PixelRect{x0, y0, std::min(tile, W - x0), h};
+        o.window_reuse_base = base_solved;
+        o.blur_into = share && !shared.input.data.empty() ? &shared : nullptr;
+        o.blur_from = share && !shared.levels.empty() ? &shared : nullptr;
+        if (Status s = renderer.render_into(doc, o, part); !s) return s;
+        base_solved = true;
+        if (Status s = done(x0, y0, part); !s) return s;
+      }
+    }
+    return Status::success();
+  };
+  if (share) {
+    shared.start(W, H, &renderer.pool());
+    if (Status s = each_tile(0, bands, [](int, int, const Image&) { return Status::success(); }); !s) return s;
+    shared.finish(&renderer.pool());
+  }
   Image8 band;
   band.width = W;
   band.channels = 3;
-  Image part;
   for (int b = band_begin; b < band_end; ++b) {
     const int y0 = b * tile, h = std::min(tile, H - y0);
     band.height = h;
     band.data.assign(std::size_t(W) * h * 3, 0);
-    for (int x0 = 0; x0 < W; x0 += tile) {
-      RenderOptions o = options;
-      o.window = PixelRect{x0, y0, std::min(tile, W - x0), h};
-      o.window_reuse_base = b > band_begin || x0 > 0;  // solved for the first tile, then kept
-      if (Status s = renderer.render_into(doc, o, part); !s) return s;
-      const Image8 rgb = to_rgb8(part, &renderer.pool());
+    Status st = each_tile(b, b + 1, [&](int x0, int, const Image& img) {
+      const Image8 rgb = to_rgb8(img, &renderer.pool());
       for (int y = 0; y < h; ++y)
         std::memcpy(&band.data[(std::size_t(y) * W + x0) * 3], &rgb.data[std::size_t(y) * rgb.width * 3],
                     std::size_t(rgb.width) * 3);
-    }
+      return Status::success();
+    });
+    if (!st) return st;
     if (Status s = sink(y0, band); !s) return s;
   }
   return Status::success();

@@ -79,6 +79,10 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
     o.height = sizes[std::size_t(k)].second;
     o.window = PixelRect{};
     o.surroundings = nullptr;
+    o.blur_into = nullptr;
+    o.blur_from = nullptr;
+    // The level that makes the image: its blur shares the coarse levels, if given.
+    o.blur_window = k + 1 == n ? BlurWindow{0, 0, options.blur_into, T, options.blur_from} : BlurWindow{};
     if (k + 1 < n) o.solver.on_iteration = nullptr;  // progress lines follow the finest level
     return o;
   };
@@ -96,7 +100,7 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
   const auto tb = std::chrono::steady_clock::now();
   RenderOptions base = level_options(0);
   Renderer& coarse = *renderers_[0];
-  const bool reuse = options.window_reuse_base && coarse.system().width == sizes[0].first &&
+  const bool reuse = options.window_reuse_base && (n > 1 || options.blur_into == nullptr) && coarse.system().width == sizes[0].first &&
                      coarse.system().height == sizes[0].second &&
                      coarse.solution().size() == coarse.system().padded_size() &&
                      (n > 1 || (level_image_.width == sizes[0].first && level_image_.height == sizes[0].second));
@@ -118,7 +122,14 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
     const double qx = double(FW) / bw, qy = double(FH) / bh, to_fine = double(FW + FH) / double(bw + bh);
     const GridSystem& bs = coarse.system();
     const std::vector<f4>& bu = coarse.solution();
-    int reach_l = 0, reach_r = 0, reach_t = 0, reach_b = 0, align = 1;
+    // Shared coarse blur levels (a poster's tiles): this window holds only the finer levels'
+    // reach, and its corner sits on the first shared level's grid.
+    const bool shared = options.blur_into != nullptr || options.blur_from != nullptr;
+    const int shared_first = options.blur_into != nullptr ? options.blur_into->first
+                             : shared                     ? options.blur_from->first
+                                                          : 0;
+    int reach_l = 0, reach_r = 0, reach_t = 0, reach_b = 0;
+    int align = shared ? blur_level_factor(shared_first) : 1;
     for (int y = tb_window.y; options.blur && y < tb_window.y + tb_window.height; ++y)
       for (int x = tb_window.x; x < tb_window.x + tb_window.width; ++x) {
         float sg = 0.0f;
@@ -126,7 +137,9 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
           for (int dx = -1; dx <= 1; ++dx)
             sg = std::max(sg, bu[bs.index(std::clamp(x + dx, 0, bw - 1), std::clamp(y + dy, 0, bh - 1))][3]);
         int a = 1;
-        const int need = blur_reach(1.1 * sg * to_fine + 0.5, &a);
+        double sigma = 1.1 * sg * to_fine + 0.5;
+        if (shared) sigma = std::min(sigma, blur_level_sigma(shared_first - 1));  // the rest is shared
+        const int need = blur_reach(sigma, &a);
         if (need == 0) continue;
         align = std::max(align, a);
         const double fx0 = x * qx, fx1 = (x + 1) * qx, fy0 = y * qy, fy1 = (y + 1) * qy;
