@@ -121,3 +121,39 @@ TEST(XmlFuzzRegression, ManySkippedElementsTakeLinearTime) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// The writer left out every kept attribute named like a junction attribute, on any element: a
+// <curve> with dcshape_junctions (the root's name) lost it at the first save, so that the
+// document read back differed (found by fuzz/scene_xml_fuzz.cpp). Names are now left out only
+// where the writer writes them itself.
+TEST(XmlFuzzRegression, JunctionNamesOnTheOtherElementSurviveASave) {
+  const std::string text = replaced(replaced(testing::kOneCurve, R"(lifetime="32")", R"(lifetime="32" dcshape_junctions="13")"),
+                                    "<curve_set ", R"(<curve_set dcshape_start="4" )");
+  const Document first = read_regression_case(text);
+  ASSERT_EQ(first.paths[0].kept_attributes.size(), 2u);
+  const Document second = read_regression_case(write_curveset_xml(first));
+  EXPECT_EQ(second.paths[0].kept_attributes, first.paths[0].kept_attributes);
+  EXPECT_EQ(second.kept_attributes, first.kept_attributes);
+  EXPECT_EQ(write_curveset_xml(second), write_curveset_xml(first));
+
+  const std::string scene = R"(<!DOCTYPE SceneXML>
+<scene image_width="100" image_height="90">
+ <curve_set nb_curves="1">
+  <curve dcshape_junctions="13"><control_points_set>
+   <control_point x="1" y="2"/><control_point x="3" y="4"/>
+   <control_point x="5" y="6"/><control_point x="7" y="8"/>
+  </control_points_set></curve>
+ </curve_set>
+</scene>
+)";
+  Result<SceneDocument> read = parse_scene_xml(scene, "fuzz.xml");
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  const Document back = read_regression_case(write_curveset_xml(read->document));
+  EXPECT_EQ(back.paths[0].kept_attributes, read->document.paths[0].kept_attributes);
+}
+
+}  // namespace
+}  // namespace dcshape

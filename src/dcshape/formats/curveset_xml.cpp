@@ -676,12 +676,15 @@ void append_attr(std::string& out, std::string_view name, double v) {
 }
 
 // `reserved`: the attributes the writer writes itself on this element; a kept attribute of the
-// same name (which the reader never keeps) would repeat it, which XML forbids.
+// same name (which the reader never keeps) would repeat it, which XML forbids. On a <curve>
+// (`curve`) the junction attributes are written from the structure too; on the root,
+// dcshape_junctions (in `reserved`). A junction name on the other element is kept like any
+// other (the fuzzer found dcshape_junctions on a <curve> dropped by a save).
 void append_kept(std::string& out, const std::vector<KeptAttribute>& kept,
-                 std::initializer_list<std::string_view> reserved) {
+                 std::initializer_list<std::string_view> reserved, bool curve) {
   for (const auto& [name, value] : kept) {
     if (std::find(reserved.begin(), reserved.end(), name) != reserved.end()) continue;
-    if (name == kJunctionsAttribute || is_junction_attribute(name)) continue;  // written from the structure
+    if (curve && is_junction_attribute(name)) continue;  // written from the structure
     out += ' ';
     out += name;
     out += "=\"";
@@ -733,7 +736,7 @@ std::string write_curveset_xml(const Document& doc) {
   append_attr(out, "image_width", doc.width);
   append_attr(out, "image_height", doc.height);
   append_attr(out, "nb_curves", static_cast<double>(doc.paths.size()));
-  append_kept(out, doc.kept_attributes, {"image_width", "image_height", "nb_curves"});
+  append_kept(out, doc.kept_attributes, {"image_width", "image_height", "nb_curves", kJunctionsAttribute}, false);
   // The junction structure, so that the file opens with the junctions the document has
   // (formats/junction_attributes.h).
   out += ' ';
@@ -750,7 +753,7 @@ std::string write_curveset_xml(const Document& doc) {
     append_attr(out, "nb_right_colors", static_cast<double>(p.right_neumann ? 0 : p.right.size()));
     append_attr(out, "nb_blur_points", static_cast<double>(p.blur.size()));
     append_kept(out, p.kept_attributes,
-                {"nb_control_points", "nb_left_colors", "nb_right_colors", "nb_blur_points"});
+                {"nb_control_points", "nb_left_colors", "nb_right_colors", "nb_blur_points"}, true);
     for (const auto& [name, value] : junction_attributes[pi]) {
       out += ' ';
       out += name;
