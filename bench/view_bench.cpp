@@ -6,7 +6,7 @@
 // same view after one path moved by 0.25 px, median of the frames: a drag at that zoom).
 // Baseline in the same run: the whole image at that zoom in one piece (cold and warm), where
 // it fits in memory (≤ 64 Mpx).
-// Poster: poivron at 16384² through `dcshape render --scale 32` (tiles of 1024 px streamed to the
+// Poster: poivron at 16384² through `dcshape render --scale 32` (tiles of 1536 px streamed to the
 // PNG) in a child process: wall time and peak memory; baseline: the 2048² one-piece render.
 //
 // Usage: view_bench [--frames N] [--threads N] [--data DIR] [--no-poster]
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
       const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
       if (!ok) ++failures;
       std::printf("poivron --scale %s (%s): %s %.1f s, peak %.0f MiB\n", scale,
-                  std::string(scale) == "4" ? "2048², one piece: the baseline" : "16384², tiles of 1024 streamed",
+                  std::string(scale) == "4" ? "2048², one piece: the baseline" : "16384², tiles of 1536 streamed",
                   ok ? "" : "FAILED", s, double(u.ru_maxrss) / 1024.0);
       std::fflush(stdout);
     }

@@ -88,7 +88,7 @@ Runner add_render_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a document to PNG (converged Laplace solve, blur)");
   struct Args {
     std::string file, out, window, tiles;
-    int width = 0, height = 0, threads = 0, tile = 1024;
+    int width = 0, height = 0, threads = 0, tile = 1536;
     double scale = 1.0;
     long long max_pixels = 1LL << 30, tile_above = 1LL << 22;
     bool no_blur = false, no_aa = false, json = false;

@@ -173,7 +173,7 @@ void EditorApp::start_export(const std::string& path) {
     if (!size) {
       j->error = size.error().message;
     } else if (double(size->first) * size->second > double(1 << 22)) {
-      constexpr int kTile = 1024;
+      constexpr int kTile = 1536;  // dcshape render --tile's default
       j->width = size->first;
       j->height = size->second;
       j->streamed = true;
