@@ -6,7 +6,6 @@
 #include <iostream>
 
 #include "dcshape/command.h"
-#include "dcshape/render/png_stream.h"
 #include "dcshape/render/renderer.h"
 #include "dcshape/render/tiled_render.h"
 
@@ -57,19 +56,15 @@ int render_tiled(const Args& args, const Document& doc, RenderOptions ro, int W,
     text.push_back({kPartTextKey, std::to_string(y0) + " " + std::to_string(y1 - y0) + " " + std::to_string(W) + " " +
                                       std::to_string(H)});
   Renderer renderer(args.threads);
-  Result<std::unique_ptr<PngStreamWriter>> png = PngStreamWriter::open(args.out, W, y1 - y0, text);
-  if (!png) return fail(png.error());
   int tiles = 0;
-  Status st = render_in_tiles(doc, ro, args.tile, b0, b1, renderer, [&](int first, const Image8& band) {
+  Status st = write_png_in_tiles(doc, ro, args.tile, b0, b1, renderer, args.out, text, [&](int first, int rows) {
     tiles += (W + args.tile - 1) / args.tile;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "\rrendering: rows %d–%d of %d in tiles, %.1f s   ", first, first + band.height - 1, H, s);
+    std::fprintf(stderr, "\rrendering: rows %d–%d of %d in tiles, %.1f s   ", first, first + rows - 1, H, s);
     std::fflush(stderr);
-    return (*png)->write_rows(band, &renderer.pool());
   });
   std::fprintf(stderr, "\n");
   if (!st) return fail(args.file + ": " + st.error().message + " (" + args.out + " was not written)");
-  if (Status s = (*png)->finish(); !s) return fail(s.error());
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (args.json) {
     print_json({{"file", args.file}, {"output", args.out}, {"width", W}, {"height", H}, {"first_row", y0},
@@ -106,7 +101,7 @@ Runner add_render_command(CLI::App& app) {
   cmd->add_option("--window", args->window,
                   "render only this part of the canvas: X,Y,W,H in canvas pixels, at --scale (or --width/--height)");
   cmd->add_option("--tile", args->tile,
-                  "tile size in pixels for an image over --max-pixels (rendered in tiles, streamed to the PNG)")
+                  "tile size in pixels for an image over --tile-above (rendered in tiles, streamed to the PNG)")
       ->capture_default_str()->check(CLI::Range(16, 1 << 16));
   cmd->add_option("--tile-above", args->tile_above,
                   "an image of more pixels than this is rendered in tiles and streamed (bounded memory)")

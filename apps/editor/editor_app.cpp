@@ -13,7 +13,6 @@
 #include "dcshape/formats/document_io.h"
 #include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/scalar_raster.h"
-#include "dcshape/render/png_stream.h"
 #include "dcshape/render/tiled_render.h"
 #include "editor_app.h"
 #include "editor_common.h"
@@ -177,11 +176,7 @@ void EditorApp::start_export(const std::string& path) {
       j->width = size->first;
       j->height = size->second;
       j->streamed = true;
-      Result<std::unique_ptr<PngStreamWriter>> w = PngStreamWriter::open(j->path, size->first, size->second);
-      Status s = w ? render_in_tiles(doc, ro, kTile, 0, tile_band_count(size->second, kTile), r,
-                                     [&](int, const Image8& band) { return (*w)->write_rows(band, &r.pool()); })
-                   : Status(w.error());
-      if (s) s = (*w)->finish();
+      Status s = write_png_in_tiles(doc, ro, kTile, 0, tile_band_count(size->second, kTile), r, j->path);
       if (!s) j->error = s.error().message;
     } else {
       RenderOptions one = ro;

@@ -315,7 +315,7 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
   while (s.back() < smax || (win.into != nullptr && int(s.size()) < first)) s.push_back(s.back() * 2.0f);
   if (win.into != nullptr) s.resize(std::size_t(first));
   std::vector<int> f(s.size(), 1);
-  for (std::size_t k = 1; k < s.size(); ++k) f[k] = s[k] >= 4.0f ? f[k - 1] * 2 : 1;
+  for (std::size_t k = 1; k < s.size(); ++k) f[k] = blur_level_factor(int(k));
 
   // levels_[k] holds reduced-resolution level k; full-resolution levels live in `img` itself,
   // one after the other.

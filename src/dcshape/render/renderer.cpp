@@ -76,6 +76,14 @@ f4 Surroundings::at(double i, double j) const {
   return v;
 }
 
+Status check_window(PixelRect w, int image_width, int image_height) {
+  if (!w.empty() && w.x >= 0 && w.y >= 0 && w.x + w.width <= image_width && w.y + w.height <= image_height)
+    return Status::success();
+  return Error{"render window " + std::to_string(w.width) + " × " + std::to_string(w.height) + " at (" +
+               std::to_string(w.x) + ", " + std::to_string(w.y) + ") is not inside the " +
+               std::to_string(image_width) + " × " + std::to_string(image_height) + " image"};
+}
+
 Renderer::Renderer(int threads) : pool_(std::make_shared<ThreadPool>(threads)) {}
 Renderer::Renderer(std::shared_ptr<ThreadPool> pool) : pool_(std::move(pool)) {}
 
@@ -92,29 +100,18 @@ void Renderer::cascade_initial_guess(const Document& doc, const RenderOptions& o
   // its own cascade's) is free again before the fine solve allocates its work vectors.
   std::unique_ptr<Renderer> coarse = std::make_unique<Renderer>(pool_);
   if (!coarse->solve_frame(doc, half)) return;  // no guess: the fine solve starts cold
-  // Bilinear upsampling of the half-size solution (padded layouts); σ is in output pixels, so
-  // it doubles with the size.
+  // Bilinear upsampling of the half-size solution (a window's surroundings, covering the whole
+  // image); σ is in output pixels, so it doubles with the size.
   const GridSystem& cs = coarse->system_;
-  const std::vector<f4>& cu = coarse->solution_;
-  const float sx = float(cs.width) / W, sy = float(cs.height) / H;
-  const f4 scale{1.0f, 1.0f, 1.0f, 1.0f / std::sqrt(sx * sy)};
-  assign_big(solution_, system_.padded_size(), f4{0, 0, 0, 0}, pool_.get());
-  auto upsample_rows = [&](std::int64_t ya, std::int64_t yb) {
-    for (int y = int(ya); y < int(yb); ++y) {
-      const float fy = std::clamp((y + 0.5f) * sy - 0.5f, 0.0f, float(cs.height - 1));
-      const int y0 = int(fy), y1 = std::min(y0 + 1, cs.height - 1);
-      const float ty = fy - y0;
-      for (int x = 0; x < W; ++x) {
-        const float fx = std::clamp((x + 0.5f) * sx - 0.5f, 0.0f, float(cs.width - 1));
-        const int x0 = int(fx), x1 = std::min(x0 + 1, cs.width - 1);
-        const float tx = fx - x0;
-        const f4 top = cu[cs.index(x0, y0)] + tx * (cu[cs.index(x1, y0)] - cu[cs.index(x0, y0)]);
-        const f4 bottom = cu[cs.index(x0, y1)] + tx * (cu[cs.index(x1, y1)] - cu[cs.index(x0, y1)]);
-        solution_[system_.index(x, y)] = scale * (top + ty * (bottom - top));
-      }
-    }
-  };
-  pool_->parallel_for(H, upsample_rows);
+  Surroundings around;
+  around.system = &cs;
+  around.solution = &coarse->solution_;
+  around.ax = double(cs.width) / W;
+  around.bx = 0.5 * around.ax - 0.5;
+  around.ay = double(cs.height) / H;
+  around.by = 0.5 * around.ay - 0.5;
+  around.sigma_factor = float(1.0 / std::sqrt(around.ax * around.ay));
+  guess_from_surroundings(around);
 }
 Renderer::~Renderer() = default;
 
@@ -302,10 +299,7 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   if (Status ok = check_renderable(doc); !ok) return ok;
   const auto [FW, FH] = *size;
   const PixelRect win = options.window.empty() ? PixelRect{0, 0, FW, FH} : options.window;
-  if (win.x < 0 || win.y < 0 || win.x + win.width > FW || win.y + win.height > FH)
-    return Error{"render window " + std::to_string(win.width) + " × " + std::to_string(win.height) + " at (" +
-                 std::to_string(win.x) + ", " + std::to_string(win.y) + ") is not inside the " +
-                 std::to_string(FW) + " × " + std::to_string(FH) + " image"};
+  if (Status ok = check_window(win, FW, FH); !ok) return ok;
   const bool has_edges = win.x > 0 || win.y > 0 || win.x + win.width < FW || win.y + win.height < FH;
   if (has_edges && options.surroundings == nullptr)
     return Error{"a window's solve needs the colours around it (RenderOptions::surroundings)"};

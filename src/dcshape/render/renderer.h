@@ -23,14 +23,14 @@ namespace dcshape {
 class WindowRenderer;
 
 /// What lies around a window of a larger image: the solution of a render of the same document
-/// that covers the window and a pixel beyond it, usually at a coarser resolution. A window
-/// render takes the colour (and σ) just outside its edges from it, as Dirichlet values, and
-/// starts its solve from it.
+/// that covers the window, usually at a coarser resolution. A window render takes the colour
+/// (and σ) of its outermost ring of pixels from it, as Dirichlet values, and starts its solve
+/// from it (so does a large render's cascade, from its half-size render).
 struct Surroundings {
   const GridSystem* system = nullptr;         ///< the covering render's grid
   const std::vector<f4>* solution = nullptr;  ///< its solution, padded layout of `system`
-  /// The window grid's pixel centre (i, j) (0-based pixel indices; i = −1 is the column just
-  /// left of the window) lies at (ax·i + bx, ay·j + by) in `system`'s pixel indices.
+  /// The window grid's pixel centre (i, j) (0-based pixel indices of the window's grid) lies at
+  /// (ax·i + bx, ay·j + by) in `system`'s pixel indices.
   double ax = 1, bx = 0, ay = 1, by = 0;
   float sigma_factor = 1.0f;  ///< σ in the window's pixels = σ there × this
   /// The covering solution at window pixel (i, j): bilinear, clamped to the covering grid.
@@ -136,6 +136,9 @@ Status check_renderable(const Document& doc);
 
 /// The message of a render stopped through RenderOptions::cancel.
 inline constexpr const char* kRenderCancelled = "render cancelled";
+
+/// An Error naming the window unless `window` is non-empty and inside an image of that size.
+Status check_window(PixelRect window, int image_width, int image_height);
 
 /// The largest image side accepted (a window's whole image too): pixel indices stay in int.
 inline constexpr int kMaxImageSide = 1 << 24;

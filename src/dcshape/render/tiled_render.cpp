@@ -14,6 +14,20 @@
 
 namespace dcshape {
 
+namespace {
+
+// Tiles of at least 16 pixels, and bands [band_begin, band_end) of an image `height` rows high.
+Status check_bands(int height, int tile, int band_begin, int band_end) {
+  if (tile < 16) return Error{"tiles must be at least 16 pixels wide (got " + std::to_string(tile) + ")"};
+  const int bands = tile_band_count(height, tile);
+  if (band_begin < 0 || band_end > bands || band_begin >= band_end)
+    return Error{"no bands " + std::to_string(band_begin) + "…" + std::to_string(band_end) + " in an image of " +
+                 std::to_string(bands)};
+  return Status::success();
+}
+
+}  // namespace
+
 Status render_in_tiles(const Document& doc, const RenderOptions& options, int tile, int band_begin, int band_end,
                        Renderer& renderer, const std::function<Status(int, const Image8&)>& sink) {
   RenderOptions whole = options;
@@ -22,11 +36,8 @@ Status render_in_tiles(const Document& doc, const RenderOptions& options, int ti
   Result<std::pair<int, int>> size = output_size(doc, whole);
   if (!size) return size.error();
   const auto [W, H] = *size;
-  if (tile < 16) return Error{"tiles must be at least 16 pixels wide (got " + std::to_string(tile) + ")"};
+  if (Status ok = check_bands(H, tile, band_begin, band_end); !ok) return ok;
   const int bands = tile_band_count(H, tile);
-  if (band_begin < 0 || band_end > bands || band_begin >= band_end)
-    return Error{"no bands " + std::to_string(band_begin) + "…" + std::to_string(band_end) + " in an image of " +
-                 std::to_string(bands)};
   // Blur levels above σ = 16 px reach far (3 σ): when the image has them, they are made once
   // for the whole image from every tile's level 16 (pass 1), and each tile then reads them
   // (pass 2), so that a tile holds only the finer levels' reach. The largest σ of the image is
@@ -78,6 +89,29 @@ Status render_in_tiles(const Document& doc, const RenderOptions& options, int ti
     if (Status s = sink(y0, band); !s) return s;
   }
   return Status::success();
+}
+
+Status write_png_in_tiles(const Document& doc, const RenderOptions& options, int tile, int band_begin, int band_end,
+                          Renderer& renderer, const std::string& path,
+                          const std::vector<std::pair<std::string, std::string>>& text,
+                          const std::function<void(int, int)>& progress) {
+  RenderOptions whole = options;
+  whole.window = PixelRect{};
+  whole.max_pixels = std::numeric_limits<long long>::max();
+  Result<std::pair<int, int>> size = output_size(doc, whole);
+  if (!size) return size.error();
+  const auto [W, H] = *size;
+  if (Status ok = check_bands(H, tile, band_begin, band_end); !ok) return ok;
+  const int y0 = band_begin * tile, y1 = std::min(H, band_end * tile);
+  Result<std::unique_ptr<PngStreamWriter>> png = PngStreamWriter::open(path, W, y1 - y0, text);
+  if (!png) return png.error();
+  Status st = render_in_tiles(doc, options, tile, band_begin, band_end, renderer, [&](int first, const Image8& band) {
+    Status s = (*png)->write_rows(band, &renderer.pool());
+    if (s && progress) progress(first, band.height);
+    return s;
+  });
+  if (!st) return st;
+  return (*png)->finish();
 }
 
 namespace {

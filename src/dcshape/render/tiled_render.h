@@ -26,6 +26,14 @@ Status render_in_tiles(const Document& doc, const RenderOptions& options, int ti
                        int band_end, Renderer& renderer,
                        const std::function<Status(int first_row, const Image8& band)>& sink);
 
+/// render_in_tiles streamed to a PNG at `path` (written atomically: the file appears when its
+/// last row is written, and a failure leaves no file) holding those rows, with `text` as tEXt
+/// chunks. `progress` (if given) is told each band's first row and height once it is written.
+Status write_png_in_tiles(const Document& doc, const RenderOptions& options, int tile, int band_begin,
+                          int band_end, Renderer& renderer, const std::string& path,
+                          const std::vector<std::pair<std::string, std::string>>& text = {},
+                          const std::function<void(int first_row, int rows)>& progress = {});
+
 /// The tEXt key of a part PNG: its value is "first_row row_count image_width image_height".
 inline constexpr const char* kPartTextKey = "dcshape-part";
 

@@ -54,10 +54,7 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
   if (!size) return size.error();
   const auto [FW, FH] = *size;
   const PixelRect T = options.window;
-  if (T.empty() || T.x < 0 || T.y < 0 || T.x + T.width > FW || T.y + T.height > FH)
-    return Error{"render window " + std::to_string(T.width) + " × " + std::to_string(T.height) + " at (" +
-                 std::to_string(T.x) + ", " + std::to_string(T.y) + ") is not inside the " +
-                 std::to_string(FW) + " × " + std::to_string(FH) + " image"};
+  if (Status ok = check_window(T, FW, FH); !ok) return ok;
   const int ratio = std::max(2, options.window_ratio);
   const int margin = std::max(2, options.window_margin);
 
