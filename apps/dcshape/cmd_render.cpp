@@ -26,9 +26,7 @@ Result<PixelRect> window_pixels(const Document& doc, const RenderOptions& ro, co
   if (v[0] < 0 || v[1] < 0 || v[0] + v[2] > doc.width + 1e-9 || v[1] + v[3] > doc.height + 1e-9)
     return Error{"the window must lie inside the " + std::to_string(doc.width) + " × " +
                  std::to_string(doc.height) + " canvas"};
-  RenderOptions whole = ro;
-  whole.max_pixels = std::numeric_limits<long long>::max();
-  Result<std::pair<int, int>> size = output_size(doc, whole);
+  Result<std::pair<int, int>> size = whole_image_size(doc, ro);
   if (!size) return size.error();
   const double sx = double(size->first) / std::max(1, doc.width), sy = double(size->second) / std::max(1, doc.height);
   const int x0 = int(std::lround(v[0] * sx)), y0 = int(std::lround(v[1] * sy));

@@ -17,6 +17,19 @@ namespace {
 using testing::kOneCurve;
 using testing::replaced;
 
+// A 100 × 90 SceneXML scene of one four-point curve, with these attributes on <curve_set> and
+// (each with its leading space) on <curve>.
+std::string one_curve_scene(const std::string& curve_set_attributes, const std::string& curve_attributes) {
+  return "<!DOCTYPE SceneXML>\n<scene image_width=\"100\" image_height=\"90\">\n <curve_set " + curve_set_attributes +
+         ">\n  <curve" + curve_attributes + R"(><control_points_set>
+   <control_point x="1" y="2"/><control_point x="3" y="4"/>
+   <control_point x="5" y="6"/><control_point x="7" y="8"/>
+  </control_points_set></curve>
+ </curve_set>
+</scene>
+)";
+}
+
 Document read_regression_case(const std::string& text) {
   Result<Document> r = parse_curveset_xml(text, "fuzz.xml");
   EXPECT_TRUE(r.ok()) << r.error().message;
@@ -42,16 +55,7 @@ TEST(XmlFuzzRegression, KeptElementWithEscapedWhitespaceSurvivesEverySave) {
 // written from the scene then had image_width and image_height twice on its root, which XML
 // forbids (the reader itself did not notice, and read back a different document).
 TEST(XmlFuzzRegression, SceneCurveSetCanvasAttributesAreNotWrittenTwice) {
-  const std::string scene = R"(<!DOCTYPE SceneXML>
-<scene image_width="100" image_height="90">
- <curve_set nb_curves="1" image_width="7" image_height="8" author="me">
-  <curve><control_points_set>
-   <control_point x="1" y="2"/><control_point x="3" y="4"/>
-   <control_point x="5" y="6"/><control_point x="7" y="8"/>
-  </control_points_set></curve>
- </curve_set>
-</scene>
-)";
+  const std::string scene = one_curve_scene(R"(nb_curves="1" image_width="7" image_height="8" author="me")", "");
   Result<SceneDocument> read = parse_scene_xml(scene, "fuzz.xml");
   ASSERT_TRUE(read.ok()) << read.error().message;
   EXPECT_EQ(read->document.kept_attributes, (std::vector<KeptAttribute>{{"author", "me"}}));
@@ -139,16 +143,7 @@ TEST(XmlFuzzRegression, JunctionNamesOnTheOtherElementSurviveASave) {
   EXPECT_EQ(second.kept_attributes, first.kept_attributes);
   EXPECT_EQ(write_curveset_xml(second), write_curveset_xml(first));
 
-  const std::string scene = R"(<!DOCTYPE SceneXML>
-<scene image_width="100" image_height="90">
- <curve_set nb_curves="1">
-  <curve dcshape_junctions="13"><control_points_set>
-   <control_point x="1" y="2"/><control_point x="3" y="4"/>
-   <control_point x="5" y="6"/><control_point x="7" y="8"/>
-  </control_points_set></curve>
- </curve_set>
-</scene>
-)";
+  const std::string scene = one_curve_scene(R"(nb_curves="1")", R"( dcshape_junctions="13")");
   Result<SceneDocument> read = parse_scene_xml(scene, "fuzz.xml");
   ASSERT_TRUE(read.ok()) << read.error().message;
   const Document back = read_regression_case(write_curveset_xml(read->document));

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "dcshape/render/blur.h"
@@ -45,6 +46,13 @@ Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions
                  " exceeds the limit of " + std::to_string(o.max_pixels) +
                  " pixels; it can be raised with RenderOptions::max_pixels (dcshape render --max-pixels)"};
   return std::pair<int, int>{int(w), int(h)};
+}
+
+Result<std::pair<int, int>> whole_image_size(const Document& doc, const RenderOptions& options) {
+  RenderOptions whole = options;
+  whole.window = PixelRect{};
+  whole.max_pixels = std::numeric_limits<long long>::max();
+  return output_size(doc, whole);
 }
 
 Status check_renderable(const Document& doc) {

@@ -147,6 +147,11 @@ inline constexpr int kMaxImageSide = 1 << 24;
 /// or an Error if too large: over max_pixels (a window: its own pixels) or kMaxImageSide.
 Result<std::pair<int, int>> output_size(const Document& doc, const RenderOptions& options);
 
+/// The whole image's size for `doc` under `options` (its width, height or scale), whatever its
+/// window and max_pixels: what a tiled render or a window cuts up. An Error only past
+/// kMaxImageSide or for a bad scale.
+Result<std::pair<int, int>> whole_image_size(const Document& doc, const RenderOptions& options);
+
 class Renderer {
  public:
   /// threads ≤ 0: all hardware threads.

@@ -30,10 +30,7 @@ Status check_bands(int height, int tile, int band_begin, int band_end) {
 
 Status render_in_tiles(const Document& doc, const RenderOptions& options, int tile, int band_begin, int band_end,
                        Renderer& renderer, const std::function<Status(int, const Image8&)>& sink) {
-  RenderOptions whole = options;
-  whole.window = PixelRect{};
-  whole.max_pixels = std::numeric_limits<long long>::max();
-  Result<std::pair<int, int>> size = output_size(doc, whole);
+  Result<std::pair<int, int>> size = whole_image_size(doc, options);
   if (!size) return size.error();
   const auto [W, H] = *size;
   if (Status ok = check_bands(H, tile, band_begin, band_end); !ok) return ok;
@@ -95,10 +92,7 @@ Status write_png_in_tiles(const Document& doc, const RenderOptions& options, int
                           Renderer& renderer, const std::string& path,
                           const std::vector<std::pair<std::string, std::string>>& text,
                           const std::function<void(int, int)>& progress) {
-  RenderOptions whole = options;
-  whole.window = PixelRect{};
-  whole.max_pixels = std::numeric_limits<long long>::max();
-  Result<std::pair<int, int>> size = output_size(doc, whole);
+  Result<std::pair<int, int>> size = whole_image_size(doc, options);
   if (!size) return size.error();
   const auto [W, H] = *size;
   if (Status ok = check_bands(H, tile, band_begin, band_end); !ok) return ok;
