@@ -3,7 +3,7 @@
 // Views: a 1280 × 800 window of the image at zoom Z (the canvas at Z× resolution), centred on
 // the canvas, on poivron and roses, for Z = 1, 4, 8, 16: cold (the first render at this zoom,
 // in a renderer that has rendered the canvas at 1× before: what a zoom costs) and warm (the
-// same view after one path moved by 0.25 px, median of the frames: a drag at that zoom).
+// same view after one path moved by 0.25 px, median and worst of the frames: a drag at that zoom).
 // Baseline in the same run: the whole image at that zoom in one piece (cold and warm), where
 // it fits in memory (≤ 64 Mpx).
 // Poster: poivron at 16384² through `dcshape render --scale 32` (tiles of 1536 px streamed to the
@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +32,7 @@ using namespace dcshape::bench;
 namespace {
 
 struct Figures {
-  double cold_ms = -1, warm_ms = -1;
+  double cold_ms = -1, warm_ms = -1, warm_max_ms = -1;
   int warm_iterations = 0;
 };
 
@@ -56,12 +57,13 @@ Figures measure(const Document& doc0, const RenderOptions& o, int frames, int th
     iterations += r.stats().solve.iterations;
   }
   f.warm_ms = median(warm);
+  f.warm_max_ms = *std::max_element(warm.begin(), warm.end());
   f.warm_iterations = int(std::lround(iterations / std::max(1, frames)));
   return f;
 }
 
 struct Row {
-  double view_cold, view_warm, whole_cold, whole_warm, peak_mb;
+  double view_cold, view_warm, view_warm_max, whole_cold, whole_warm, peak_mb;
   int view_iterations;
 };
 
@@ -83,10 +85,10 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("view_bench: machine %s, %d threads, %s build\n", machine_name().c_str(), threads, kBuildType);
-  std::printf("Views of 1280 x 800 pixels centred on the canvas; warm: median of %d frames, one path moved 0.25 px each.\n\n",
+  std::printf("Views of 1280 x 800 pixels centred on the canvas; warm: median and worst of %d frames, one path moved 0.25 px each.\n\n",
               frames);
-  std::printf("| file | zoom | view cold ms | view warm ms (iterations) | whole image | whole cold ms | whole warm ms |\n"
-              "|---|---|---|---|---|---|---|\n");
+  std::printf("| file | zoom | view cold ms | view warm ms (iterations) | worst warm ms | whole image | whole cold ms | whole warm ms |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   int failures = 0;
   for (const char* name : {"poivron", "roses"}) {
     Result<LoadedDocument> loaded = load_document(data + "/examples/" + name + ".xml");
@@ -110,6 +112,7 @@ int main(int argc, char** argv) {
         const Figures v = measure(doc, view, frames, threads);
         r.view_cold = v.cold_ms;
         r.view_warm = v.warm_ms;
+        r.view_warm_max = v.warm_max_ms;
         r.view_iterations = v.warm_iterations;
         const Figures b = fits ? measure(doc, whole, std::min(frames, 3), threads) : Figures{};
         r.whole_cold = b.cold_ms;
@@ -126,8 +129,8 @@ int main(int argc, char** argv) {
         std::snprintf(wc, sizeof wc, "%.0f", row->whole_cold);
         std::snprintf(ww, sizeof ww, "%.1f", row->whole_warm);
       }
-      std::printf("| %s | %d× | %.0f | %.1f (%d) | %d × %d | %s | %s |\n", name, zoom, row->view_cold, row->view_warm,
-                  row->view_iterations, FW, FH, wc, ww);
+      std::printf("| %s | %d× | %.0f | %.1f (%d) | %.1f | %d × %d | %s | %s |\n", name, zoom, row->view_cold, row->view_warm,
+                  row->view_iterations, row->view_warm_max, FW, FH, wc, ww);
       std::fflush(stdout);
     }
   }

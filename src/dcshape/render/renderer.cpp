@@ -280,6 +280,15 @@ void Renderer::relax_guess(bool few_changed, int band_sweeps, int grid_sweeps) {
 
 Status Renderer::render_into(const Document& doc, const RenderOptions& options, Image& out) {
   if (!options.window.empty() && options.surroundings == nullptr) {
+    // A window that is the whole image (a view zoomed out to the canvas) is the whole render,
+    // warm from this renderer's last frame.
+    const Result<std::pair<int, int>> size = output_size(doc, options);
+    if (size && options.blur_into == nullptr && options.blur_from == nullptr &&
+        options.window == PixelRect{0, 0, size->first, size->second}) {
+      RenderOptions whole = options;
+      whole.window = PixelRect{};
+      return render_into(doc, whole, out);
+    }
     if (!windows_) windows_ = std::make_unique<WindowRenderer>(pool_);
     Status s = windows_->render(doc, options, out);
     stats_ = windows_->stats();

@@ -149,12 +149,30 @@ Status WindowRenderer::render(const Document& doc, const RenderOptions& options,
     // its corner on the blur pyramid's coarsest grid; each coarser one covers the finer.
     std::vector<PixelRect> win(static_cast<std::size_t>(n));
     {
-      const int x0 = std::max(0, floor_to(T.x - margin - reach_l, align));
-      const int y0 = std::max(0, floor_to(T.y - margin - reach_t, align));
-      const int x1 = std::min(FW, T.x + T.width + margin + reach_r);
-      const int y1 = std::min(FH, T.y + T.height + margin + reach_b);
+      int x0 = std::max(0, floor_to(T.x - margin - reach_l, align));
+      int y0 = std::max(0, floor_to(T.y - margin - reach_t, align));
+      int x1 = std::min(FW, T.x + T.width + margin + reach_r);
+      int y1 = std::min(FH, T.y + T.height + margin + reach_b);
+      // A drag (the same window again, warm): the blur's reach moves with the curves, and a
+      // finest window that moved would start cold (poivron 8×: 267 ms against 183). The last
+      // window is kept while it holds the one needed now on its pyramid grid; a larger one
+      // grows by one step of that grid per side more than needed, so that creeping growth
+      // does not move it every frame.
+      const PixelRect& last = last_finest_;
+      const bool same_view = options.warm_start && !shared && last_full_ == std::make_pair(FW, FH) && last_window_ == T &&
+                             !last.empty();
+      if (same_view && last.x <= x0 && last.y <= y0 && last.x + last.width >= x1 && last.y + last.height >= y1 &&
+          last.x % align == 0 && last.y % align == 0) {
+        x0 = last.x, y0 = last.y, x1 = last.x + last.width, y1 = last.y + last.height;
+      } else if (same_view) {
+        x0 = std::max(0, x0 - align), y0 = std::max(0, y0 - align);
+        x1 = std::min(FW, x1 + align), y1 = std::min(FH, y1 + align);
+      }
       win[std::size_t(n - 1)] = PixelRect{x0, y0, x1 - x0, y1 - y0};
       cut = PixelRect{T.x - x0, T.y - y0, T.width, T.height};
+      last_finest_ = win[std::size_t(n - 1)];
+      last_full_ = {FW, FH};
+      last_window_ = T;
     }
     for (int k = n - 2; k >= 1; --k)
       win[std::size_t(k)] = covering(win[std::size_t(k + 1)], sizes[std::size_t(k + 1)].first,

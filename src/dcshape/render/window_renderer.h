@@ -50,6 +50,10 @@ class WindowRenderer {
   std::vector<Surroundings> around_;
   std::vector<Level> levels_;
   Image level_image_;
+  // The last finest window, and the whole image and requested window it was made for.
+  PixelRect last_finest_;
+  std::pair<int, int> last_full_{0, 0};
+  PixelRect last_window_;
   RenderStats stats_;
 };
 
