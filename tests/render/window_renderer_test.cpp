@@ -115,5 +115,46 @@ TEST(WindowRenderer, WarmWindowAfterAnEditEqualsACold) {
   EXPECT_LE(window_difference(*b, *a, {0, 0, o.window.width, o.window.height}), 1.0 / 255);
 }
 
+// A drag: the same window, frame after frame, while a curve moves. The blur's reach under the
+// window moves with it; the finest level stays where it is while it holds that reach, so that
+// every frame after the first starts warm (the old window moved on the fifth frame here and
+// started cold), and the last frame still equals a cold render of it.
+TEST(WindowRenderer, DragFramesStayWarmAndEqualACold) {
+  Document doc = load_example("poivron.xml");
+  RenderOptions o;
+  o.scale = 8.0;
+  o.window = {4096 / 2 - 640, 4096 / 2 - 400, 1280, 800};
+  WindowRenderer drag(std::make_shared<ThreadPool>(2));
+  Image a;
+  ASSERT_TRUE(drag.render(doc, o, a).ok());
+  const PixelRect first = drag.levels().back().window;
+  for (int frame = 1; frame <= 6; ++frame) {
+    for (Vec2& p : doc.paths[0].points) p.x += 0.25;
+    ASSERT_TRUE(drag.render(doc, o, a).ok());
+    EXPECT_TRUE(drag.levels().back().warm) << "frame " << frame;
+    EXPECT_EQ(drag.levels().back().window, first) << "frame " << frame;
+  }
+  Result<Image> b = Renderer().render(doc, o);
+  ASSERT_TRUE(b.ok());
+  const double d = window_difference(*b, a, {0, 0, o.window.width, o.window.height});
+  std::printf("poivron ×8 drag, last frame against a cold render: largest difference %.3f/255\n", d * 255.0);
+  EXPECT_LE(d, 1.0 / 255);
+}
+
+// A window that is the whole image (a view zoomed out to the canvas) is the whole render, warm
+// from the renderer's last frame.
+TEST(WindowRenderer, WholeImageWindowIsTheWarmWholeRender) {
+  const Document doc = load_example("poivron.xml");
+  Renderer r;
+  Result<Image> whole = r.render(doc, RenderOptions{});
+  ASSERT_TRUE(whole.ok());
+  RenderOptions o;
+  o.window = {0, 0, whole->width, whole->height};
+  Result<Image> view = r.render(doc, o);
+  ASSERT_TRUE(view.ok());
+  EXPECT_TRUE(r.stats().warm);
+  EXPECT_LE(window_difference(*whole, *view, o.window), 1.0 / 255);
+}
+
 }  // namespace
 }  // namespace dcshape
