@@ -7,6 +7,7 @@
 #include <map>
 
 #include "dcshape/command.h"
+#include "dcshape/model/selection.h"
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/mesh_io.h"
@@ -55,10 +56,18 @@ void add_bind_options(CLI::App* cmd, BindOptions& options) {
                "Bind the control points instead of curve samples (the paper's Fig. 8 comparison; no refit)");
 }
 
+Status set_region(Rig& rig, const std::string& text, const Document& doc) {
+  if (text.empty()) return {};
+  Result<Selection> region = parse_selection(text, int(doc.paths.size()), "--region");
+  if (!region) return region.error();
+  rig.region = *region;
+  return check_region(rig.region, doc, "--region");
+}
+
 Runner add_bind_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bind", "Mesh the domain of a rig and compute its bounded biharmonic weights");
   struct Args {
-    std::string file, rig, output, obj, svg;
+    std::string file, rig, output, obj, svg, region;
     bool json = false;
     BindOptions options;
   };
@@ -68,6 +77,8 @@ Runner add_bind_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Write the binding (.dcbind) here");
   cmd->add_option("--mesh-obj", args->obj, "Write the mesh as Wavefront OBJ");
   cmd->add_option("--mesh-svg", args->svg, "Write the mesh as SVG (triangles, constrained vertices, handles)");
+  cmd->add_option("--region", args->region,
+                  "Bind only these paths (indices from 0, e.g. 0,3-7; replaces the rig's \"region\")");
   add_bind_options(cmd, args->options);
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   return [args]() -> int {
@@ -75,6 +86,7 @@ Runner add_bind_command(CLI::App& app) {
     if (!loaded) return fail(loaded.error());
     Result<Rig> rig = read_rig(args->rig);
     if (!rig) return fail(rig.error());
+    if (Status s = set_region(*rig, args->region, loaded->document); !s) return fail(s.error());
     BindReport rep;
     Result<Binding> b = bind(loaded->document, *rig, args->options, &rep, {}, args->rig);
     if (!b) return fail(b.error());
@@ -106,6 +118,8 @@ Runner add_bind_command(CLI::App& app) {
       j["mesh_triangles"] = b->mesh.F.rows();
       j["samples"] = b->samples.size();
       j["sample_vertices"] = rep.inserted_samples;
+      j["region"] = b->region;
+      j["paths_bound"] = b->region.empty() ? loaded->document.paths.size() : b->region.size();
       j["handles"] = m;
       j["mesh_seconds"] = rep.mesh_seconds;
       j["weights_seconds"] = rep.weights_seconds;

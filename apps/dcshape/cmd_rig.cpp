@@ -1,5 +1,6 @@
 // dcshape rig init FILE (--points x,y ... | --cage x,y ... | --default-cage | --grid N | --ellipse-cage N)
-//   [--margin PX] -o RIG.json
+//   [--pin x,y ...] [--region 0,3-7] [--margin PX] -o RIG.json
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 #include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/domain.h"
 #include "dcshape/model/rig_presets.h"
+#include "dcshape/model/selection.h"
 
 namespace dcshape::cli {
 
@@ -29,7 +31,8 @@ Runner add_rig_command(CLI::App& app) {
   auto* cmd = rig_cmd->add_subcommand("init", "Write a rig with point handles, a cage, or a default cage");
   struct Args {
     std::string file, output;
-    std::vector<std::string> points, cage;
+    std::vector<std::string> points, cage, pins;
+    std::string region;
     bool default_cage = false;
     double margin = 10.0;
     int grid = 0, ellipse = 0, random = 0, cluster = 0;
@@ -52,6 +55,9 @@ Runner add_rig_command(CLI::App& app) {
                               "N point handles uniform over a box of a tenth of the paths' box's area, centred "
                               "(deterministic, --seed)")
                   ->check(CLI::Range(1, 10000));
+  cmd->add_option("--pin", args->pins,
+                  "Pins x,y (pixels) ...: handles that never move and hold the curves around them");
+  cmd->add_option("--region", args->region, "The paths the rig binds and deforms (indices from 0, e.g. 0,3-7)");
   cmd->add_option("--seed", args->seed, "Seed of --grid's jitter, --random and --cluster")->capture_default_str();
   cmd->add_option("--margin", args->margin, "Default cage: margin around the paths, pixels")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Rig file to write")->required();
@@ -65,7 +71,7 @@ Runner add_rig_command(CLI::App& app) {
         args->random == 0 && args->cluster == 0) {
       std::fprintf(stderr,
                    "dcshape: error: rig init: give --points, --cage, --default-cage, --grid, --random, --cluster or "
-                   "--ellipse-cage\n");
+                   "--ellipse-cage (and --pin for pins beside them)\n");
       return kExitUsage;
     }
     Result<LoadedDocument> loaded = load_and_warn(args->file);
@@ -102,6 +108,16 @@ Runner add_rig_command(CLI::App& app) {
     if (args->random > 0) rig.handles = random_handles(doc, args->random, args->seed).handles;
     if (args->cluster > 0) rig.handles = cluster_handles(doc, args->cluster, args->seed).handles;
     if (args->ellipse > 0) rig.cage = ellipse_cage(doc, args->ellipse, args->margin).cage;
+    for (const std::string& s : args->pins) {
+      PointHandle h;
+      h.pin = true;
+      if (!parse_point(s, h.rest)) {
+        std::fprintf(stderr, "dcshape: error: --pin: '%s' is not x,y\n", s.c_str());
+        return kExitUsage;
+      }
+      rig.handles.push_back(h);
+    }
+    if (Status s = set_region(rig, args->region, doc); !s) return fail(s.error());
     rig.cage.target = rig.cage.rest;
     DomainOptions dopt;
     dopt.margin = args->margin;
@@ -109,8 +125,10 @@ Runner add_rig_command(CLI::App& app) {
     if (!dom) return fail(dom.error());
     Status s = write_file_atomically(args->output, write_rig(rig));
     if (!s) return fail(s.error());
-    std::printf("rig           %s: %zu point handles, %zu cage vertices\n", args->output.c_str(),
-                rig.handles.size(), rig.cage.rest.size());
+    const auto pins = std::count_if(rig.handles.begin(), rig.handles.end(), [](const PointHandle& h) { return h.pin; });
+    std::printf("rig           %s: %zu point handles (%ld pins), %zu cage vertices%s%s\n", args->output.c_str(),
+                rig.handles.size(), long(pins), rig.cage.rest.size(), rig.region.empty() ? "" : ", region ",
+                format_selection(rig.region).c_str());
     return 0;
   };
 }

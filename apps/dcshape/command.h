@@ -33,6 +33,10 @@ Runner add_assemble_command(CLI::App& app);
 /// --min-angle, --max-edge, --margin, --threads, --at-control-points).
 void add_bind_options(CLI::App* cmd, BindOptions& options);
 
+/// `--region TEXT` of `bind`, `deform` and `rig init`: the paths (0,3-7) the rig binds, checked
+/// against `doc`, replacing the rig file's "region". Empty text: the rig's own region stays.
+Status set_region(Rig& rig, const std::string& text, const Document& doc);
+
 /// Prints "dcshape: error: MESSAGE" to stderr and returns kExitFailure.
 int fail(const Error& error);
 int fail(const std::string& message);

@@ -58,5 +58,44 @@ TEST(RigJson, ErrorsNameTheFileAndTheJsonPath) {
   EXPECT_NE(missing.error().message.find("/nonexistent/rig.json"), std::string::npos);
 }
 
+TEST(RigJson, RegionAndPinsRoundTrip) {
+  Result<Rig> r = parse_rig(R"({"version": 1, "region": [7, 3, 3, 0],
+    "handles": [{"rest": [10, 20], "pin": true, "note": "hold"}, {"rest": [5, 5], "translate": [1, 0]}]})",
+                            "rig.json");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->region, (std::vector<int>{0, 3, 7}));  // sorted, no repeats
+  EXPECT_TRUE(r->handles[0].pin);
+  EXPECT_FALSE(r->handles[1].pin);
+  Result<Rig> again = parse_rig(write_rig(*r), "again.json");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->region, r->region);
+  EXPECT_TRUE(again->handles[0].pin);
+  EXPECT_FALSE(again->handles[1].pin);
+  EXPECT_EQ(again->extra["handles"][0]["note"], "hold");
+  EXPECT_FALSE(again->extra["handles"][1].contains("pin"));  // written only where true
+  // A rig without a region writes none, and a pin turned off loses the key.
+  again->region.clear();
+  again->handles[0].pin = false;
+  const std::string text = write_rig(*again);
+  EXPECT_EQ(text.find("region"), std::string::npos);
+  EXPECT_EQ(text.find("pin"), std::string::npos);
+}
+
+TEST(RigJson, PinsCannotMoveAndRegionsAreIndices) {
+  auto err = [](const std::string& text) {
+    Result<Rig> r = parse_rig(text, "rig.json");
+    return r.ok() ? std::string("ok") : r.error().message;
+  };
+  EXPECT_EQ(err(R"({"version": 1, "handles": [{"rest": [0, 0], "pin": true, "translate": [3, 0]}]})"),
+            "rig.json: handles[0]: a pin cannot move (translate [0, 0], rotate 0 and scale 1, or \"pin\": false)");
+  EXPECT_EQ(err(R"({"version": 1, "handles": [{"rest": [0, 0], "pin": "yes"}]})"),
+            "rig.json: handles[0].pin: expected true or false");
+  EXPECT_EQ(err(R"({"version": 1, "region": [0, -2]})"),
+            "rig.json: region[1]: expected a path index (an integer from 0), found -2");
+  EXPECT_EQ(err(R"({"version": 1, "region": [0, 1.5]})"),
+            "rig.json: region[1]: expected a path index (an integer from 0), found 1.5");
+  EXPECT_EQ(err(R"({"version": 1, "region": "0-3"})"), "rig.json: region: expected a list of path indices");
+}
+
 }  // namespace
 }  // namespace dcshape

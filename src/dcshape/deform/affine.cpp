@@ -35,7 +35,8 @@ std::vector<Affine2> handle_transforms(const Rig& rig) {
     if (!rig.cage.target.empty()) t.b = to_complex(rig.cage.target[i] - rig.cage.rest[i]);
     out.push_back(t);
   }
-  for (const PointHandle& h : rig.handles) out.push_back(Affine2::similarity(h.rest, h.rotate_deg, h.scale, h.translate));
+  for (const PointHandle& h : rig.handles)
+    out.push_back(h.pin ? Affine2{} : Affine2::similarity(h.rest, h.rotate_deg, h.scale, h.translate));
   return out;
 }
 

@@ -42,7 +42,8 @@ struct Affine2 {
 
 /// One transform per weight function of `rig`, in its order (rig.h: cage vertices first, then
 /// point handles): a cage vertex translates by target − rest (identity when the cage has no
-/// target), a point handle applies its rotate/scale about its rest position and its translate.
+/// target), a point handle applies its rotate/scale about its rest position and its translate, a
+/// pin the identity.
 std::vector<Affine2> handle_transforms(const Rig& rig);
 
 }  // namespace dcshape

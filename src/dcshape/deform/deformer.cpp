@@ -86,6 +86,8 @@ Result<Deformer> Deformer::build(const Document& rest, std::shared_ptr<const Bin
       row.emplace_back(3 * i + 2, Complex(w, 0.0));
     }
   };
+  // A region of interest: the other paths, and the region's ends that meet them, stay at rest.
+  const std::vector<unsigned char> fixed = b.fixed_paths();
   const auto t0 = std::chrono::steady_clock::now();
   if (b.options.mesh.at_control_points) {
     // The samples are the control points themselves: skin them, no refit.
@@ -102,9 +104,12 @@ Result<Deformer> Deformer::build(const Document& rest, std::shared_ptr<const Bin
         for (auto [c, val] : row) G(v, c) += val;
       }
     }
+    // The region's ends (and smooth handles) that meet fixed paths stay too.
+    if (!fixed.empty())
+      for (int v : held_points(rest, topology_of(rest, options.junctions), fixed)) G.row(v).setZero();
   } else {
     const Topology topo = topology_of(rest, options.junctions);
-    Result<RefitSystem> r = RefitSystem::build(rest, topo, sm, options.refit);
+    Result<RefitSystem> r = RefitSystem::build(rest, topo, sm, options.refit, fixed);
     if (!r) return r.error();
     d.stats_.refit_build_seconds = seconds_since(t0);
     d.stats_.refit = r->stats();
@@ -196,6 +201,11 @@ std::vector<Vec2> skin_samples(const SampleMap& sm, const Eigen::SparseMatrix<do
   auto body = [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t s = b; s < e; ++s) {
       const Vec2 p = sm.position[std::size_t(s)];
+      // An empty row is a fixed sample (outside the binding's region): it stays at rest.
+      if (W.outerIndexPtr()[s + 1] == W.outerIndexPtr()[s]) {
+        out[std::size_t(s)] = p;
+        continue;
+      }
       Vec2 q{0, 0};
       for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(W, s); it; ++it)
         q += it.value() * transforms[std::size_t(it.col())].apply(p);

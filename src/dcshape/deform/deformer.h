@@ -14,6 +14,8 @@
 //
 // With a binding made at the control points (MeshOptions::at_control_points, the paper's Fig. 8
 // alternative) there is no refit: each control point is skinned directly.
+// A binding with a region of interest (Binding::region) leaves the other paths' points, and the
+// region's ends and smooth handles that meet them at junctions, exactly at rest (refit.h).
 #pragma once
 
 #include <cstdint>
@@ -99,7 +101,8 @@ class Deformer {
 };
 
 /// Linear blend skinning of placed samples: p'_s = Σ_i W(s, i) T_i p_s (#S points, pixels), with
-/// `weights` = sample_weights_of(samples, vertex weights) (#S by #handles).
+/// `weights` = sample_weights_of(samples, vertex weights) (#S by #handles). A sample whose row
+/// is empty (a path outside the binding's region, drop_fixed_rows) stays at p_s.
 std::vector<Vec2> skin_samples(const SampleMap& samples, const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
                                const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr);
 

@@ -1,5 +1,6 @@
 #include "dcshape/deform/refit.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -20,11 +21,14 @@ void add_term(std::vector<std::pair<int, Complex>>& terms, int index, Complex co
 }  // namespace
 
 Result<RefitSystem> RefitSystem::build(const Document& rest, const Topology& topology, const SampleMap& samples,
-                                       const RefitOptions& options) {
+                                       const RefitOptions& options, const std::vector<unsigned char>& fixed_paths) {
   RefitSystem r;
+  if (!fixed_paths.empty() && fixed_paths.size() != rest.paths.size())
+    return Error{"refit: " + std::to_string(fixed_paths.size()) + " fixed-path flags for " +
+                 std::to_string(rest.paths.size()) + " paths"};
   if (Status s = r.lay_out(rest, samples, options); !s) return s.error();
   r.tabulate_bernstein();
-  r.substitute(r.constraints(rest, topology, samples, options));
+  r.substitute(r.constraints(rest, topology, samples, options, fixed_paths));
   if (Status s = r.factor(); !s) return s.error();
   return r;
 }
@@ -78,8 +82,42 @@ void RefitSystem::tabulate_bernstein() {
   }
 }
 
+std::vector<int> held_points(const Document& rest, const Topology& topology, const std::vector<unsigned char>& fixed_paths) {
+  std::vector<int> held;
+  if (fixed_paths.empty()) return held;
+  std::vector<int> base(rest.paths.size() + 1, 0);
+  for (std::size_t p = 0; p < rest.paths.size(); ++p)
+    base[p + 1] = base[p] + (rest.paths[p].segment_count() > 0 ? int(rest.paths[p].points.size()) : 0);
+  auto fixed_path = [&](int p) { return fixed_paths[std::size_t(p)] != 0; };
+  auto row = [&](const PathEnd& e, int from_end) {
+    const Path& path = rest.paths[std::size_t(e.path)];
+    return base[std::size_t(e.path)] + (e.at_end ? int(path.points.size()) - 1 - from_end : from_end);
+  };
+  for (std::size_t p = 0; p < rest.paths.size(); ++p)
+    if (fixed_paths[p] && rest.paths[p].segment_count() > 0)
+      for (int v = base[p]; v < base[p + 1]; ++v) held.push_back(v);
+  for (const Junction& j : topology.junctions) {
+    bool touches = false;
+    for (const PathEnd& e : j.ends) touches |= fixed_path(e.path);
+    if (!touches) continue;
+    for (const PathEnd& e : j.ends)
+      if (!fixed_path(e.path) && rest.paths[std::size_t(e.path)].segment_count() > 0) held.push_back(row(e, 0));
+    for (auto [a, b] : j.smooth_pairs) {
+      const PathEnd& ea = j.ends[std::size_t(a)];
+      const PathEnd& eb = j.ends[std::size_t(b)];
+      if (fixed_path(ea.path) == fixed_path(eb.path)) continue;
+      const PathEnd& free_end = fixed_path(ea.path) ? eb : ea;
+      if (rest.paths[std::size_t(free_end.path)].segment_count() > 0) held.push_back(row(free_end, 1));
+    }
+  }
+  std::sort(held.begin(), held.end());
+  held.erase(std::unique(held.begin(), held.end()), held.end());
+  return held;
+}
+
 std::vector<RefitSystem::Definition> RefitSystem::constraints(const Document& rest, const Topology& topology,
-                                                              const SampleMap& samples, const RefitOptions& options) {
+                                                              const SampleMap& samples, const RefitOptions& options,
+                                                              const std::vector<unsigned char>& fixed_paths) {
   const int N = point_count(), n = n_;
   std::vector<Definition> def(static_cast<std::size_t>(N));
   auto end_row = [&](const PathEnd& e) {
@@ -100,10 +138,26 @@ std::vector<RefitSystem::Definition> RefitSystem::constraints(const Document& re
       for (std::size_t i = 0; i < rest.paths[p].points.size(); ++i)
         rest_points[std::size_t(point_index(int(p), int(i)))] = rest.paths[p].points[i];
 
+  // Fixed points (a region of interest): every point of a fixed path; at a junction with a
+  // fixed end, every end; in a smooth pair with a fixed end, the other end's handle. They are
+  // eliminated with no terms, so nothing below may tie them again.
+  std::vector<unsigned char> fixed(static_cast<std::size_t>(N), 0);
+  auto is_fixed_path = [&](int p) { return !fixed_paths.empty() && fixed_paths[std::size_t(p)] != 0; };
+  auto hold = [&](int v) {
+    if (fixed[std::size_t(v)]) return;
+    fixed[std::size_t(v)] = 1;
+    def[std::size_t(v)].eliminated = true;
+    fixed_rows_.emplace_back(v, rest_points[std::size_t(v)]);
+  };
+  for (int v : held_points(rest, topology, fixed_paths)) hold(v);
+
   // C0 at junctions: every end after the first is the first's point (plus their rest offset,
-  // unless snapping).
+  // unless snapping). A junction with a fixed end is held above.
   for (const Junction& j : topology.junctions) {
     if (j.ends.size() < 2) continue;
+    bool held = false;
+    for (const PathEnd& e : j.ends) held |= is_fixed_path(e.path);
+    if (held) continue;
     const PathEnd& first = j.ends[0];
     if (rest.paths[std::size_t(first.path)].segment_count() == 0) continue;
     const int rep = end_row(first);
@@ -131,6 +185,7 @@ std::vector<RefitSystem::Definition> RefitSystem::constraints(const Document& re
     if (std::abs(ve) == 0.0 || std::abs(vf) == 0.0) return;
     Complex q = ve / vf;
     if (options.snap) q = Complex(-std::abs(ve) / std::abs(vf), 0.0);
+    if (fixed[std::size_t(he)]) return;  // held at rest (a region's border)
     if (q.imag() != 0.0) stats_.complex_coupling = true;
     Definition& d = def[std::size_t(he)];
     d.eliminated = true;
@@ -163,10 +218,23 @@ void RefitSystem::substitute(const std::vector<Definition>& def) {
     if (!def[std::size_t(v)].eliminated) free_index[std::size_t(v)] = nz++;
   stats_.free_points = nz;
   std::vector<Eigen::Triplet<Complex>> tt, et;
-  // Expands point v into free variables and samples (definitions refer to at most two levels).
+  std::vector<unsigned char> is_fixed(std::size_t(N), 0);
+  std::vector<Complex> fixed_at(std::size_t(N), 0.0);
+  for (const auto& [v, p] : fixed_rows_) {
+    is_fixed[std::size_t(v)] = 1;
+    fixed_at[std::size_t(v)] = to_complex(p);
+  }
+  constant_.assign(fixed_rows_.empty() ? 0 : std::size_t(N), 0.0);
+  Complex constant = 0.0;
+  // Expands point v into free variables, samples and the rest positions of held points
+  // (definitions refer to at most two levels).
   std::function<void(int, Complex, int)> expand = [&](int v, Complex coef, int depth) {
     if (free_index[std::size_t(v)] >= 0) {
       tt.emplace_back(-1, free_index[std::size_t(v)], coef);
+      return;
+    }
+    if (is_fixed[std::size_t(v)]) {
+      constant += coef * fixed_at[std::size_t(v)];
       return;
     }
     const Definition& d = def[std::size_t(v)];
@@ -176,7 +244,9 @@ void RefitSystem::substitute(const std::vector<Definition>& def) {
   };
   for (int v = 0; v < N; ++v) {
     const std::size_t t0 = tt.size(), e0 = et.size();
+    constant = 0.0;
     expand(v, 1.0, 0);
+    if (!constant_.empty()) constant_[std::size_t(v)] = constant;
     for (std::size_t k = t0; k < tt.size(); ++k) tt[k] = Eigen::Triplet<Complex>(v, tt[k].col(), tt[k].value());
     for (std::size_t k = e0; k < et.size(); ++k) et[k] = Eigen::Triplet<Complex>(v, et[k].col(), et[k].value());
   }
@@ -220,6 +290,11 @@ Status RefitSystem::factor() {
 
 Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> RefitSystem::map_columns(
     int C, const SampleRowFn& row, ThreadPool* pool) const {
+  return fit_columns(C, row, pool, false);
+}
+
+Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> RefitSystem::fit_columns(
+    int C, const SampleRowFn& row, ThreadPool* pool, bool with_constant) const {
   using RowMat = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const int N = point_count();
   RowMat Y = RowMat::Zero(N, C);
@@ -262,7 +337,14 @@ Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> RefitSys
       }
     }
   }
-  if (!e_rows_.empty())
+  // The held points' rest positions, for the affine fit (solve), in every column.
+  if (with_constant && !constant_.empty())
+    for (int v = 0; v < N; ++v)
+      if (constant_[std::size_t(v)] != Complex(0.0)) {
+        has_q[std::size_t(v)] = 1;
+        for (int c = 0; c < C; ++c) Q(v, c) += constant_[std::size_t(v)];
+      }
+  if (!e_rows_.empty() || (with_constant && !constant_.empty()))
     for (const Segment& seg : segments_) {
       const int v0 = seg.first_point;
       if (!(has_q[v0] | has_q[v0 + 1] | has_q[v0 + 2] | has_q[v0 + 3])) continue;
@@ -279,8 +361,8 @@ Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> RefitSys
 }
 
 std::vector<Vec2> RefitSystem::solve(const std::vector<Vec2>& deformed, ThreadPool* pool) const {
-  const auto G = map_columns(
-      1, [&](int s, SparseRow& row) { row.emplace_back(0, to_complex(deformed[std::size_t(s)])); }, pool);
+  const auto G = fit_columns(
+      1, [&](int s, SparseRow& row) { row.emplace_back(0, to_complex(deformed[std::size_t(s)])); }, pool, true);
   std::vector<Vec2> X(static_cast<std::size_t>(point_count()));
   for (int v = 0; v < point_count(); ++v) X[std::size_t(v)] = to_vec2(G(v, 0));
   return X;

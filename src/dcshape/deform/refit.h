@@ -65,8 +65,15 @@ class RefitSystem {
   /// `rest`: the document at rest; `topology` = find_topology(rest); `samples`: the sample layout
   /// (SampleMap: n + 1 samples per segment at t = k/n, path by path). Errors: a layout that does
   /// not match the document, a singular system (reported, never NaN).
+  /// `fixed_paths` (#paths flags, or empty): paths outside a region of interest. Their points,
+  /// and at every junction one of their ends is in, the other paths' ends there (C0 with the
+  /// fixed path) and, in a smooth pair with a fixed end, the other end's handle (its tangent
+  /// keeps its direction and length), are eliminated with no terms: the linear part of the
+  /// refit (map_columns) is zero there, so a deformation leaves them at rest exactly. solve()
+  /// gives their rest positions.
   static Result<RefitSystem> build(const Document& rest, const Topology& topology, const SampleMap& samples,
-                                   const RefitOptions& options = {});
+                                   const RefitOptions& options = {},
+                                   const std::vector<unsigned char>& fixed_paths = {});
 
   int point_count() const { return int(path_base_.back()); }
   int sample_count() const { return sample_count_; }
@@ -75,12 +82,14 @@ class RefitSystem {
   const RefitStats& stats() const { return stats_; }
 
   /// Refits deformed samples (#samples, the layout's order, pixels) → control points (#points,
-  /// row order, pixels). Solves with the stored factorization.
+  /// row order, pixels). Solves with the stored factorization. Held points (fixed_paths) are
+  /// at rest whatever their samples say.
   std::vector<Vec2> solve(const std::vector<Vec2>& deformed, ThreadPool* pool = nullptr) const;
 
   /// The refit applied to C sample columns at once: with M the #samples × C complex matrix whose
   /// row s is given by `row(s, out)`, returns the #points × C matrix G with column c = refit of
   /// column c of M (row-major). Used to precompute the linear map handles → control points.
+  /// Held points' rest positions are left out (their rows are zero): it is the linear part.
   Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> map_columns(
       int C, const SampleRowFn& row, ThreadPool* pool = nullptr) const;
 
@@ -105,6 +114,12 @@ class RefitSystem {
   SpC T_;                      ///< #points × #free: X = T z + E p'
   SpC E_;                      ///< #points × #samples (row-major use: few rows non-empty)
   std::vector<int> e_rows_;    ///< rows of E that are not empty
+  std::vector<std::pair<int, Vec2>> fixed_rows_;  ///< points held at rest, and where that is
+  /// #points (empty without held points): each point's part that comes from held points' rest
+  /// positions, X = T z + E p' + K; map_columns (the linear part) leaves it out, solve adds it.
+  std::vector<Complex> constant_;
+  Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> fit_columns(
+      int C, const SampleRowFn& row, ThreadPool* pool, bool with_constant) const;
   std::unique_ptr<Eigen::SimplicialLDLT<SpC>> solver_;
   RefitStats stats_;
 
@@ -123,12 +138,18 @@ class RefitSystem {
   /// The C0 ties at junctions and the handle ties h_e' = Q h_f' at smooth joints and junction
   /// pairs, as definitions of the points they eliminate (#points).
   std::vector<Definition> constraints(const Document& rest, const Topology& topology, const SampleMap& samples,
-                                      const RefitOptions& options);
+                                      const RefitOptions& options, const std::vector<unsigned char>& fixed_paths);
   /// T_, E_ and e_rows_: every point as free variables and samples, X = T z + E p'.
   void substitute(const std::vector<Definition>& def);
   /// L = Tᴴ H T with H = blockdiag(w_j · Gram), factored; errors for a singular or NaN system.
   Status factor();
 };
+
+/// The points a region of interest holds at rest (row order: path by path, as
+/// RefitSystem::point_index): every point of a path flagged in `fixed_paths` (#paths, or empty:
+/// none); at every junction with an end of such a path, the other paths' ends there; in a
+/// smooth pair of a fixed end with another, the other's handle. Sorted, no repeats.
+std::vector<int> held_points(const Document& rest, const Topology& topology, const std::vector<unsigned char>& fixed_paths);
 
 /// How far the refitted curves are from their deformed samples: for every segment, the largest
 /// distance from one of its deformed samples to the refitted cubic (closest point, pixels).

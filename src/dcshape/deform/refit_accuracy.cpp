@@ -178,6 +178,8 @@ RefitAccuracy measure_refit_accuracy(const Document& rest, const Document& defor
   out.per_segment.assign(jobs.size(), 0.0);
   if (skinned_cache) skinned_cache->resize(jobs.size());
   const PointSkinner skinner(binding);
+  // Paths outside the binding's region do not move: their skinned curve is the rest curve.
+  const std::vector<unsigned char> in_region = region_mask(binding.region, rest.paths.size());
   auto body = [&](std::int64_t b, std::int64_t e) {
     std::vector<Vec2> own, fitted(std::size_t(D) + 1);
     for (std::int64_t j = b; j < e; ++j) {
@@ -187,7 +189,10 @@ RefitAccuracy measure_refit_accuracy(const Document& rest, const Document& defor
         const Cubic at_rest = rest.paths[std::size_t(job.path)].segment(job.segment);
         skinned.resize(std::size_t(D) + 1);
         int hint = -1;
-        for (int k = 0; k <= D; ++k) skinned[std::size_t(k)] = skinner.skin(at_rest.eval(double(k) / D), transforms, &hint);
+        for (int k = 0; k <= D; ++k)
+          skinned[std::size_t(k)] = in_region[std::size_t(job.path)]
+                                        ? skinner.skin(at_rest.eval(double(k) / D), transforms, &hint)
+                                        : at_rest.eval(double(k) / D);
       }
       const Cubic refit = deformed.paths[std::size_t(job.path)].segment(job.segment);
       for (int k = 0; k <= D; ++k) fitted[std::size_t(k)] = refit.eval(double(k) / D);

@@ -1,5 +1,6 @@
 #include "dcshape/formats/rig_json.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dcshape/formats/atomic_file.h"
@@ -88,8 +89,26 @@ Result<Rig> parse_rig(const std::string& text, const std::string& name) {
         if (!s) return s.error();
         ph.scale = *s;
       }
+      if (h.contains("pin")) {
+        if (!h["pin"].is_boolean()) return bad(name, at + ".pin", "expected true or false");
+        ph.pin = h["pin"].get<bool>();
+      }
+      if (ph.pin && (ph.translate != Vec2{0, 0} || ph.rotate_deg != 0.0 || ph.scale != 1.0))
+        return bad(name, at, "a pin cannot move (translate [0, 0], rotate 0 and scale 1, or \"pin\": false)");
       rig.handles.push_back(ph);
     }
+  }
+  if (root.contains("region") && !root["region"].is_null()) {
+    const json& r = root["region"];
+    if (!r.is_array()) return bad(name, "region", "expected a list of path indices");
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const std::string at = "region[" + std::to_string(i) + "]";
+      if (!r[i].is_number_integer() || r[i].get<long long>() < 0 || r[i].get<long long>() > (1LL << 30))
+        return bad(name, at, "expected a path index (an integer from 0), found " + r[i].dump());
+      rig.region.push_back(int(r[i].get<long long>()));
+    }
+    std::sort(rig.region.begin(), rig.region.end());
+    rig.region.erase(std::unique(rig.region.begin(), rig.region.end()), rig.region.end());
   }
   if (root.contains("cage") && !root["cage"].is_null()) {
     const json& c = root["cage"];
@@ -133,9 +152,17 @@ std::string write_rig(const Rig& rig) {
     o["translate"] = to_json(h.translate);
     o["rotate"] = h.rotate_deg;
     o["scale"] = h.scale;
+    if (h.pin)
+      o["pin"] = true;
+    else
+      o.erase("pin");
     hs.push_back(std::move(o));
   }
   root["handles"] = std::move(hs);
+  if (!rig.region.empty())
+    root["region"] = rig.region;
+  else
+    root.erase("region");
   if (rig.has_cage()) {
     json c = root.contains("cage") && root["cage"].is_object() ? root["cage"] : json::object();
     json r = json::array(), t = json::array();

@@ -3,8 +3,10 @@
 // Index: kRigVersion · parse_rig / read_rig / write_rig.
 //
 // Format (display pixels, x right, y down): {"version": 1, "handles": [{"rest": [x, y],
-// "translate": [dx, dy], "rotate": degrees, "scale": s}], "cage": {"rest": [[x, y], ...],
-// "target": [[x, y], ...]}}; either list may be missing or empty. Unknown fields, at any level,
+// "translate": [dx, dy], "rotate": degrees, "scale": s, "pin": false}], "cage": {"rest":
+// [[x, y], ...], "target": [[x, y], ...]}, "region": [path indices]}; either list may be
+// missing or empty. A handle with "pin": true never moves (it may not have a translate, rotate
+// or scale other than the identity's); "region" names the paths the rig binds (rig.h). Unknown fields, at any level,
 // are kept in Rig::extra and written back.
 #pragma once
 

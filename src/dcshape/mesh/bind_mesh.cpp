@@ -113,6 +113,7 @@ struct Builder {
   std::vector<Cdt::Vertex_handle> handle_vh, sample_vh;
   std::unordered_map<const void*, int> findex;  // CGAL face → row of F
   std::vector<int> sample_vid;                  // #S: the vertex a sample became, −1 if merged
+  std::vector<unsigned char> fixed_sample;      // #S: 1 for a sample of a path outside the region
   std::string error;                            // map_samples' internal error, if any
 
   Builder(const Document& d, const Rig& r, const MeshOptions& o, const std::function<bool()>& s)
@@ -159,6 +160,16 @@ void Builder::sample_curves() {
     }
   }
   const std::size_t S = map.position.size();
+  // A rig with a region of interest meshes only its paths' samples; the others are still
+  // placed in the mesh (SampleMap keeps every path), but make no vertices.
+  if (!rig.region.empty()) {
+    const std::vector<unsigned char> in = region_mask(rig.region, doc.paths.size());
+    fixed_sample.assign(S, 0);
+    for (std::size_t p = 0; p < doc.paths.size(); ++p)
+      if (!in[p])
+        for (int off : map.segment_offset[p])
+          std::fill(fixed_sample.begin() + off, fixed_sample.begin() + off + (n + 1), 1);
+  }
   map.triangle.assign(S, -1);
   map.bary.assign(S, {0, 0, 0});
   map.outside.assign(S, 0);
@@ -197,6 +208,7 @@ bool Builder::insert_samples(PointGrid& grid) {
   const double tol_min = opt.merge_tolerance;
   for (std::size_t s = 0; s < S; ++s) {
     if ((s & 4095) == 0 && stop()) return false;
+    if (!fixed_sample.empty() && fixed_sample[s]) continue;
     const Vec2 p = map.position[s];
     if (check_inside && !point_in_polygon(boundary(), p)) {
       map.outside[s] = 1;
@@ -311,6 +323,7 @@ bool Builder::map_samples() {
   Cdt::Face_handle hint;
   for (std::size_t s = 0; s < S; ++s) {
     if ((s & 4095) == 0 && stop()) return false;
+    if (!fixed_sample.empty() && fixed_sample[s]) continue;
     const Vec2 p = map.position[s];
     if (map.outside[s]) {
       // Outside the cage: the weights of the nearest boundary point (constant along the

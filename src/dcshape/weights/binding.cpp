@@ -108,11 +108,23 @@ std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig) {
   for (Vec2 q : rig.cage.rest) f.vec(q);
   f.u64(rig.handles.size());
   for (const PointHandle& h : rig.handles) f.vec(h.rest);
+  if (!rig.region.empty()) {
+    f.u64(0x5245'4749'4f4eull);  // "REGION"
+    f.u64(rig.region.size());
+    for (int p : rig.region) f.u64(std::uint64_t(p));
+  }
   return f.h;
 }
 
 bool Binding::matches(const Document& doc, const Rig& rig) const {
   return fingerprint == geometry_fingerprint(doc, rig) && rig.handle_count() == handle_count();
+}
+
+std::vector<unsigned char> Binding::fixed_paths() const {
+  if (region.empty()) return {};
+  std::vector<unsigned char> fixed = region_mask(region, samples.segment_offset.size());
+  for (unsigned char& f : fixed) f = !f;
+  return fixed;
 }
 
 bool Binding::made_with(const BindOptions& o) const { return options_json(options) == options_json(o); }
@@ -263,8 +275,21 @@ Eigen::MatrixXd guess_from(const Binding& previous, const BindMesh& mesh, const 
 
 }  // namespace
 
+void drop_fixed_rows(Eigen::SparseMatrix<double, Eigen::RowMajor>& weights, const SampleMap& map,
+                     const std::vector<int>& region) {
+  if (region.empty()) return;
+  const std::vector<unsigned char> in = region_mask(region, map.segment_offset.size());
+  std::vector<unsigned char> keep(std::size_t(map.size()), 0);
+  const int n = map.intervals_per_segment;
+  for (std::size_t p = 0; p < map.segment_offset.size(); ++p)
+    if (in[p])
+      for (int off : map.segment_offset[p]) std::fill(keep.begin() + off, keep.begin() + off + n + 1, 1);
+  weights.prune([&](const Eigen::Index& row, const Eigen::Index&, const double&) { return keep[std::size_t(row)] != 0; });
+}
+
 Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& options, BindReport* report,
                      const BindProgress& progress, const std::string& name, const Binding* previous) {
+  if (Status s = check_region(rig.region, doc, name); !s) return s.error();
   BindReport rep;
   const auto t0 = std::chrono::steady_clock::now();
   if (progress && !progress({"meshing", 0, 0})) return Error{"cancelled"};
@@ -317,6 +342,8 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
   rep.min_weight = b.vertex_weights.minCoeff();
   rep.max_weight = b.vertex_weights.maxCoeff();
   b.sample_weights = sample_weights_of(b.samples, b.vertex_weights);
+  b.region = rig.region;
+  drop_fixed_rows(b.sample_weights, b.samples, b.region);
   b.options = options;
   b.fingerprint = geometry_fingerprint(doc, rig);
   if (report) *report = std::move(rep);
@@ -343,6 +370,7 @@ Status save_binding(const Binding& b, const std::string& path) {
   nlohmann::json boundary = nlohmann::json::array();
   for (Vec2 p : b.mesh.domain.boundary) boundary.push_back({p.x, p.y});
   h["domain"] = {{"boundary", boundary}, {"is_cage", b.mesh.domain.is_cage}};
+  if (!b.region.empty()) h["region"] = b.region;
   const std::string header = h.dump();
 
   std::string out(kMagic, 8);
@@ -398,6 +426,13 @@ Result<Binding> load_binding(const std::string& path) {
     if (offset != ns) return broken("segment counts do not match the sample count");
     for (const auto& p : h.at("domain").at("boundary")) b.mesh.domain.boundary.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
     b.mesh.domain.is_cage = h.at("domain").at("is_cage").get<bool>();
+    if (h.contains("region")) {
+      for (const auto& p : h.at("region")) {
+        const int i = p.get<int>();
+        if (i < 0 || std::size_t(i) >= b.samples.segment_offset.size()) return broken("region names path " + std::to_string(i));
+        b.region.push_back(i);
+      }
+    }
   } catch (const std::exception& e) {
     return broken(std::string("header: ") + e.what());
   }
@@ -434,6 +469,7 @@ Result<Binding> load_binding(const std::string& path) {
   b.vertex_weights = W;
   rebuild_sample_matrix(b.samples, nv, b.mesh.F);
   b.sample_weights = sample_weights_of(b.samples, b.vertex_weights);
+  drop_fixed_rows(b.sample_weights, b.samples, b.region);
   return b;
 }
 

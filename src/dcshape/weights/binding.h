@@ -80,8 +80,14 @@ struct Binding {
   Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights;
   BindOptions options;
   std::uint64_t fingerprint = 0;  ///< geometry_fingerprint of the document and rig bound
+  /// The rig's region of interest (Rig::region; empty: every path). The samples of the other
+  /// paths are placed in the mesh but make no vertices, and their rows of sample_weights are
+  /// empty: they are fixed (skin_samples keeps them at rest, the deformer leaves their points).
+  std::vector<int> region;
 
   int handle_count() const { return int(vertex_weights.cols()); }
+  /// #paths flags, 1 for a path outside the region (held at rest); empty without a region.
+  std::vector<unsigned char> fixed_paths() const;
   /// True when this binding was made with the same meshing and solver settings as `o` (the
   /// number of threads aside): a cached binding is reused only then.
   bool made_with(const BindOptions& o) const;
@@ -102,12 +108,14 @@ struct Binding {
     o.sample_weights.resize(0, 0);
     options = std::move(o.options);
     fingerprint = o.fingerprint;
+    region = std::move(o.region);
     return *this;
   }
 };
 
 /// 64-bit FNV-1a over the canvas size, every control point of every path (path and segment
-/// structure included) and every handle's and cage vertex's rest position. Colours, blur, the
+/// structure included), every handle's and cage vertex's rest position and the region (when
+/// there is one: a rig without keeps the fingerprint it had before regions existed). Colours, blur, the
 /// handles' transforms and the cage target do not enter: changing them keeps a binding valid.
 std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig);
 
@@ -116,7 +124,14 @@ std::uint64_t geometry_fingerprint(const Document& doc, const Rig& rig);
 /// exact zeros dropped (built row by row: a dense product would hold #S × #handles doubles).
 Eigen::SparseMatrix<double, Eigen::RowMajor> sample_weights_of(const SampleMap& map, const Eigen::MatrixXd& W);
 
+/// Empties the rows of `weights` (#S by #handles, sample_weights_of) that belong to paths
+/// outside `region` (Binding::region; nothing when it is empty).
+void drop_fixed_rows(Eigen::SparseMatrix<double, Eigen::RowMajor>& weights, const SampleMap& map,
+                     const std::vector<int>& region);
+
 /// Meshes the domain and computes the weights. `name` (the rig file) prefixes input errors.
+/// A rig with a region binds only those paths (Rig::region; a path index that does not exist
+/// is an error naming the entry).
 /// Cancellation returns Error{"cancelled"}; nothing is kept. `previous` (optional): an earlier
 /// binding over the same domain (no cage, or the same cage), e.g. before a handle was added,
 /// removed or moved: the weights of every handle that rests where one of its handles rested
@@ -129,7 +144,8 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
 
 /// The .dcbind file: the 8 bytes "DCBIND01", a little-endian uint64 length and that many bytes
 /// of JSON header ({"version": 1, "fingerprint": "<16 hex digits>", "options": {...},
-/// "vertices", "triangles", "handles", "samples", "samples_per_segment", "segment_counts"}),
+/// "vertices", "triangles", "handles", "samples", "samples_per_segment", "segment_counts", and
+/// "region" when the rig has one}),
 /// then raw little-endian arrays: V (#V×2 float64, row-major), F (#F×3 int32), vertex kinds
 /// (#V uint8), cage_edge (#V int32), cage_t (#V float64), handle vertices (#handles int32),
 /// weights (#V×#handles float64, row-major), sample positions (#S×2 float64), sample triangles
