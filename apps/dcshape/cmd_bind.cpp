@@ -7,6 +7,7 @@
 #include <map>
 
 #include "dcshape/command.h"
+#include "dcshape/model/groups.h"
 #include "dcshape/model/selection.h"
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/rig_json.h"
@@ -56,7 +57,17 @@ void add_bind_options(CLI::App* cmd, BindOptions& options) {
                "Bind the control points instead of curve samples (the paper's Fig. 8 comparison; no refit)");
 }
 
-Status set_region(Rig& rig, const std::string& text, const Document& doc) {
+Status set_region(Rig& rig, const std::string& text, const Document& doc, const std::string& group) {
+  if (!group.empty()) {
+    rig.region = group_paths(doc, group);
+    if (rig.region.empty()) {
+      std::string known;
+      for (const std::string& g : group_names(doc)) known += (known.empty() ? "" : ", ") + g;
+      return Error{"--group: no path is in group '" + group + "' (" +
+                   (known.empty() ? std::string("the document has no groups") : "its groups: " + known) + ")"};
+    }
+    return check_region(rig.region, doc, "--group " + group);
+  }
   if (text.empty()) return {};
   Result<Selection> region = parse_selection(text, int(doc.paths.size()), "--region");
   if (!region) return region.error();
@@ -67,7 +78,7 @@ Status set_region(Rig& rig, const std::string& text, const Document& doc) {
 Runner add_bind_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bind", "Mesh the domain of a rig and compute its bounded biharmonic weights");
   struct Args {
-    std::string file, rig, output, obj, svg, region;
+    std::string file, rig, output, obj, svg, region, group;
     bool json = false;
     BindOptions options;
   };
@@ -77,8 +88,9 @@ Runner add_bind_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->output, "Write the binding (.dcbind) here");
   cmd->add_option("--mesh-obj", args->obj, "Write the mesh as Wavefront OBJ");
   cmd->add_option("--mesh-svg", args->svg, "Write the mesh as SVG (triangles, constrained vertices, handles)");
-  cmd->add_option("--region", args->region,
-                  "Bind only these paths (indices from 0, e.g. 0,3-7; replaces the rig's \"region\")");
+  auto* region = cmd->add_option("--region", args->region,
+                                 "Bind only these paths (indices from 0, e.g. 0,3-7; replaces the rig's \"region\")");
+  cmd->add_option("--group", args->group, "Bind only the paths of this group (see `dcshape group`)")->excludes(region);
   add_bind_options(cmd, args->options);
   cmd->add_flag("--json", args->json, "Print one JSON object on stdout");
   return [args]() -> int {
@@ -86,7 +98,8 @@ Runner add_bind_command(CLI::App& app) {
     if (!loaded) return fail(loaded.error());
     Result<Rig> rig = read_rig(args->rig);
     if (!rig) return fail(rig.error());
-    if (Status s = set_region(*rig, args->region, loaded->document); !s) return fail(s.error());
+    if (Status s = set_region(*rig, args->region, loaded->document, args->group); !s)
+      return fail(args->file + ": " + s.error().message);
     BindReport rep;
     Result<Binding> b = bind(loaded->document, *rig, args->options, &rep, {}, args->rig);
     if (!b) return fail(b.error());

@@ -26,7 +26,7 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 Runner add_deform_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("deform", "Deform a document with a rig's handles (bind, skin, refit) and write it");
   struct Args {
-    std::string file, rig, output, png, binding, region;
+    std::string file, rig, output, png, binding, region, group;
     bool json = false, no_cache = false, snap = false;
     int repeat = 101;
     double png_scale = 1.0;
@@ -51,9 +51,10 @@ Runner add_deform_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--repeat", args->repeat, "Updates to time (the median is reported)")
       ->capture_default_str()->check(CLI::Range(1, 1000000));
-  cmd->add_option("--region", args->region,
-                  "Deform only these paths (indices from 0, e.g. 0,3-7; replaces the rig's \"region\"); the "
-                  "others stay exactly where they are");
+  auto* region = cmd->add_option("--region", args->region,
+                                 "Deform only these paths (indices from 0, e.g. 0,3-7; replaces the rig's \"region\"); "
+                                 "the others stay exactly where they are");
+  cmd->add_option("--group", args->group, "Deform only the paths of this group (see `dcshape group`)")->excludes(region);
   add_bind_options(cmd, args->options);
   cmd->add_flag("--json", args->json, "Print one JSON object with the timings on stdout");
   return [args]() -> int {
@@ -62,7 +63,7 @@ Runner add_deform_command(CLI::App& app) {
     const Document& doc = loaded->document;
     Result<Rig> rig = read_rig(args->rig);
     if (!rig) return fail(rig.error());
-    if (Status s = set_region(*rig, args->region, doc); !s) return fail(s.error());
+    if (Status s = set_region(*rig, args->region, doc, args->group); !s) return fail(args->file + ": " + s.error().message);
     if (args->output == args->file) return fail(args->output + ": refusing to overwrite the input; write elsewhere");
 
     // Bind, or read the cache.

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "dcshape/command.h"
+#include "dcshape/model/groups.h"
 #include "dcshape/model/junctions.h"
 
 namespace dcshape::cli {
@@ -69,6 +70,12 @@ Runner add_info_command(CLI::App& app) {
       } else {
         j["bounds"] = {{"min", {box.min.x, box.min.y}}, {"max", {box.max.x, box.max.y}}};
       }
+      nlohmann::json groups = nlohmann::json::array();
+      for (const std::string& g : group_names(doc)) {
+        const Selection paths = group_paths(doc, g);
+        groups.push_back({{"name", g}, {"paths", paths}, {"selection", format_selection(paths)}});
+      }
+      j["groups"] = groups;
       j["warnings"] = loaded->warnings;
       print_json(j);
       return 0;
@@ -83,6 +90,8 @@ Runner add_info_command(CLI::App& app) {
                 topo.smooth_joint_count(), topo.joints.size() - std::size_t(topo.smooth_joint_count()));
     std::printf("colour stops  %zu (%zu left, %zu right)\n", left + right, left, right);
     std::printf("blur stops    %zu\n", doc.blur_stop_count());
+    for (const std::string& g : group_names(doc))
+      std::printf("group         %s: paths %s\n", g.c_str(), format_selection(group_paths(doc, g)).c_str());
     if (!box.empty())
       std::printf("bounds        x %.2f .. %.2f, y %.2f .. %.2f (control points, display px)\n",
                   box.min.x, box.max.x, box.min.y, box.max.y);

@@ -32,7 +32,7 @@ Runner add_rig_command(CLI::App& app) {
   struct Args {
     std::string file, output;
     std::vector<std::string> points, cage, pins;
-    std::string region;
+    std::string region, group;
     bool default_cage = false;
     double margin = 10.0;
     int grid = 0, ellipse = 0, random = 0, cluster = 0;
@@ -57,7 +57,8 @@ Runner add_rig_command(CLI::App& app) {
                   ->check(CLI::Range(1, 10000));
   cmd->add_option("--pin", args->pins,
                   "Pins x,y (pixels) ...: handles that never move and hold the curves around them");
-  cmd->add_option("--region", args->region, "The paths the rig binds and deforms (indices from 0, e.g. 0,3-7)");
+  auto* region = cmd->add_option("--region", args->region, "The paths the rig binds and deforms (indices from 0, e.g. 0,3-7)");
+  cmd->add_option("--group", args->group, "The region is this group's paths (see `dcshape group`)")->excludes(region);
   cmd->add_option("--seed", args->seed, "Seed of --grid's jitter, --random and --cluster")->capture_default_str();
   cmd->add_option("--margin", args->margin, "Default cage: margin around the paths, pixels")->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Rig file to write")->required();
@@ -117,7 +118,7 @@ Runner add_rig_command(CLI::App& app) {
       }
       rig.handles.push_back(h);
     }
-    if (Status s = set_region(rig, args->region, doc); !s) return fail(s.error());
+    if (Status s = set_region(rig, args->region, doc, args->group); !s) return fail(args->file + ": " + s.error().message);
     rig.cage.target = rig.cage.rest;
     DomainOptions dopt;
     dopt.margin = args->margin;
@@ -126,8 +127,8 @@ Runner add_rig_command(CLI::App& app) {
     Status s = write_file_atomically(args->output, write_rig(rig));
     if (!s) return fail(s.error());
     const auto pins = std::count_if(rig.handles.begin(), rig.handles.end(), [](const PointHandle& h) { return h.pin; });
-    std::printf("rig           %s: %zu point handles (%ld pins), %zu cage vertices%s%s\n", args->output.c_str(),
-                rig.handles.size(), long(pins), rig.cage.rest.size(), rig.region.empty() ? "" : ", region ",
+    std::printf("rig           %s: %zu point handles (%ld %s), %zu cage vertices%s%s\n", args->output.c_str(),
+                rig.handles.size(), long(pins), pins == 1 ? "pin" : "pins", rig.cage.rest.size(), rig.region.empty() ? "" : ", region ",
                 format_selection(rig.region).c_str());
     return 0;
   };

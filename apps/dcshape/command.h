@@ -28,6 +28,7 @@ Runner add_rig_command(CLI::App& app);
 Runner add_deform_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_assemble_command(CLI::App& app);
+Runner add_group_command(CLI::App& app);
 
 /// The meshing and weight options shared by `bind` and `deform` (--samples, --merge-tolerance,
 /// --min-angle, --max-edge, --margin, --threads, --at-control-points).
@@ -35,7 +36,9 @@ void add_bind_options(CLI::App* cmd, BindOptions& options);
 
 /// `--region TEXT` of `bind`, `deform` and `rig init`: the paths (0,3-7) the rig binds, checked
 /// against `doc`, replacing the rig file's "region". Empty text: the rig's own region stays.
-Status set_region(Rig& rig, const std::string& text, const Document& doc);
+/// With `group` non-empty (`--group NAME`), the region is that group's paths (an Error if no
+/// path is in it); --region and --group together are refused by the commands.
+Status set_region(Rig& rig, const std::string& text, const Document& doc, const std::string& group = "");
 
 /// Prints "dcshape: error: MESSAGE" to stderr and returns kExitFailure.
 int fail(const Error& error);

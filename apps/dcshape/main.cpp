@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   runners["deform"] = add_deform_command(app);
   runners["bench"] = add_bench_command(app);
   runners["assemble"] = add_assemble_command(app);
+  runners["group"] = add_group_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

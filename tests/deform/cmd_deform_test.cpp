@@ -170,3 +170,74 @@ TEST_F(CliDeform, StaleOrBrokenCacheIsRebuiltNotAnError) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// The <curve> elements of a CurveSetXML text, in order.
+std::vector<std::string> curve_elements(const std::string& xml) {
+  std::vector<std::string> out;
+  for (std::size_t at = xml.find("<curve "); at != std::string::npos; at = xml.find("<curve ", at + 1)) {
+    const std::size_t end = xml.find("</curve>", at);
+    out.push_back(xml.substr(at, end - at));
+  }
+  return out;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Groups named with `dcshape group`, a pin and a region by group: the paths outside the region
+// are written byte for byte as the input saved unchanged, the region's are not, and the JSON
+// says what was bound.
+TEST_F(CliDeform, RegionLeavesTheOtherCurvesByteForByte) {
+  ASSERT_EQ(run_cli("group '" + kPoivron + "' --add stem --paths 0-4 -o '" + file("g.xml") + "'").status, 0);
+  const CliRun saved = run_cli("convert '" + file("g.xml") + "' -o '" + file("same.xml") + "'");
+  ASSERT_EQ(saved.status, 0) << saved.err;
+  const CliRun init = run_cli("rig init '" + file("g.xml") + "' --points 150,150 360,150 --pin 256,300 --group stem -o '" +
+                              file("r.json") + "'");
+  ASSERT_EQ(init.status, 0) << init.err;
+  nlohmann::json rig = nlohmann::json::parse(slurp(file("r.json")));
+  EXPECT_EQ(rig["region"], nlohmann::json({0, 1, 2, 3, 4}));
+  EXPECT_EQ(rig["handles"][2]["pin"], true);
+  rig["handles"][0]["translate"] = {25, 10};
+  write("r.json", rig.dump());
+  const CliRun d = run_cli("deform '" + file("g.xml") + "' --rig '" + file("r.json") + "' -o '" + file("out.xml") + "' --json");
+  ASSERT_EQ(d.status, 0) << d.err;
+  const nlohmann::json j = nlohmann::json::parse(d.out);
+  EXPECT_EQ(j["region"], nlohmann::json({0, 1, 2, 3, 4}));
+  EXPECT_EQ(j["pins"], 1);
+  const std::vector<std::string> a = curve_elements(slurp(file("same.xml")));
+  const std::vector<std::string> b = curve_elements(slurp(file("out.xml")));
+  ASSERT_EQ(a.size(), 38u);
+  ASSERT_EQ(a.size(), b.size());
+  int changed = 0;
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    if (p >= 5) EXPECT_EQ(a[p], b[p]) << "curve " << p + 1 << " outside the region changed";
+    changed += a[p] != b[p];
+  }
+  EXPECT_GT(changed, 0);
+  EXPECT_NE(a[0].find("dcshape_groups=\"stem\""), std::string::npos);
+  // The same by indices; a bad index or group is refused naming it, and nothing is written.
+  const CliRun r = run_cli("deform '" + file("g.xml") + "' --rig '" + file("r.json") + "' --region 0-4 -o '" +
+                           file("out2.xml") + "' --no-cache");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp(file("out2.xml")), slurp(file("out.xml")));
+  const CliRun bad = run_cli("deform '" + file("g.xml") + "' --rig '" + file("r.json") + "' --region 3,40 -o '" +
+                             file("out3.xml") + "'");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--region: '40' is not a path: the document has 38 paths"), std::string::npos) << bad.err;
+  const CliRun nogroup = run_cli("deform '" + file("g.xml") + "' --rig '" + file("r.json") + "' --group leaf -o '" +
+                                 file("out3.xml") + "'");
+  EXPECT_EQ(nogroup.status, 1);
+  EXPECT_NE(nogroup.err.find("no path is in group 'leaf' (its groups: stem)"), std::string::npos) << nogroup.err;
+  EXPECT_FALSE(std::filesystem::exists(file("out3.xml")));
+  const CliRun info = run_cli("info '" + file("out.xml") + "' --json");
+  ASSERT_EQ(info.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(info.out)["groups"][0]["selection"], "0-4");
+}
+
+}  // namespace
+}  // namespace dcshape

@@ -369,3 +369,42 @@ TEST(CurveSetXmlRoundTrip, SyntheticFilesWithWrongCountsAndExtensionElements) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Groups ride on each <curve> as dcshape_groups; a file without the attribute has none, and
+// adding it changes nothing else that a reader sees (every bundled example and test file).
+TEST(CurveSetXml, GroupsRoundTripAndChangeNothingElse) {
+  int files = 0;
+  for (const auto& dir : {testing::kDataDir / "examples", testing::kTestData})
+    for (const auto& entry : testing::fs::recursive_directory_iterator(dir)) {
+      if (entry.path().extension() != ".xml") continue;
+      const std::string text = testing::slurp(entry.path());
+      if (text.find("CurveSetXML") == std::string::npos && text.find("<curve_set") == std::string::npos) continue;
+      Result<Document> plain = parse_curveset_xml(text, entry.path().filename().string());
+      if (!plain) continue;  // the error fixtures
+      ++files;
+      for (const Path& p : plain->paths) EXPECT_TRUE(p.groups.empty()) << entry.path();
+      Document grouped = *plain;
+      for (std::size_t p = 0; p < grouped.paths.size(); p += 3) grouped.paths[p].groups = {"every third", "a & <b>"};
+      Result<Document> back = parse_curveset_xml(write_curveset_xml(grouped), "grouped.xml");
+      ASSERT_TRUE(back.ok()) << back.error().message;
+      EXPECT_EQ(back->paths.size(), grouped.paths.size());
+      for (std::size_t p = 0; p < grouped.paths.size(); ++p) EXPECT_EQ(back->paths[p].groups, grouped.paths[p].groups);
+      for (Path& p : back->paths) p.groups.clear();
+      Result<Document> plain_back = parse_curveset_xml(write_curveset_xml(*plain), "plain.xml");
+      ASSERT_TRUE(plain_back.ok());
+      EXPECT_TRUE(*back == *plain_back) << entry.path() << ": the groups changed what else is read";
+    }
+  EXPECT_GE(files, 7);
+  // Spaces, empty names and repeats are tidied on read.
+  const std::string one = testing::replaced(testing::kOneCurve, "lifetime=\"32\"", "dcshape_groups=\" a, b,,a \"");
+  Result<Document> d = parse_curveset_xml(one, "one.xml");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(d->paths[0].groups, (std::vector<std::string>{"a", "b"}));
+  EXPECT_NE(write_curveset_xml(*d).find("dcshape_groups=\"a,b\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dcshape

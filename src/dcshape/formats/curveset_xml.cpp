@@ -13,6 +13,7 @@
 #include "dcshape/formats/curveset_xml.h"
 
 #include "dcshape/formats/junction_attributes.h"
+#include "dcshape/model/groups.h"
 #include "dcshape/model/junctions.h"
 
 #include <algorithm>
@@ -389,6 +390,11 @@ Result<Path> CurveReader::read(pugi::xml_node curve, int number, Totals& totals)
         n == "nb_blur_points") {
       continue;
     }
+    if (n == kGroupsAttribute) {
+      for (const std::string& g : split_groups(a.value()))
+        if (std::find(path.groups.begin(), path.groups.end(), g) == path.groups.end()) path.groups.push_back(g);
+      continue;
+    }
     path.kept_attributes.emplace_back(a.name(), a.value());
   }
 
@@ -753,7 +759,14 @@ std::string write_curveset_xml(const Document& doc) {
     append_attr(out, "nb_right_colors", static_cast<double>(p.right_neumann ? 0 : p.right.size()));
     append_attr(out, "nb_blur_points", static_cast<double>(p.blur.size()));
     append_kept(out, p.kept_attributes,
-                {"nb_control_points", "nb_left_colors", "nb_right_colors", "nb_blur_points"}, true);
+                {"nb_control_points", "nb_left_colors", "nb_right_colors", "nb_blur_points", kGroupsAttribute}, true);
+    if (!p.groups.empty()) {
+      out += ' ';
+      out += kGroupsAttribute;
+      out += "=\"";
+      append_escaped(out, join_groups(p.groups));
+      out += '"';
+    }
     for (const auto& [name, value] : junction_attributes[pi]) {
       out += ' ';
       out += name;

@@ -7,7 +7,8 @@
 // - nb_* counts are hints: children are counted;
 // - unknown attributes (lifetime, global_len, ...) and unknown child elements of <curve> are kept.
 // Extension: a colour set with boundary="Neumann" (as in SceneXML) marks a side without values,
-// so that a SceneXML document survives being saved as CurveSetXML.
+// so that a SceneXML document survives being saved as CurveSetXML. A <curve> may carry
+// dcshape_groups="stem,leaf" (Path::groups); the original software ignores it.
 //
 // Error messages read "file.xml:LINE: curve N, control point K: problem", where N and K count
 // from 1 in file order (N is path N−1 of the Document).
@@ -38,6 +39,9 @@ struct ReadLimits {
 /// taken (check_structure): a file edited elsewhere since dcshape wrote it gets its junctions
 /// found again.
 inline constexpr double kStoredJunctionTolerance = 2.0;
+
+/// The <curve> attribute that holds Path::groups, comma-separated.
+inline constexpr const char* kGroupsAttribute = "dcshape_groups";
 
 /// Parses CurveSetXML text (UTF-8, LF or CRLF). `name` is the file name used in messages
 /// ("poivron.xml:12: ..."). Stops come back clamped to [0, m] and sorted stably by u. The

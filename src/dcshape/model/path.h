@@ -50,6 +50,11 @@ struct Path {
   /// the renderer imposes no value on that side.
   bool left_neumann = false;
   bool right_neumann = false;
+  /// The named groups this path belongs to (a pepper's "stem", a face's "eyes"), so that a
+  /// selection can be made again: saved as the <curve> attribute dcshape_groups="stem,eyes",
+  /// which the original software ignores. Names are non-empty, without commas, trimmed, in
+  /// the order first given, no repeats (set_groups makes them so).
+  std::vector<std::string> groups;
   /// Unknown attributes of the <curve> element, in file order.
   std::vector<KeptAttribute> kept_attributes;
   /// Unknown child elements of the <curve> element (e.g. <weight_set>), serialized XML text.
