@@ -543,3 +543,62 @@ TEST(EditorSessionHistory, ModifiedFollowsTheHistoryAndRecoveryIsOneStep) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Issue 22 in the session: a pin is bound but never dragged; "bind selection" is one step that
+// undo restores; the selection survives undo; the paths outside the region stay bit for bit; a
+// group change keeps the binding.
+TEST(EditorSessionRegion, PinsRegionSelectionAndGroups) {
+  const Document original = testing::load_example("poivron.xml");
+  EditorSession s(original, quick());
+  s.add_handle({150, 150});
+  const int h = s.add_handle({360, 150});
+  const int pin = s.add_pin({256, 300});
+  EXPECT_TRUE(s.handles()[std::size_t(pin)].pin);
+  EXPECT_EQ(s.undo_label(), "add pin");
+  s.set_selection({7, 3, 3, 99, 0, 1, 2, 4});
+  EXPECT_EQ(s.selection(), (Selection{0, 1, 2, 3, 4, 7}));  // sorted, the index out of range dropped
+  ASSERT_TRUE(s.set_region(s.selection()).ok());
+  EXPECT_EQ(s.undo_label(), "bind selection");
+  EXPECT_EQ(s.rig().region, (Selection{0, 1, 2, 3, 4, 7}));
+  EXPECT_FALSE(s.set_region({500}).ok());
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady) << s.bind_error();
+  EXPECT_EQ(s.deformer()->binding().region, s.region());
+  EXPECT_FALSE(s.can_drag_handle(pin));
+  EXPECT_FALSE(s.begin_handle_drag(pin));
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  s.move_handle_drag({390, 130});
+  ASSERT_TRUE(s.end_handle_drag());
+  const std::vector<unsigned char> in = region_mask(s.region(), original.paths.size());
+  double moved = 0;
+  for (std::size_t p = 0; p < original.paths.size(); ++p) {
+    if (!in[p]) EXPECT_EQ(s.document().paths[p].points, original.paths[p].points) << "path " << p;
+    else moved = std::max(moved, testing::max_point_distance(Document{0, 0, {s.document().paths[p]}}, Document{0, 0, {original.paths[p]}}));
+  }
+  EXPECT_GT(moved, 1.0);
+  // A group: one step, the binding stays ready, and it is saved with the document.
+  ASSERT_TRUE(s.set_group({0, 1}, "stem", true).ok());
+  EXPECT_EQ(s.bind_state(), BindState::kReady);
+  EXPECT_EQ(s.document().paths[1].groups, std::vector<std::string>{"stem"});
+  ASSERT_TRUE(s.begin_handle_drag(h));  // still draggable after the group change
+  s.move_handle_drag({395, 125});
+  ASSERT_TRUE(s.end_handle_drag());
+  EXPECT_EQ(s.document().paths[1].groups, std::vector<std::string>{"stem"});
+  // Undo: the drag, the group, the drag, then the region; the selection stays.
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.document().paths[1].groups.empty());
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.undo());
+  EXPECT_TRUE(s.region().empty());
+  EXPECT_EQ(s.selection(), (Selection{0, 1, 2, 3, 4, 7}));
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.region(), (Selection{0, 1, 2, 3, 4, 7}));
+}
+
+}  // namespace
+}  // namespace dcshape

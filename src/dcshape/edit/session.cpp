@@ -1,10 +1,12 @@
 #include "dcshape/edit/session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "dcshape/mesh/domain.h"
+#include "dcshape/model/groups.h"
 #include "dcshape/model/rig_presets.h"
 
 namespace dcshape {
@@ -12,7 +14,8 @@ namespace dcshape {
 namespace {
 
 bool same(const PointHandle& a, const PointHandle& b) {
-  return a.rest == b.rest && a.translate == b.translate && a.rotate_deg == b.rotate_deg && a.scale == b.scale;
+  return a.rest == b.rest && a.translate == b.translate && a.rotate_deg == b.rotate_deg && a.scale == b.scale &&
+         a.pin == b.pin;
 }
 
 bool same(const std::vector<PointHandle>& a, const std::vector<PointHandle>& b) {
@@ -39,10 +42,18 @@ int nearest_within(int n, PositionOf&& position_of, Vec2 p, double radius) {
   return best;
 }
 
-Rig rig_of(const std::vector<PointHandle>& handles, const Cage& cage) {
+Rig rig_of(const std::vector<PointHandle>& handles, const Cage& cage, const Selection& region) {
   Rig r;
   r.handles = handles;
   r.cage = cage;
+  r.region = region;
+  return r;
+}
+
+// Handle h resting at `at` with an identity transform (a pin stays a pin).
+PointHandle at_rest(const PointHandle& h, Vec2 at) {
+  PointHandle r{at, {}, 0.0, 1.0};
+  r.pin = h.pin;
   return r;
 }
 
@@ -58,6 +69,7 @@ struct EditorSession::Job {
   Document doc;
   std::vector<PointHandle> rests;  // the handles bound, at rest with identity transforms
   Cage cage;                       // the cage bound, target == rest
+  Selection region;                // the paths bound (empty: all)
   std::uint64_t version = 0;
   std::shared_ptr<const Binding> previous;  // the last binding, the weights' start
   std::shared_ptr<const Deformer> result;
@@ -78,7 +90,7 @@ namespace {
 std::vector<PointHandle> rebased(const std::vector<PointHandle>& handles) {
   std::vector<PointHandle> r;
   r.reserve(handles.size());
-  for (const PointHandle& h : handles) r.push_back(PointHandle{h.rest + h.translate, {}, 0.0, 1.0});
+  for (const PointHandle& h : handles) r.push_back(at_rest(h, h.rest + h.translate));
   return r;
 }
 
@@ -100,7 +112,8 @@ int EditorSession::cage_vertex_at(Vec2 p, double radius) const {
 }
 
 void EditorSession::push(SessionStep step) {
-  if (step.paths.empty() && same(step.handles_before, step.handles_after) && same(step.cage_before, step.cage_after))
+  if (step.paths.empty() && same(step.handles_before, step.handles_after) && same(step.cage_before, step.cage_after) &&
+      step.region_before == step.region_after)
     return;
   step.id = next_step_id_++;
   undo_.push_back(std::move(step));
@@ -113,12 +126,14 @@ SessionStep EditorSession::begin_step(const char* label) const {
   s.label = label;
   s.handles_before = handles_;
   s.cage_before = cage_;
+  s.region_before = s.region_after = region_;
   return s;
 }
 
 void EditorSession::commit_step(SessionStep s) {
   s.handles_after = handles_;
   s.cage_after = cage_;
+  s.region_after = region_;
   push(std::move(s));
   stale_ = true;
   bind_error_.clear();
@@ -131,6 +146,37 @@ int EditorSession::add_handle(Vec2 p) {
   handles_.push_back(PointHandle{p, {}, 0.0, 1.0});
   commit_step(std::move(s));
   return int(handles_.size()) - 1;
+}
+
+int EditorSession::add_pin(Vec2 p) {
+  cancel_handle_drag();
+  SessionStep s = begin_step("add pin");
+  PointHandle h{p, {}, 0.0, 1.0};
+  h.pin = true;
+  handles_.push_back(h);
+  commit_step(std::move(s));
+  return int(handles_.size()) - 1;
+}
+
+void EditorSession::set_selection(Selection selection) {
+  std::sort(selection.begin(), selection.end());
+  selection.erase(std::unique(selection.begin(), selection.end()), selection.end());
+  const int n = int(doc_.paths.size());
+  selection.erase(std::remove_if(selection.begin(), selection.end(), [n](int p) { return p < 0 || p >= n; }),
+                  selection.end());
+  selection_ = std::move(selection);
+}
+
+Status EditorSession::set_region(Selection region) {
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  if (Status ok = check_region(region, doc_, "region"); !ok) return ok;
+  if (region == region_) return {};
+  cancel_handle_drag();
+  SessionStep s = begin_step(region.empty() ? "bind every path" : "bind selection");
+  region_ = std::move(region);
+  commit_step(std::move(s));
+  return {};
 }
 
 void EditorSession::remove_handle(int i) {
@@ -208,11 +254,13 @@ Result<std::vector<Vec2>> cage_polygon_of(const Rig& rig) {
 Status EditorSession::set_rig(const Rig& rig) {
   Result<std::vector<Vec2>> polygon = cage_polygon_of(rig);
   if (!polygon) return polygon.error();
+  if (Status ok = check_region(rig.region, doc_, "rig"); !ok) return ok;
   cancel_handle_drag();
   live_ = false;
   SessionStep s = begin_step("load rig");
   handles_ = rebased(rig.handles);
   cage_.rest = cage_.target = *polygon;
+  region_ = rig.region;
   commit_step(std::move(s));
   return {};
 }
@@ -221,6 +269,7 @@ Status EditorSession::replace_all(const Document& doc, const Rig& rig, const std
   if (Status ok = same_layout(doc_, doc); !ok) return ok;
   Result<std::vector<Vec2>> polygon = cage_polygon_of(rig);
   if (!polygon) return polygon.error();
+  if (Status ok = check_region(rig.region, doc, "rig"); !ok) return ok;
   cancel_handle_drag();
   if (local_->dragging()) local_->cancel_drag();
   live_ = false;
@@ -230,6 +279,7 @@ Status EditorSession::replace_all(const Document& doc, const Rig& rig, const std
   local_->document_changed();
   handles_ = rebased(rig.handles);
   cage_.rest = cage_.target = *polygon;
+  region_ = rig.region;
   commit_step(std::move(s));
   return {};
 }
@@ -263,12 +313,14 @@ std::vector<Affine2> EditorSession::live_transforms() const {
   return t;
 }
 
-bool EditorSession::can_drag_handle(int i) const { return i >= 0 && i < bound_handles(); }
+bool EditorSession::can_drag_handle(int i) const {
+  return i >= 0 && i < bound_handles() && !handles_[std::size_t(i)].pin;
+}
 
 bool EditorSession::can_drag_cage() const { return live_ && deformer_ && has_cage(); }
 
 void EditorSession::rebase() {
-  for (PointHandle& h : handles_) h = PointHandle{h.rest + h.translate, {}, 0.0, 1.0};
+  for (PointHandle& h : handles_) h = at_rest(h, h.rest + h.translate);
   cage_.rest = cage_.target;
 }
 
@@ -307,6 +359,7 @@ void EditorSession::start_bind() {
   // deformer keeps their transforms.
   job->rests = rebased(handles_);
   job->cage = Cage{cage_.target, cage_.target};
+  job->region = region_;
   job->version = generation_;
   if (deformer_) job->previous = deformer_->shared_binding();
   job_ = job;
@@ -321,7 +374,7 @@ void EditorSession::start_bind() {
       }
       return !job->cancel.load();
     };
-    Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests, job->cage), options.bind, nullptr, progress,
+    Result<Binding> b = dcshape::bind(job->doc, rig_of(job->rests, job->cage, job->region), options.bind, nullptr, progress,
                                       "rig", job->previous.get());
     job->previous.reset();
     if (!b) {
@@ -355,7 +408,7 @@ bool EditorSession::poll() {
   bind_seconds_ = job->seconds;
   // Edits made while the bind ran make its result stale: keep it only if nothing changed.
   const bool current = job->version == generation_ && same(job->rests, rebased(handles_)) &&
-                       job->cage.rest == cage_.target && job->doc == doc_;
+                       job->cage.rest == cage_.target && job->region == region_ && job->doc == doc_;
   if (!job->error.empty()) {
     if (job->error != "cancelled") bind_error_ = job->error;
     stale_ = true;
@@ -385,6 +438,7 @@ bool EditorSession::start_rig_drag(int index, int count) {
 }
 
 bool EditorSession::begin_handle_drag(int i) {
+  if (i >= 0 && i < int(handles_.size()) && handles_[std::size_t(i)].pin) return false;  // a pin never moves
   if (!start_rig_drag(i, bound_handles())) return false;
   drag_handle_ = i;
   return true;
@@ -517,20 +571,44 @@ bool EditorSession::deformer_is_live() const {
     if (!(rest == Vec2{mesh.V(v, 0), mesh.V(v, 1)})) return false;
   }
   for (std::size_t i = k - nc; i < handles_.size(); ++i)
-    if (!same(handles_[i], PointHandle{handles_[i].rest, {}, 0.0, 1.0})) return false;
+    if (!same(handles_[i], at_rest(handles_[i], handles_[i].rest))) return false;
+  if (deformer_->binding().region != region_) return false;
   std::vector<Affine2> t = handle_transforms(rig());
   t.resize(k);
   std::vector<Vec2> points;
   if (!deformer_->update(t, points)) return false;
   Document d = deformer_->rest();
   deformer_->apply(points, d);
-  return d == doc_;
+  // The geometry (a group changed since the bind does not matter to the deformation).
+  if (d.paths.size() != doc_.paths.size()) return false;
+  for (std::size_t p = 0; p < d.paths.size(); ++p)
+    if (d.paths[p].points != doc_.paths[p].points) return false;
+  return true;
+}
+
+Status EditorSession::set_group(const Selection& paths, const std::string& name, bool add) {
+  Document after = doc_;
+  if (add) {
+    if (Status ok = add_to_group(after, paths, name); !ok) return ok;
+  } else {
+    remove_from_group(after, paths, name);
+  }
+  cancel_handle_drag();
+  SessionStep s = begin_step(add ? "add to group" : "remove from group");
+  s.paths = make_step(doc_, after, s.label);
+  s.handles_after = handles_;
+  s.cage_after = cage_;
+  doc_ = std::move(after);
+  local_->document_changed();
+  push(std::move(s));  // the geometry is the same: the binding stays as it is
+  return {};
 }
 
 void EditorSession::apply_step(const SessionStep& s, bool forward) {
   for (const PathChange& c : s.paths.changes) doc_.paths[std::size_t(c.path)] = forward ? c.after : c.before;
   if (!same(s.handles_before, s.handles_after)) handles_ = forward ? s.handles_after : s.handles_before;
   if (!same(s.cage_before, s.cage_after)) cage_ = forward ? s.cage_after : s.cage_before;
+  if (s.region_before != s.region_after) region_ = forward ? s.region_after : s.region_before;
   live_ = deformer_is_live();
   stale_ = !(live_ && std::size_t(deformer_->handle_count()) == cage_.rest.size() + handles_.size());
   local_->document_changed();
@@ -561,6 +639,6 @@ bool EditorSession::redo() {
   return true;
 }
 
-Rig EditorSession::rig() const { return rig_of(handles_, cage_); }
+Rig EditorSession::rig() const { return rig_of(handles_, cage_, region_); }
 
 }  // namespace dcshape

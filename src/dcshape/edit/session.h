@@ -36,6 +36,7 @@
 
 #include "dcshape/deform/deformer.h"
 #include "dcshape/edit/local_edit.h"
+#include "dcshape/model/selection.h"
 
 namespace dcshape {
 
@@ -61,6 +62,7 @@ struct SessionStep {
   EditStep paths;
   std::vector<PointHandle> handles_before, handles_after;
   Cage cage_before, cage_after;
+  Selection region_before, region_after;  ///< the rig's region of interest (equal: unchanged)
   std::string label;
   std::uint64_t id = 0;  ///< unique in the session, increasing (the saved state is a step id)
 };
@@ -82,6 +84,9 @@ class EditorSession {
   // --- Handles (each call is one step; the binding becomes stale).
   /// Adds a point handle at `p` (canvas pixels). Returns its index.
   int add_handle(Vec2 p);
+  /// Adds a pin at `p` (canvas pixels): a handle that never moves (PointHandle::pin). It is
+  /// bound like a handle, cannot be dragged, and is removed like one. Returns its index.
+  int add_pin(Vec2 p);
   /// Removes handle i (what it deformed stays in the document; the binding becomes stale).
   void remove_handle(int i);
 
@@ -101,6 +106,24 @@ class EditorSession {
   /// `margin` pixels outside the paths' box).
   Status set_default_cage(int n = 12, double margin = 10.0);
   void remove_cage();
+
+  // --- Selection and region of interest.
+  /// The selected paths (sorted, no repeats): what the editor draws selected and what "bind
+  /// selection" binds. Not part of the history: undo and redo leave it as it is.
+  const Selection& selection() const { return selection_; }
+  /// Replaces the selection (sorted; repeats and indices out of range dropped). Not a step.
+  void set_selection(Selection selection);
+  /// The paths the rig binds and deforms (Rig::region; empty: every path).
+  const Selection& region() const { return region_; }
+  /// Sets the region (one step, "bind selection"; empty: every path, "bind every path"): the
+  /// binding becomes stale, and the paths outside it stay where they are while handles move.
+  /// Errors (nothing changes): an index that is not a path with segments.
+  Status set_region(Selection region);
+
+  /// Puts `paths` into the named group (add) or takes them out (Path::groups, saved with the
+  /// document): one step; the binding stays as it is (the geometry does not change). Errors
+  /// (nothing changes): add_to_group's.
+  Status set_group(const Selection& paths, const std::string& name, bool add);
 
   // --- Binding.
   BindState bind_state() const;
@@ -132,7 +155,7 @@ class EditorSession {
   /// The transforms of the live deformer's weight functions (its rig order), for its
   /// deform_vertices and the overlays.
   std::vector<Affine2> live_transforms() const;
-  /// True when handle i can be dragged now: the live deformer knows it.
+  /// True when handle i can be dragged now: the live deformer knows it and it is not a pin.
   bool can_drag_handle(int i) const;
   /// True when the cage's vertices can be dragged now.
   bool can_drag_cage() const;
@@ -233,6 +256,8 @@ class EditorSession {
   Document doc_;
   std::vector<PointHandle> handles_;
   Cage cage_;  // target always #C (equal to rest after a rebase)
+  Selection region_;     // the rig's region of interest (part of the history)
+  Selection selection_;  // the selected paths (not part of the history)
   History local_history_;  // LocalEditor pushes here; the session moves it into its own steps
   std::unique_ptr<LocalEditor> local_;
 
