@@ -20,7 +20,7 @@ struct ImDrawList;
 
 namespace dcshape::editor {
 
-enum class Tool { kLocal, kHandles, kCage };
+enum class Tool { kLocal, kHandles, kCage, kSelect };
 
 class EditorApp {
  public:
@@ -156,6 +156,18 @@ class EditorApp {
   static constexpr float kGizmoRadius = 34.0f;  // screen pixels
   Gizmo gizmo_part_at(Vec2 window_pos) const;   // which part of the gizmo is under the mouse
   void handle_tool_input(Vec2 cm);
+  // The select tool (S): a click picks a path (Shift adds or removes it), a drag on the canvas
+  // draws a box (Alt: a lasso) that selects the paths wholly inside (Shift adds them).
+  void select_tool_input(Vec2 cm);
+  void select(Selection paths, bool add);
+  void bind_selection();
+  void draw_selection(ImDrawList* dl);
+  enum class Area { kNone, kPending, kBox, kLasso };
+  Area area_ = Area::kNone;
+  bool area_add_ = false;
+  Vec2 area_start_;               // canvas pixels
+  std::vector<Vec2> lasso_;       // canvas pixels
+  std::string group_name_;        // the last group named (Select > Add selection to group)
   void gizmo_drag(Vec2 mouse);
   // Alt / Shift + wheel over a handle turns / scales it; the notches of one gesture are one
   // step, which ends when the modifier is released, the mouse moves off, or 0.6 s pass.
@@ -208,7 +220,7 @@ class EditorApp {
   std::string activity() const;  // what is going on now, for the status bar ("" when idle)
   void draw_messages();
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
-  enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording };
+  enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording, kGroupName };
   Prompt prompt_ = Prompt::kNone;
   char prompt_text_[1024] = {};
   double fps_ = 0, last_frame_time_ = 0;

@@ -2,6 +2,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "dcshape/edit/area_select.h"
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/mesh/scalar_raster.h"
@@ -45,9 +47,17 @@ void EditorApp::handle_shortcuts() {
       std::snprintf(prompt_text_, sizeof prompt_text_, "%s", path_.c_str());
     }
     if (pressed(GLFW_KEY_Q)) request_quit();
+    // Selection: all / none (Shift), invert, connected (linked through junctions).
+    if (pressed(GLFW_KEY_A)) {
+      if (io.KeyShift) select({}, false);
+      else select(invert_selection({}, int(session_->document().paths.size())), false);
+    }
+    if (pressed(GLFW_KEY_I)) select(invert_selection(session_->selection(), int(session_->document().paths.size())), false);
+    if (pressed(GLFW_KEY_L)) select(connected_paths(session_->document(), session_->selection()), false);
     return;
   }
   if (pressed(GLFW_KEY_L)) tool_ = Tool::kLocal;
+  if (pressed(GLFW_KEY_S)) tool_ = Tool::kSelect;
   if (pressed(GLFW_KEY_H)) tool_ = Tool::kHandles;
   if (pressed(GLFW_KEY_G)) tool_ = Tool::kCage;
   if (pressed(GLFW_KEY_A)) default_cage();
@@ -67,7 +77,10 @@ void EditorApp::handle_shortcuts() {
     }
     return;
   }
-  if (pressed(GLFW_KEY_B)) session_->start_bind();
+  if (pressed(GLFW_KEY_B)) {
+    if (io.KeyShift) bind_selection();
+    else session_->start_bind();
+  }
   if (pressed(GLFW_KEY_F)) fit();
   if (pressed(GLFW_KEY_1)) {
     const Document& d = session_->document();
@@ -99,6 +112,7 @@ void EditorApp::handle_shortcuts() {
     if (session_->dragging_handle()) session_->cancel_handle_drag();
     if (session_->dragging_local()) session_->cancel_local_drag();
     if (session_->bind_state() == BindState::kRunning) session_->cancel_bind();
+    area_ = Area::kNone;
     image_dirty_ = true;
   }
   if ((pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE))) {
@@ -133,6 +147,11 @@ void EditorApp::handle_canvas_input() {
     cage_tool_input(cm, kCageVertex * 2.0 / view_.zoom);
     return;
   }
+  if (tool_ == Tool::kSelect) {
+    hover_ = Pick{};
+    select_tool_input(cm);
+    return;
+  }
   if (tool_ == Tool::kLocal) {
     // Before the button goes down: what a drag would take (drawn by draw_hover).
     hover_ = canvas_mouse_ && !dragging() ? session_->pick(cm) : Pick{};
@@ -150,7 +169,8 @@ void EditorApp::handle_canvas_input() {
 
 EditorApp::Gizmo EditorApp::gizmo_part_at(Vec2 w) const {
   const int h = selected_handle_;
-  if (h < 0 || h >= int(session_->handles().size()) || !show_handles_) return Gizmo::kNone;
+  if (h < 0 || h >= int(session_->handles().size()) || !show_handles_ || session_->handles()[std::size_t(h)].pin)
+    return Gizmo::kNone;
   const Vec2 c = view_.to_window(session_->handle_position(h));
   const double a = session_->handles()[std::size_t(h)].rotate_deg * M_PI / 180.0;
   const Vec2 square = c + double(kGizmoRadius) * Vec2{std::cos(a), std::sin(a)};
@@ -184,11 +204,13 @@ void EditorApp::handle_tool_input(Vec2 cm) {
     } else if (h >= 0) {
       selected_handle_ = h;
       selected_cage_vertex_ = -1;
-      if (session_->begin_handle_drag(h)) gizmo_ = Gizmo::kMove;
+      if (session_->handles()[std::size_t(h)].pin) say("pin " + std::to_string(h) + ": a pin never moves (Delete removes it)");
+      else if (session_->begin_handle_drag(h)) gizmo_ = Gizmo::kMove;
       else say(not_draggable("handle " + std::to_string(h)));
     } else if (cm.x >= 0 && cm.y >= 0 && cm.x <= session_->document().width && cm.y <= session_->document().height) {
-      selected_handle_ = session_->add_handle(cm);
-      say("added handle " + std::to_string(selected_handle_));
+      // Shift + click: a pin, which holds the curves around it while the handles move.
+      selected_handle_ = io.KeyShift ? session_->add_pin(cm) : session_->add_handle(cm);
+      say(std::string(io.KeyShift ? "added pin " : "added handle ") + std::to_string(selected_handle_));
     } else {
       selected_handle_ = -1;
     }
@@ -207,6 +229,74 @@ void EditorApp::handle_tool_input(Vec2 cm) {
     return;
   }
   follow_drag(cm);
+}
+
+void EditorApp::select(Selection paths, bool add) {
+  if (add) {
+    // Shift: the paths join the selection; a single path already in it leaves it.
+    Selection now = session_->selection();
+    if (paths.size() == 1 && std::binary_search(now.begin(), now.end(), paths[0])) {
+      now.erase(std::lower_bound(now.begin(), now.end(), paths[0]));
+    } else {
+      now.insert(now.end(), paths.begin(), paths.end());
+    }
+    paths = std::move(now);
+  }
+  session_->set_selection(std::move(paths));
+}
+
+void EditorApp::bind_selection() {
+  const Selection& sel = session_->selection();
+  if (Status s = session_->set_region(sel); !s) {
+    say_error(s.error().message);
+    return;
+  }
+  if (sel.empty())
+    say("binding every path");
+  else
+    say("binding the selection: " + std::to_string(sel.size()) + " of " + std::to_string(session_->document().paths.size()) +
+        " paths; the others stay where they are");
+  if (session_->bind_state() == BindState::kStale) session_->start_bind();
+}
+
+void EditorApp::select_tool_input(Vec2 cm) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (canvas_mouse_ && ImGui::IsMouseClicked(0)) {
+    area_add_ = io.KeyShift;
+    const Pick p = session_->pick(cm);
+    if (p.found() && !io.KeyAlt) {
+      select({p.path}, area_add_);
+      area_ = Area::kNone;
+    } else {
+      // Away from every curve (or with Alt): a box or, with Alt, a lasso once the mouse moves.
+      area_ = io.KeyAlt ? Area::kLasso : Area::kPending;
+      area_start_ = cm;
+      lasso_ = {cm};
+    }
+  }
+  if (area_ == Area::kNone) return;
+  if (io.MouseDown[0]) {
+    if (area_ == Area::kPending && distance(cm, area_start_) * view_.zoom > 3.0) area_ = Area::kBox;
+    if (area_ == Area::kLasso && distance(cm, lasso_.back()) * view_.zoom > 2.0) lasso_.push_back(cm);
+    return;
+  }
+  // Released.
+  if (area_ == Area::kPending) {
+    if (!area_add_) select({}, false);  // a click on nothing clears the selection
+  } else {
+    std::vector<Vec2> polygon = area_ == Area::kLasso ? lasso_
+                                                      : std::vector<Vec2>{area_start_, {cm.x, area_start_.y}, cm,
+                                                                          {area_start_.x, cm.y}};
+    Selection inside = paths_inside(session_->document(), polygon);
+    if (area_add_) {
+      Selection now = session_->selection();
+      now.insert(now.end(), inside.begin(), inside.end());
+      inside = std::move(now);
+    }
+    session_->set_selection(std::move(inside));
+  }
+  area_ = Area::kNone;
+  lasso_.clear();
 }
 
 void EditorApp::gizmo_drag(Vec2 mouse) {

@@ -166,6 +166,7 @@ void EditorApp::draw_overlays() {
         dl->AddRect(ImVec2(q.x - 4, q.y - 4), ImVec2(q.x + 4, q.y + 4), IM_COL32(240, 140, 20, 230), 0, 0, 2.0f);
     }
   }
+  draw_selection(dl);
   if (show_handles_) draw_handles(dl);
   if (show_handles_ || tool_ == Tool::kCage) draw_cage_overlay(dl);
   draw_hover(dl);
@@ -198,6 +199,16 @@ void EditorApp::draw_handles(ImDrawList* dl) {
   for (int i = 0; i < int(session_->handles().size()); ++i) {
     const ImVec2 q = iv(view_.to_window(session_->handle_position(i)));
     const bool sel = i == selected_handle_;
+    if (session_->handles()[std::size_t(i)].pin) {
+      // A pin: a red square in a dark frame (a handle is a round disc), no direction, no gizmo.
+      const float r = kHandleRadius - 1.0f;
+      if (sel) two_tone_circle(dl, q, kHandleRadius + 4.5f, accent, 2.5f);
+      dl->AddRectFilled(ImVec2(q.x - r - 2, q.y - r - 2), ImVec2(q.x + r + 2, q.y + r + 2), dark);
+      dl->AddRectFilled(ImVec2(q.x - r, q.y - r), ImVec2(q.x + r, q.y + r), IM_COL32(225, 40, 40, 255));
+      dl->AddRectFilled(ImVec2(q.x - 1.5f, q.y - 1.5f), ImVec2(q.x + 1.5f, q.y + 1.5f), light);
+      if (show_numbers_) outlined_text(dl, ImVec2(q.x + kHandleRadius + 4, q.y - kHandleRadius - 10), std::to_string(i).c_str());
+      continue;
+    }
     const bool waiting = !session_->can_drag_handle(i);  // not bound yet: drawn hollow
     // A light disc in a dark ring, readable on any colour; the selected one has a wide cyan
     // ring around that, and a hollow disc waits for the binding.
@@ -230,6 +241,39 @@ void EditorApp::draw_handles(ImDrawList* dl) {
       const ImVec2 q = iv(view_.to_window(session_->cage_vertex(v)));
       outlined_text(dl, ImVec2(q.x + kCageVertex + 4, q.y - kCageVertex - 12), std::to_string(v).c_str());
     }
+}
+
+void EditorApp::draw_selection(ImDrawList* dl) {
+  // The selected paths in cyan (the selection's colour, as for handles) over a dark line, and
+  // the box or lasso being drawn.
+  const Document& d = session_->document();
+  const ImU32 dark = IM_COL32(0, 0, 0, 200), accent = IM_COL32(40, 200, 255, 255);
+  std::vector<ImVec2> pts;
+  for (int p : session_->selection()) {
+    if (p < 0 || p >= int(d.paths.size())) continue;
+    const Path& path = d.paths[std::size_t(p)];
+    pts.clear();
+    for (int s = 0; s < path.segment_count(); ++s) {
+      const Cubic c = path.segment(s);
+      const double len = (distance(c.p[0], c.p[1]) + distance(c.p[1], c.p[2]) + distance(c.p[2], c.p[3])) * view_.zoom;
+      const int n = std::clamp(int(std::ceil(len / 4.0)), 1, 24);
+      for (int k = (s == 0 ? 0 : 1); k <= n; ++k) pts.push_back(iv(view_.to_window(c.eval(double(k) / n))));
+    }
+    if (pts.size() < 2) continue;
+    dl->AddPolyline(pts.data(), int(pts.size()), dark, 0, 4.0f);
+    dl->AddPolyline(pts.data(), int(pts.size()), accent, 0, 2.0f);
+  }
+  if (area_ == Area::kBox) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const ImVec2 a = iv(view_.to_window(area_start_)), b = io.MousePos;
+    dl->AddRectFilled(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)),
+                      IM_COL32(40, 200, 255, 40));
+    dl->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)), ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), accent, 0, 0, 1.5f);
+  } else if (area_ == Area::kLasso && lasso_.size() >= 2) {
+    pts.clear();
+    for (Vec2 q : lasso_) pts.push_back(iv(view_.to_window(q)));
+    dl->AddPolyline(pts.data(), int(pts.size()), accent, ImDrawFlags_Closed, 1.5f);
+  }
 }
 
 void EditorApp::draw_hover(ImDrawList* dl) {

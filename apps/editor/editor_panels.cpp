@@ -13,6 +13,7 @@
 #include "dcshape/formats/document_io.h"
 #include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/scalar_raster.h"
+#include "dcshape/model/groups.h"
 #include "editor_app.h"
 #include "editor_common.h"
 
@@ -60,6 +61,7 @@ void EditorApp::draw_menu() {
     if (ImGui::MenuItem("Point handles", "H", tool_ == Tool::kHandles)) tool_ = Tool::kHandles;
     if (ImGui::MenuItem("Cage", "G", tool_ == Tool::kCage)) tool_ = Tool::kCage;
     if (ImGui::MenuItem("Local edit", "L", tool_ == Tool::kLocal)) tool_ = Tool::kLocal;
+    if (ImGui::MenuItem("Select paths", "S", tool_ == Tool::kSelect)) tool_ = Tool::kSelect;
     if (ImGui::BeginMenu("Local edit mode")) {
       const bool paper = session_->local_mode() == EditMode::kPaper;
       if (ImGui::MenuItem("Follow: the curve point under the cursor follows it", "M", !paper))
@@ -75,6 +77,42 @@ void EditorApp::draw_menu() {
     }
     ImGui::Separator();
     if (ImGui::MenuItem("Bind now", "B", false, session_->bind_state() != BindState::kNoHandles)) session_->start_bind();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Select")) {
+    const Document& d = session_->document();
+    const int n = int(d.paths.size());
+    const Selection& sel = session_->selection();
+    if (ImGui::MenuItem("All", "Ctrl+A")) select(invert_selection({}, n), false);
+    if (ImGui::MenuItem("None", "Ctrl+Shift+A", false, !sel.empty())) select({}, false);
+    if (ImGui::MenuItem("Invert", "Ctrl+I")) select(invert_selection(sel, n), false);
+    if (ImGui::MenuItem("Connected (through junctions)", "Ctrl+L", false, !sel.empty()))
+      select(connected_paths(d, sel), false);
+    const std::vector<std::string> groups = group_names(d);
+    if (ImGui::BeginMenu("Group", !groups.empty())) {
+      // Shift adds the group to the selection.
+      for (const std::string& g : groups)
+        if (ImGui::MenuItem(g.c_str())) select(group_paths(d, g), ImGui::GetIO().KeyShift);
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Add the selection to a group...", nullptr, false, !sel.empty()))
+      start_prompt(Prompt::kGroupName, group_name_);
+    if (ImGui::BeginMenu("Remove the selection from", !groups.empty() && !sel.empty())) {
+      for (const std::string& g : groups)
+        if (ImGui::MenuItem(g.c_str())) {
+          if (Status s = session_->set_group(sel, g, false); !s) say_error(s.error().message);
+          else say("took " + std::to_string(sel.size()) + " paths out of group '" + g + "'");
+        }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Bind the selection only", "Shift+B", false, !sel.empty())) bind_selection();
+    if (ImGui::MenuItem("Bind every path", nullptr, false, !session_->region().empty())) {
+      session_->set_selection({});
+      bind_selection();
+    }
+    if (ImGui::MenuItem("Select the bound region", nullptr, false, !session_->region().empty()))
+      select(session_->region(), false);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -125,12 +163,19 @@ void EditorApp::draw_status(int window_w, int window_h) {
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 cm = view_.to_canvas({io.MousePos.x, io.MousePos.y});
   const BindState bs = session_->bind_state();
-  static const char* tools[] = {"local edit", "handles", "cage"};
+  static const char* tools[] = {"local edit", "handles", "cage", "select"};
   const bool paper_mode = tool_ == Tool::kLocal && session_->local_mode() == EditMode::kPaper;
-  ImGui::Text("%s%s | (%.1f, %.1f) | %d handles%s, %s", tools[int(tool_)], paper_mode ? " (paper)" : "", cm.x, cm.y,
-              int(session_->handles().size()),
-              session_->has_cage() ? (" + " + std::to_string(session_->cage().rest.size()) + "-vertex cage").c_str() : "",
-              state_name(bs));
+  int pins = 0;
+  for (const PointHandle& h : session_->handles()) pins += h.pin;
+  std::string rig_text = std::to_string(session_->handles().size() - std::size_t(pins)) + " handles";
+  if (pins > 0) rig_text += ", " + std::to_string(pins) + (pins == 1 ? " pin" : " pins");
+  if (session_->has_cage()) rig_text += " + " + std::to_string(session_->cage().rest.size()) + "-vertex cage";
+  if (!session_->region().empty())
+    rig_text += " on " + std::to_string(session_->region().size()) + " of " +
+                std::to_string(session_->document().paths.size()) + " paths";
+  if (!session_->selection().empty()) rig_text += " | " + std::to_string(session_->selection().size()) + " selected";
+  ImGui::Text("%s%s | (%.1f, %.1f) | %s, %s", tools[int(tool_)], paper_mode ? " (paper)" : "", cm.x, cm.y,
+              rig_text.c_str(), state_name(bs));
   ImGui::SameLine();
   if (bs == BindState::kRunning) {
     const BindStage st = session_->bind_progress();
@@ -216,6 +261,7 @@ void EditorApp::draw_help() {
   // Every shortcut (the README's list is the same).
   static const char* rows[][2] = {
       {"H", "point-handle tool (the first tool): click to add a handle, drag one to move it, right-click or Delete to remove"},
+      {"Shift + click (handle tool)", "add a pin: a handle that never moves and holds the curves around it (a red square)"},
       {"ring / square of the selected handle", "drag to turn it (Shift: 15° steps) / to scale it; one drag, one undo step"},
       {"Alt + wheel / Shift + wheel", "turn the handle under the cursor by 5° / scale it by 5 % a notch (one gesture, one step)"},
       {"G", "cage tool: click to place vertices, click the first (or Enter) to close; drag vertices"},
@@ -224,6 +270,9 @@ void EditorApp::draw_help() {
       {"Delete (cage tool)", "remove the cage"},
       {"L", "local edit tool: drag near a curve or a junction (what it would take is marked under the cursor)"},
       {"M", "local edits: follow mode (default) / paper mode (simulation points t = 1/3, 2/3)"},
+      {"S", "select tool: click a path (Shift: add or remove it), drag a box (Alt: a lasso) around paths"},
+      {"Ctrl+A / Ctrl+Shift+A / Ctrl+I / Ctrl+L", "select all / none / invert / connected through junctions"},
+      {"Shift+B", "bind the selection only: the other paths stay exactly where they are (Select menu: groups, every path)"},
       {"B", "bind now (the handle and cage tools bind by themselves when needed)"},
       {"wheel, + / -", "zoom about the cursor (+ and - by 2×); the image is rendered at the zoom, 1/16× to 64×"},
       {"middle drag, Space + drag", "pan"},
@@ -247,15 +296,16 @@ void EditorApp::draw_help() {
 void EditorApp::draw_path_prompt() {
   if (prompt_ == Prompt::kNone) return;
   static const char* titles[] = {"", "Open file", "Save as", "Export PNG", "Load handles", "Save handles",
-                                 "Save the recording"};
+                                 "Save the recording", "Add the selection to a group"};
   const char* title = titles[int(prompt_)];
   ImGui::OpenPopup(title);
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("Path:");
+    const bool naming = prompt_ == Prompt::kGroupName;
+    ImGui::Text(naming ? "Group name:" : "Path:");
     ImGui::SetNextItemWidth(480);
     const bool enter = ImGui::InputText("##path", prompt_text_, sizeof prompt_text_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
-    const bool picked = draw_file_list();
+    const bool picked = naming ? false : draw_file_list();
     if (prompt_ == Prompt::kExport) {
       const Document& d = session_->document();
       ImGui::SetNextItemWidth(120);
@@ -277,6 +327,13 @@ void EditorApp::draw_path_prompt() {
         case Prompt::kLoadRig: s = load_rig(p); break;
         case Prompt::kSaveRig: s = write_file_atomically(p, write_rig(session_->rig())); if (s) say("saved " + p); break;
         case Prompt::kSaveRecording: s = stop_recording(p); break;
+        case Prompt::kGroupName:
+          s = session_->set_group(session_->selection(), p, true);
+          if (s) {
+            group_name_ = p;
+            say("group '" + p + "': " + std::to_string(group_paths(session_->document(), p).size()) + " paths");
+          }
+          break;
         case Prompt::kNone: break;
       }
       if (!s) say_error(s.error().message);

@@ -17,6 +17,7 @@
 
 #include "common/run_cli.h"
 #include "dcshape/edit/recovery.h"
+#include "dcshape/edit/area_select.h"
 #include "dcshape/edit/replay.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/render/image.h"
@@ -110,6 +111,43 @@ TEST_F(EditorReplay, HandlesBindDragSaveMatchTheCommandLine) {
       differing += differs;
     }
   EXPECT_EQ(differing, 0) << "of 512 × 512 pixels differ from dcshape render's, by up to " << max_diff << "/255";
+}
+
+// Issue 22 by replay: two lassos select paths (the second with Shift adds), Shift+B binds the
+// selection only, two handles and a pin (Shift + click; a drag on it moves nothing), one handle
+// dragged, saved: the file is byte for byte what `dcshape deform` writes with the same rig and
+// region, and the paths outside the region are the input's.
+TEST_F(EditorReplay, LassoRegionAndPinMatchTheCommandLine) {
+  const std::string shot = (dir_ / "shot.png").string();
+  ASSERT_EQ(run_editor("region_pin_save.json", shot), 0) << slurp((dir_ / "err.txt").string());
+  const std::string input = std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml";
+  Result<LoadedDocument> doc = load_document(input);
+  ASSERT_TRUE(doc.ok());
+  Selection region = paths_inside(doc->document, {{330, 130}, {440, 130}, {440, 200}, {330, 200}});
+  const Selection second = paths_inside(doc->document, {{240, 115}, {280, 115}, {280, 145}, {240, 145}});
+  region.insert(region.end(), second.begin(), second.end());
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  ASSERT_GE(region.size(), 4u);
+  nlohmann::json rig = {{"version", 1},
+                        {"handles", {{{"rest", {300, 150}}}, {{"rest", {430, 110}}, {"translate", {20, -10}}},
+                                     {{"rest", {350, 230}}, {"pin", true}}}},
+                        {"region", region}};
+  std::ofstream(dir_ / "rig.json") << rig.dump();
+  const std::string cli = (dir_ / "cli.xml").string();
+  const testing::CliRun r = testing::run_cli("deform '" + input + "' --rig '" + (dir_ / "rig.json").string() + "' -o '" + cli +
+                                             "' --no-cache --repeat 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp((dir_ / "p.xml").string()), slurp(cli)) << "the editor's save differs from dcshape deform";
+  Result<LoadedDocument> saved = load_document((dir_ / "p.xml").string());
+  ASSERT_TRUE(saved.ok());
+  const std::vector<unsigned char> in = region_mask(region, doc->document.paths.size());
+  int moved = 0;
+  for (std::size_t p = 0; p < in.size(); ++p) {
+    if (!in[p]) EXPECT_EQ(saved->document.paths[p].points, doc->document.paths[p].points) << "path " << p;
+    moved += saved->document.paths[p].points != doc->document.paths[p].points;
+  }
+  EXPECT_GT(moved, 0);
 }
 
 // Zoomed 8× into poivron (1 for 100 %, then + three times about the canvas point (256, 256) at

@@ -1,5 +1,6 @@
 // Picking: endpoint priority, misses, simulation points, the grid against the brute force.
 #include "dcshape/edit/picking.h"
+#include "dcshape/edit/area_select.h"
 
 #include <gtest/gtest.h>
 
@@ -158,6 +159,31 @@ TEST(Picking, TimingOnRoses) {
               "(paper) per click, radius 8; brute force %.2f ms per click (follow)\n",
               build_ms, 1000.0 * ms[0] / qs.size(), 1000.0 * ms[1] / qs.size(), brute_ms);
   EXPECT_GT(found, 0);
+}
+
+}  // namespace
+}  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Area selection: a path is selected when it lies wholly inside the box or lasso.
+TEST(AreaSelect, PathsWhollyInsideABoxOrALasso) {
+  Document d;
+  d.width = d.height = 100;
+  Path a, b;
+  a.points = {{10, 10}, {20, 10}, {30, 10}, {40, 10}};   // a straight path at y = 10
+  b.points = {{10, 50}, {30, 80}, {50, 80}, {70, 50}};   // bulges down to y = 72.5
+  d.paths = {a, b, Path{}};
+  const std::vector<Vec2> box{{0, 0}, {100, 0}, {100, 60}, {0, 60}};
+  EXPECT_EQ(paths_inside(d, box), Selection{0});  // b's ends are inside, its bulge is not
+  const std::vector<Vec2> big{{0, 0}, {100, 0}, {100, 75}, {0, 75}};
+  EXPECT_EQ(paths_inside(d, big), (Selection{0, 1}));
+  // A lasso (a triangle) around b alone; the even-odd rule, either orientation.
+  const std::vector<Vec2> lasso{{0, 45}, {80, 45}, {40, 100}};
+  EXPECT_EQ(paths_inside(d, lasso), Selection{1});
+  EXPECT_EQ(paths_inside(d, {lasso.rbegin(), lasso.rend()}), Selection{1});
+  EXPECT_TRUE(paths_inside(d, {{0, 0}, {100, 100}}).empty());
 }
 
 }  // namespace
