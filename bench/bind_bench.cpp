@@ -15,7 +15,8 @@
 // rig cold; (4) normalized against joint partition of unity: how far the deformed curves lie
 // apart and what each costs; (5, --accuracy) the default mesh and the fixed 5 px merge
 // tolerance against the paper's mesh. --quick: only 1, 8 and 40 handles, no 20k document.
-// --section K (repeatable) runs only those sections (1–5; 5 implies --accuracy).
+// (6) a region of interest (a selected object) against the whole document.
+// --section K (repeatable) runs only those sections (1–6; 5 implies --accuracy).
 // The reference runs where #free vertices × #handles ≤ --reference-budget (default 60,000).
 
 #include <algorithm>
@@ -27,8 +28,11 @@
 #include <vector>
 
 #include "bench_common.h"
+#include "dcshape/edit/area_select.h"
 #include "dcshape/edit/session.h"
+#include "dcshape/deform/deformer.h"
 #include "dcshape/formats/document_io.h"
+#include "dcshape/formats/rig_json.h"
 #include "dcshape/model/rig_presets.h"
 #include "dcshape/weights/binding.h"
 #include "generated_document.h"
@@ -412,6 +416,89 @@ void accuracy() {
 
 }  // namespace
 
+// (6) A region of interest (issue 22): binding only a selected object against binding the whole
+// document, same rig (8 handles on bench table1's jittered grid), same run. The object: the
+// paths wholly inside the middle of the canvas (a box of half its width and height, centred,
+// as a rubber band would select them: edit/area_select.h).
+void region() {
+  std::printf("## 6. Binding a selected object (a region of interest) against the whole document\n\n"
+              "8 handles on the jittered grid; the region is every path wholly inside the centred box of half "
+              "the canvas's width and height.\n\n"
+              "| file | paths bound | mesh vertices | of them samples | meshing s | weights s | bind s | vs whole |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  for (const char* file : {"lady_bug.xml", "roses.xml", "poivron.xml"}) {
+    Result<Document> doc = load(file);
+    if (!doc) {
+      std::printf("| %s | %s |\n", file, doc.error().message.c_str());
+      continue;
+    }
+    const double w = doc->width, h = doc->height;
+    const Selection object = paths_inside(*doc, {{w / 4, h / 4}, {3 * w / 4, h / 4}, {3 * w / 4, 3 * h / 4}, {w / 4, 3 * h / 4}});
+    double whole_s = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+      Rig rig = grid_handles(*doc, 8);
+      if (pass == 1) rig.region = object;
+      BindReport rep;
+      const double t0 = now_ms();
+      Result<Binding> b = bind(*doc, rig, BindOptions{}, &rep);
+      const double s = (now_ms() - t0) / 1000.0;
+      if (!b) {
+        std::printf("| %s | %s |\n", file, b.error().message.c_str());
+        break;
+      }
+      if (pass == 0) whole_s = s;
+      char ratio[32] = "1";
+      if (pass == 1) std::snprintf(ratio, sizeof ratio, "%.2f×", whole_s / std::max(s, 1e-9));
+      std::printf("| %s | %s %zu of %zu | %lld | %d | %.3f | %.3f | %.3f | %s |\n", file, pass == 0 ? "all" : "region",
+                  pass == 0 ? doc->paths.size() : object.size(), doc->paths.size(), static_cast<long long>(b->mesh.V.rows()),
+                  rep.inserted_samples, rep.mesh_seconds, rep.weights_seconds, s, pass == 0 ? "baseline" : ratio);
+      std::fflush(stdout);
+    }
+  }
+  // How the region's border follows: the bundled rigs (handles moved, the cage leaning) on the
+  // same regions, the weights with anchors on the fixed paths near the region (the default)
+  // and without (the region's samples alone; only the refit holds the border's ends).
+  std::printf("\nThe region's border, deformed with the bundled rigs (poivron_points.json, lady_bug_cage.json): the "
+              "largest two-sided refit error (where the held border ends pull against the skinned curves) and how far "
+              "the region's control points move.\n\n"
+              "| file | weights | mesh vertices | bind s | max refit error px | region moves up to px |\n|---|---|---|---|---|---|\n");
+  for (const auto& [file, rig_file] : {std::pair{"poivron.xml", "poivron_points.json"}, std::pair{"lady_bug.xml", "lady_bug_cage.json"}}) {
+    Result<Document> doc = load(file);
+    Result<Rig> rig = read_rig(g_data + "/rigs/" + rig_file);
+    if (!doc || !rig) {
+      std::printf("| %s | %s |\n", file, !doc ? doc.error().message.c_str() : rig.error().message.c_str());
+      continue;
+    }
+    const double w = doc->width, h = doc->height;
+    rig->region = paths_inside(*doc, {{w / 4, h / 4}, {3 * w / 4, h / 4}, {3 * w / 4, 3 * h / 4}, {w / 4, 3 * h / 4}});
+    for (bool anchors : {true, false}) {
+      BindOptions o;
+      o.mesh.region_anchors = anchors;
+      const double t0 = now_ms();
+      Result<Binding> b = bind(*doc, *rig, o);
+      const double s = (now_ms() - t0) / 1000.0;
+      if (!b) {
+        std::printf("| %s | %s |\n", file, b.error().message.c_str());
+        break;
+      }
+      const int vertices = int(b->mesh.V.rows());
+      Result<Deformer> d = Deformer::build(*doc, std::make_shared<const Binding>(std::move(*b)));
+      if (!d) continue;
+      const std::vector<Affine2> T = handle_transforms(*rig);
+      Result<Document> out = d->deform(T);
+      if (!out) continue;
+      double moved = 0;
+      for (std::size_t p = 0; p < doc->paths.size(); ++p)
+        for (std::size_t i = 0; i < doc->paths[p].points.size(); ++i)
+          moved = std::max(moved, distance(doc->paths[p].points[i], out->paths[p].points[i]));
+      std::printf("| %s | %s | %d | %.3f | %.2f | %.1f |\n", file, anchors ? "anchors on the fixed paths near it (default)" : "the region's samples alone",
+                  vertices, s, d->accuracy(*out, T).max_refit_error_px, moved);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\n");
+}
+
 int main(int argc, char** argv) {
   bool quick = false, with_accuracy = false;
   std::vector<int> sections;
@@ -421,7 +508,7 @@ int main(int argc, char** argv) {
     else if (a == "--quick") quick = true;
     else if (a == "--accuracy") with_accuracy = true;
     else if (a == "--reference-budget" && i + 1 < argc) g_reference_budget = std::atol(argv[++i]);
-    else if (a == "--section" && i + 1 < argc && std::atoi(argv[i + 1]) >= 1 && std::atoi(argv[i + 1]) <= 5)
+    else if (a == "--section" && i + 1 < argc && std::atoi(argv[i + 1]) >= 1 && std::atoi(argv[i + 1]) <= 6)
       sections.push_back(std::atoi(argv[++i]));
     else {
       std::fprintf(stderr,
@@ -439,5 +526,6 @@ int main(int argc, char** argv) {
   if (run(3)) add_handle();
   if (run(4)) partition_of_unity();
   if (run(5)) accuracy();
+  if (run(6)) region();
   return failures ? 1 : 0;
 }

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "dcshape/deform/adaptive_refit.h"
+#include "dcshape/edit/area_select.h"
 #include "dcshape/deform/deformer.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/formats/rig_json.h"
@@ -274,6 +275,53 @@ TEST(Region, BadRegionIsRefusedNamingTheEntry) {
   Result<Binding> b = bind(doc, rig, BindOptions{}, nullptr, {}, "rig.json");
   ASSERT_FALSE(b.ok());
   EXPECT_EQ(b.error().message, "rig.json: region[2]: path 500 does not exist (the document has 38 paths, numbered from 0)");
+}
+
+}  // namespace
+}  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// How the region's border follows (docs/binding.md): lady_bug's cage leaning right, the region
+// the paths inside the middle of the canvas. With anchors (the fixed paths' samples near the
+// junctions they share with the region: every handle's weight 0 there) the region's curves
+// come to the held junctions smoothly; with the region's samples alone the held ends pull
+// against curves that moved far. Anchor vertices carry no handle's weight, and rows sum to at
+// most one (the anchors hold the rest).
+TEST(Region, AnchorsMakeTheBorderFollowSmoothly) {
+  const Document doc = load_region_example("lady_bug.xml");
+  Rig rig = region_rig("lady_bug_cage.json");
+  const double w = doc.width, h = doc.height;
+  rig.region = paths_inside(doc, {{w / 4, h / 4}, {3 * w / 4, h / 4}, {3 * w / 4, 3 * h / 4}, {w / 4, 3 * h / 4}});
+  ASSERT_GT(rig.region.size(), 5u);
+  double error[2] = {0, 0};
+  for (int anchors = 0; anchors < 2; ++anchors) {
+    BindOptions o;
+    o.mesh.region_anchors = anchors == 1;
+    Result<Binding> b = bind(doc, rig, o);
+    ASSERT_TRUE(b.ok()) << b.error().message;
+    int anchor_vertices = 0;
+    for (Eigen::Index v = 0; v < b->mesh.V.rows(); ++v) {
+      EXPECT_LE(b->vertex_weights.row(v).sum(), 1.0 + 1e-12);
+      if (b->mesh.kind[std::size_t(v)] != VertexKind::kAnchor) continue;
+      ++anchor_vertices;
+      EXPECT_EQ(b->vertex_weights.row(v).cwiseAbs().maxCoeff(), 0.0) << "anchor vertex " << v;
+    }
+    EXPECT_EQ(anchor_vertices > 0, anchors == 1);
+    auto shared = std::make_shared<const Binding>(std::move(*b));
+    Result<Deformer> d = Deformer::build(doc, shared);
+    ASSERT_TRUE(d.ok());
+    const std::vector<Affine2> T = handle_transforms(rig);
+    Result<Document> out = d->deform(T);
+    ASSERT_TRUE(out.ok());
+    error[anchors] = d->accuracy(*out, T).max_refit_error_px;
+  }
+  std::printf("lady_bug, cage, middle region: largest refit error %.2f px with anchors, %.2f px with the region's "
+              "samples alone\n",
+              error[1], error[0]);
+  EXPECT_LT(error[1], 2.0);
+  EXPECT_GT(error[0], 10.0);
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ Result<Document> deform_adaptive(const Deformer& deformer, const std::vector<Aff
     const SampleMap samples = locate_curve_samples(rest, n, binding.mesh, pool);
     auto weights = sample_weights_of(samples, binding.vertex_weights);
     drop_fixed_rows(weights, samples, binding.region);
-    const std::vector<Vec2> moved = skin_samples(samples, weights, transforms, pool);
+    const std::vector<Vec2> moved = skin_samples(samples, weights, transforms, pool, !binding.region.empty());
     const std::vector<unsigned char> fixed = binding.fixed_paths();
     Result<RefitSystem> system = RefitSystem::build(rest, topology_of(rest, deformer.options().junctions), samples,
                                                     deformer.options().refit, fixed);

@@ -196,7 +196,7 @@ Result<Document> Deformer::deform(const std::vector<Affine2>& transforms, Thread
 }
 
 std::vector<Vec2> skin_samples(const SampleMap& sm, const Eigen::SparseMatrix<double, Eigen::RowMajor>& W,
-                               const std::vector<Affine2>& transforms, ThreadPool* pool) {
+                               const std::vector<Affine2>& transforms, ThreadPool* pool, bool anchored) {
   std::vector<Vec2> out(std::size_t(sm.size()));
   auto body = [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t s = b; s < e; ++s) {
@@ -206,10 +206,15 @@ std::vector<Vec2> skin_samples(const SampleMap& sm, const Eigen::SparseMatrix<do
         out[std::size_t(s)] = p;
         continue;
       }
+      // Σ_i w_i T_i p, and the row's remainder 1 − Σ_i w_i at rest: a region's anchors hold
+      // that share (it is zero to rounding without a region).
       Vec2 q{0, 0};
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(W, s); it; ++it)
+      double rest = 1.0;
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(W, s); it; ++it) {
         q += it.value() * transforms[std::size_t(it.col())].apply(p);
-      out[std::size_t(s)] = q;
+        rest -= it.value();
+      }
+      out[std::size_t(s)] = anchored ? q + rest * p : q;
     }
   };
   if (pool)
@@ -220,7 +225,7 @@ std::vector<Vec2> skin_samples(const SampleMap& sm, const Eigen::SparseMatrix<do
 }
 
 std::vector<Vec2> Deformer::deform_samples(const std::vector<Affine2>& transforms, ThreadPool* pool) const {
-  return skin_samples(binding_->samples, binding_->sample_weights, transforms, pool);
+  return skin_samples(binding_->samples, binding_->sample_weights, transforms, pool, !binding_->region.empty());
 }
 
 Eigen::MatrixX2d Deformer::deform_vertices(const std::vector<Affine2>& transforms) const {
@@ -230,8 +235,13 @@ Eigen::MatrixX2d Deformer::deform_vertices(const std::vector<Affine2>& transform
   for (Eigen::Index v = 0; v < V.rows(); ++v) {
     const Vec2 p{V(v, 0), V(v, 1)};
     Vec2 q{0, 0};
+    double rest = 1.0;
     for (Eigen::Index i = 0; i < W.cols(); ++i)
-      if (W(v, i) != 0.0) q += W(v, i) * transforms[std::size_t(i)].apply(p);
+      if (W(v, i) != 0.0) {
+        q += W(v, i) * transforms[std::size_t(i)].apply(p);
+        rest -= W(v, i);
+      }
+    if (!binding_->region.empty()) q += rest * p;  // the anchors' share stays at rest
     out(v, 0) = q.x;
     out(v, 1) = q.y;
   }

@@ -102,9 +102,12 @@ class Deformer {
 
 /// Linear blend skinning of placed samples: p'_s = Σ_i W(s, i) T_i p_s (#S points, pixels), with
 /// `weights` = sample_weights_of(samples, vertex weights) (#S by #handles). A sample whose row
-/// is empty (a path outside the binding's region, drop_fixed_rows) stays at p_s.
+/// is empty (a path outside the binding's region, drop_fixed_rows) stays at p_s. `anchored`
+/// (a binding with a region): a row's weights sum to less than one near the fixed paths (their
+/// anchors take the rest), and that remainder stays at rest: p'_s += (1 − Σ_i W(s, i)) p_s.
 std::vector<Vec2> skin_samples(const SampleMap& samples, const Eigen::SparseMatrix<double, Eigen::RowMajor>& weights,
-                               const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr);
+                               const std::vector<Affine2>& transforms, ThreadPool* pool = nullptr,
+                               bool anchored = false);
 
 /// Checks transforms for an update: `count` entries, all finite. `name` prefixes messages.
 Status check_transforms(const std::vector<Affine2>& transforms, int count, const std::string& name = "deform");

@@ -146,14 +146,18 @@ Vec2 PointSkinner::skin(Vec2 p, const std::vector<Affine2>& transforms, int* hin
   if (hint) *hint = at.triangle;
   // Σ_c bary_c Σ_i W(v_c, i) T_i p: the transforms applied once per handle met.
   Vec2 q{0, 0};
+  double rest = 1.0;
   for (int c = 0; c < 3; ++c) {
     const double l = at.bary[std::size_t(c)];
     if (l == 0.0) continue;
     const int v = binding_.mesh.F(at.triangle, c);
-    for (int k = start_[std::size_t(v)]; k < start_[std::size_t(v) + 1]; ++k)
+    for (int k = start_[std::size_t(v)]; k < start_[std::size_t(v) + 1]; ++k) {
       q += (l * weight_[std::size_t(k)]) * transforms[std::size_t(handle_[std::size_t(k)])].apply(p);
+      rest -= l * weight_[std::size_t(k)];
+    }
   }
-  return q;
+  // A region's anchors hold the rest of the weight at rest (skin_samples).
+  return binding_.region.empty() ? q : q + rest * p;
 }
 
 double polyline_distance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {

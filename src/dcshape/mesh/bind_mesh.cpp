@@ -2,6 +2,8 @@
 // Delaunay triangulation → quality refinement → BindMesh + SampleMap.
 #include "dcshape/mesh/bind_mesh.h"
 
+#include "dcshape/model/junctions.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
@@ -114,6 +116,7 @@ struct Builder {
   std::unordered_map<const void*, int> findex;  // CGAL face → row of F
   std::vector<int> sample_vid;                  // #S: the vertex a sample became, −1 if merged
   std::vector<unsigned char> fixed_sample;      // #S: 1 for a sample of a path outside the region
+  std::vector<unsigned char> anchor_sample;     // #S: a fixed sample near the region's samples
   std::string error;                            // map_samples' internal error, if any
 
   Builder(const Document& d, const Rig& r, const MeshOptions& o, const std::function<bool()>& s)
@@ -131,6 +134,7 @@ struct Builder {
   }
 
   void sample_curves();
+  void choose_anchors();
   void place_handles_and_boundary(PointGrid& grid);
   bool insert_samples(PointGrid& grid);
   bool refine();
@@ -175,6 +179,39 @@ void Builder::sample_curves() {
   map.outside.assign(S, 0);
 }
 
+// With a region: where a region path meets a fixed one at a junction (the region's border),
+// the fixed paths' samples within kAnchorReachEdges longest edges of that junction become
+// anchors (vertices where every handle's weight is 0), so that the region's curves there move
+// as little as the held junction does and the rest of the region follows the handles. Fixed
+// curves that do not touch the region do not enter the mesh (binding a region costs less, and
+// a background curve next to the region does not hold it).
+void Builder::choose_anchors() {
+  if (fixed_sample.empty() || !opt.region_anchors) return;
+  const SampleMap& map = out.samples;
+  const std::vector<unsigned char> in = region_mask(rig.region, doc.paths.size());
+  const double reach = kAnchorReachEdges * max_edge;
+  PointGrid border(box, reach);
+  std::vector<unsigned char> touching(doc.paths.size(), 0);  // fixed paths meeting the region
+  bool any = false;
+  for (const Junction& j : topology_of(doc).junctions) {
+    bool region_end = false, fixed_end = false;
+    for (const PathEnd& e : j.ends) (in[std::size_t(e.path)] ? region_end : fixed_end) = true;
+    if (!region_end || !fixed_end) continue;
+    border.add(j.position);
+    any = true;
+    for (const PathEnd& e : j.ends)
+      if (!in[std::size_t(e.path)]) touching[std::size_t(e.path)] = 1;
+  }
+  if (!any) return;
+  anchor_sample.assign(map.position.size(), 0);
+  for (std::size_t p = 0; p < doc.paths.size(); ++p) {
+    if (!touching[p]) continue;
+    for (int off : map.segment_offset[p])
+      for (int k = 0; k <= map.intervals_per_segment; ++k)
+        if (border.near(map.position[std::size_t(off + k)], reach)) anchor_sample[std::size_t(off + k)] = 1;
+  }
+}
+
 // Handles and cage vertices exactly; for point handles, the rectangle's corners and its edges
 // as constraints; for a cage, its edges.
 void Builder::place_handles_and_boundary(PointGrid& grid) {
@@ -206,24 +243,28 @@ bool Builder::insert_samples(PointGrid& grid) {
   sample_vh.assign(S, Cdt::Vertex_handle());
   const bool check_inside = out.mesh.domain.is_cage;
   const double tol_min = opt.merge_tolerance;
-  for (std::size_t s = 0; s < S; ++s) {
-    if ((s & 4095) == 0 && stop()) return false;
-    if (!fixed_sample.empty() && fixed_sample[s]) continue;
-    const Vec2 p = map.position[s];
-    if (check_inside && !point_in_polygon(boundary(), p)) {
-      map.outside[s] = 1;
-      continue;
+  // Anchors first (a region's end at a junction with a fixed path merges into the anchor
+  // there), then the region's samples (every sample without a region).
+  for (int pass = anchor_sample.empty() ? 1 : 0; pass < 2; ++pass) {
+    for (std::size_t s = 0; s < S; ++s) {
+      if ((s & 4095) == 0 && stop()) return false;
+      if (pass == 0 ? !anchor_sample[s] : !fixed_sample.empty() && fixed_sample[s]) continue;
+      const Vec2 p = map.position[s];
+      if (check_inside && !point_in_polygon(boundary(), p)) {
+        map.outside[s] = 1;
+        continue;
+      }
+      // Most samples lie within the smallest tolerance of the one before: no distance to the
+      // handles needed for them.
+      if (grid.near(p, tol_min)) continue;
+      const double tol = tolerance_at(p);
+      if (grid.near(p, tol) || distance_to_boundary(boundary(), p) <= std::max(tol, 1e-9 * diag)) continue;
+      const std::size_t before = cdt.number_of_vertices();
+      sample_vh[s] = cdt.insert(Point(p.x, p.y));
+      grid.add(p);
+      // A joint's second sample (or any repeated point) lands on the vertex already there.
+      if (cdt.number_of_vertices() > before) ++out.inserted_samples;
     }
-    // Most samples lie within the smallest tolerance of the one before: no distance to the
-    // handles needed for them.
-    if (grid.near(p, tol_min)) continue;
-    const double tol = tolerance_at(p);
-    if (grid.near(p, tol) || distance_to_boundary(boundary(), p) <= std::max(tol, 1e-9 * diag)) continue;
-    const std::size_t before = cdt.number_of_vertices();
-    sample_vh[s] = cdt.insert(Point(p.x, p.y));
-    grid.add(p);
-    // A joint's second sample (or any repeated point) lands on the vertex already there.
-    if (cdt.number_of_vertices() > before) ++out.inserted_samples;
   }
   return true;
 }
@@ -279,6 +320,8 @@ void Builder::extract_mesh() {
       sample_vid[s] = vid(sample_vh[s]);
       mesh.kind[std::size_t(sample_vid[s])] = VertexKind::kSample;
     }
+  for (std::size_t s = 0; s < anchor_sample.size(); ++s)
+    if (anchor_sample[s] && sample_vid[s] >= 0) mesh.kind[std::size_t(sample_vid[s])] = VertexKind::kAnchor;
   // Vertices on the boundary: the cage's edges constrain the weights there.
   const std::vector<Vec2>& b = boundary();
   const double on_tol = 1e-9 * diag;
@@ -421,6 +464,7 @@ Result<MeshResult> build(const Document& doc, const Rig& rig, const MeshOptions&
   // least the largest tolerance, so that a query looks at 3 × 3 cells.
   PointGrid grid(b.box, std::max(opt.merge_growth > 0 ? b.tol_cap : opt.merge_tolerance, b.diag / 512.0));
   b.place_handles_and_boundary(grid);
+  if (with_samples) b.choose_anchors();
   if (!b.insert_samples(grid) || !b.refine()) return cancelled();
   b.extract_mesh();
   if (stop()) return cancelled();

@@ -46,11 +46,24 @@ struct MeshOptions {
   double min_angle_deg = 20.0;  ///< quality bound, degrees (CGAL's B = sin²; ≤ 30 terminates)
   /// Longest edge allowed, pixels; ≤ 0: the domain's bounding-box diagonal / 20.
   double max_edge = 0.0;
+  /// A rig with a region: the samples of the fixed paths that meet it, near those junctions,
+  /// become anchors (kAnchor) where every handle's weight is 0, so the region's border follows
+  /// the held junctions smoothly. false:
+  /// the mesh holds the region's samples alone and only the refit holds the border's ends
+  /// (docs/binding.md measures both).
+  bool region_anchors = true;
   DomainOptions domain;
 };
 
-/// What made a vertex.
-enum class VertexKind : unsigned char { kSteiner = 0, kHandle = 1, kCage = 2, kSample = 3, kBoundary = 4 };
+/// What made a vertex. kAnchor: a sample of a path outside the rig's region (Rig::region) near
+/// a junction where it meets the region; every handle's weight is 0 there (the fixed path holds
+/// the weights as a pin would: make_bbw_problem).
+enum class VertexKind : unsigned char { kSteiner = 0, kHandle = 1, kCage = 2, kSample = 3, kBoundary = 4, kAnchor = 5 };
+
+/// How far (pixels) from a junction on the region's border the samples of the fixed paths
+/// there become anchors, as a multiple of the mesh's longest edge (MeshOptions::max_edge, or
+/// its default: the domain's diagonal / 20).
+inline constexpr double kAnchorReachEdges = 1.0;
 
 struct BindMesh {
   Eigen::MatrixX2d V;  ///< #V by 2 vertex positions, pixels

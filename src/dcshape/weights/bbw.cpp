@@ -88,9 +88,14 @@ Result<BbwProblem> make_bbw_problem(const BindMesh& mesh) {
     if (!(std::abs(u.x() * v.y() - u.y() * v.x()) > 0))
       return Error{"weights: triangle " + std::to_string(f) + " is degenerate"};
   }
+  // Anchors (a region's fixed neighbours): 0 for every handle, and one more weight function,
+  // 1 there and 0 at the handles: the rows' share that no handle moves.
+  bool anchors = false;
+  for (VertexKind k : mesh.kind) anchors |= k == VertexKind::kAnchor;
   BbwProblem P;
   P.vertex_count = nv;
-  P.handle_count = m;
+  P.handle_count = m + (anchors ? 1 : 0);
+  P.anchored = anchors;
   const Eigen::SparseMatrix<double> L = cotangent_laplacian(mesh.V, mesh.F);
   const Eigen::VectorXd mass = lumped_mass(mesh.V, mesh.F);
   const Eigen::SparseMatrix<double> Q = symmetric_triple_product(L, mass.cwiseInverse());
@@ -105,6 +110,9 @@ Result<BbwProblem> make_bbw_problem(const BindMesh& mesh) {
       const double t = mesh.cage_t[v];
       values[v] = {{e, 1.0 - t}, {(e + 1) % nc, t}};
     }
+  if (anchors)
+    for (int v = 0; v < nv; ++v)
+      if (mesh.kind[std::size_t(v)] == VertexKind::kAnchor) values[std::size_t(v)] = {{m, 1.0}};
   for (int i = 0; i < m; ++i) values[mesh.handle_vertex[i]] = {{i, 1.0}};
   for (int v = 0; v < nv; ++v) {
     if (!values[v].empty()) {
@@ -115,7 +123,7 @@ Result<BbwProblem> make_bbw_problem(const BindMesh& mesh) {
       P.free.push_back(v);
     }
   }
-  P.fixed_values = Eigen::MatrixXd::Zero(Eigen::Index(P.fixed.size()), m);
+  P.fixed_values = Eigen::MatrixXd::Zero(Eigen::Index(P.fixed.size()), P.handle_count);
   for (std::size_t k = 0; k < P.fixed.size(); ++k)
     for (const auto& [h, w] : values[P.fixed[k]]) P.fixed_values(Eigen::Index(k), h) += w;
 
@@ -127,7 +135,7 @@ Result<BbwProblem> make_bbw_problem(const BindMesh& mesh) {
   std::vector<double> value;
   inner.reserve(std::size_t(Q.nonZeros()));
   value.reserve(std::size_t(Q.nonZeros()));
-  P.linear = Eigen::MatrixXd::Zero(nf, m);
+  P.linear = Eigen::MatrixXd::Zero(nf, P.handle_count);
   for (int k = 0; k < nf; ++k) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(Q, P.free[std::size_t(k)]); it; ++it) {
       const int r = slot[it.row()];

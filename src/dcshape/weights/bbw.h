@@ -31,7 +31,12 @@ Eigen::VectorXd lumped_mass(const Eigen::MatrixX2d& V, const Eigen::MatrixX3i& F
 
 struct BbwProblem {
   int vertex_count = 0;
+  /// Weight functions: the mesh's handles, and one more when `anchored` (the last).
   int handle_count = 0;
+  /// The mesh has anchors (VertexKind::kAnchor: 0 for every handle there). The last function
+  /// is then the anchors' own (1 there, 0 at the handles): it takes the share of each row that
+  /// no handle moves, and bind drops it after normalizing.
+  bool anchored = false;
   std::vector<int> free;             ///< #free vertex indices (the unknowns), increasing
   std::vector<int> fixed;            ///< #fixed vertex indices (equality-constrained), increasing
   Eigen::MatrixXd fixed_values;      ///< #fixed by #handles: the δ / linear values there
@@ -48,6 +53,7 @@ struct BbwProblem {
   BbwProblem& operator=(BbwProblem&& o) noexcept {
     vertex_count = o.vertex_count;
     handle_count = o.handle_count;
+    anchored = o.anchored;
     free = std::move(o.free);
     fixed = std::move(o.fixed);
     fixed_values = std::move(o.fixed_values);
@@ -59,8 +65,8 @@ struct BbwProblem {
   }
 };
 
-/// The QP of `mesh` (handles and cage-edge vertices fixed). Errors: a mesh without triangles
-/// or handles, a degenerate triangle.
+/// The QP of `mesh` (handles, cage-edge vertices and anchors fixed). Errors: a mesh without
+/// triangles or handles, a degenerate triangle.
 Result<BbwProblem> make_bbw_problem(const BindMesh& mesh);
 
 /// Full #V by #handles weights from free values (#free by #handles) and the fixed values.

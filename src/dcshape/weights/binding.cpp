@@ -47,6 +47,7 @@ nlohmann::json options_json(const BindOptions& o) {
           {"coincident_tolerance", o.mesh.domain.coincident_tolerance},
           {"max_iterations", o.solver.max_iterations},
           {"at_control_points", o.mesh.at_control_points},
+          {"region_anchors", o.mesh.region_anchors},
           {"partition_of_unity", o.partition == PartitionOfUnity::kJoint ? "joint" : "normalize"}};
 }
 
@@ -63,6 +64,7 @@ BindOptions options_from_json(const nlohmann::json& j) {
   o.mesh.domain.coincident_tolerance = j.at("coincident_tolerance").get<double>();
   o.solver.max_iterations = j.at("max_iterations").get<int>();
   o.mesh.at_control_points = j.value("at_control_points", false);
+  o.mesh.region_anchors = j.value("region_anchors", true);
   o.partition = j.value("partition_of_unity", std::string("normalize")) == "joint" ? PartitionOfUnity::kJoint
                                                                                    : PartitionOfUnity::kNormalize;
   return o;
@@ -158,13 +160,15 @@ Result<BbwSolution> solve_weights(const Document& doc, const Rig& rig, const Bin
           solve_weights(doc, rig, *cm, *cp, options, coarse, name, keep_going, progress, cancel_only, nullptr);
       if (!cs) return cs.error();
       const PointLocator locate(cm->V, cm->F);
-      guess.resize(Eigen::Index(problem.free.size()), problem.handle_count);
+      // The coarse level may lack the anchors' function (it has no samples): no guess for it.
+      const Eigen::Index shared = std::min<Eigen::Index>(cs->W.cols(), problem.handle_count);
+      guess = Eigen::MatrixXd::Constant(Eigen::Index(problem.free.size()), problem.handle_count, std::nan(""));
       for (std::size_t k = 0; k < problem.free.size(); ++k) {
         const int v = problem.free[k];
         const PointLocator::Location at = locate.locate(Vec2{mesh.V(v, 0), mesh.V(v, 1)});
-        guess.row(Eigen::Index(k)).setZero();
+        guess.row(Eigen::Index(k)).head(shared).setZero();
         for (int c = 0; c < 3; ++c)
-          guess.row(Eigen::Index(k)) += at.bary[std::size_t(c)] * cs->W.row(cm->F(at.triangle, c));
+          guess.row(Eigen::Index(k)).head(shared) += at.bary[std::size_t(c)] * cs->W.row(cm->F(at.triangle, c)).head(shared);
       }
     }
   }
@@ -243,7 +247,7 @@ Eigen::MatrixXd guess_from(const Binding& previous, const BindMesh& mesh, const 
   const Domain& a = previous.mesh.domain;
   const Domain& b = mesh.domain;
   if (a.is_cage != b.is_cage || (a.is_cage && a.boundary != b.boundary)) return {};
-  const int m = problem.handle_count, mp = previous.handle_count();
+  const int m = int(mesh.handle_vertex.size()), mp = previous.handle_count();  // the anchors' function: no guess
   std::vector<int> from(static_cast<std::size_t>(m), -1);
   for (int i = 0; i < m; ++i) {
     const Eigen::RowVector2d p = mesh.V.row(mesh.handle_vertex[std::size_t(i)]);
@@ -258,7 +262,7 @@ Eigen::MatrixXd guess_from(const Binding& previous, const BindMesh& mesh, const 
   const PointLocator locate(previous.mesh.V, previous.mesh.F);
   const Eigen::MatrixXd& solved =
       previous.solved_weights.size() ? previous.solved_weights : previous.vertex_weights;
-  Eigen::MatrixXd guess = Eigen::MatrixXd::Constant(Eigen::Index(problem.free.size()), m, std::nan(""));
+  Eigen::MatrixXd guess = Eigen::MatrixXd::Constant(Eigen::Index(problem.free.size()), problem.handle_count, std::nan(""));
   for (std::size_t k = 0; k < problem.free.size(); ++k) {
     const int v = problem.free[k];
     const PointLocator::Location at = locate.locate(Vec2{mesh.V(v, 0), mesh.V(v, 1)});
@@ -336,9 +340,12 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
   Binding b;
   b.mesh = std::move(mesh->mesh);
   b.samples = std::move(mesh->samples);
-  b.solved_weights = W;
-  b.vertex_weights = std::move(W);
-  rep.max_row_sum_error = normalize_rows(b.vertex_weights);
+  // With anchors the last column is theirs: rows are normalized with it, then it is dropped
+  // (its transform is always the identity; skinning adds the rest of each row at rest).
+  const Eigen::Index m = Eigen::Index(b.mesh.handle_vertex.size());
+  b.solved_weights = W.leftCols(m);
+  rep.max_row_sum_error = normalize_rows(W);
+  b.vertex_weights = W.leftCols(m);
   rep.min_weight = b.vertex_weights.minCoeff();
   rep.max_weight = b.vertex_weights.maxCoeff();
   b.sample_weights = sample_weights_of(b.samples, b.vertex_weights);
