@@ -53,6 +53,10 @@ void add_bind_options(CLI::App* cmd, BindOptions& options) {
           std::map<std::string, PartitionOfUnity>{{"normalize", PartitionOfUnity::kNormalize},
                                                   {"joint", PartitionOfUnity::kJoint}},
           CLI::ignore_case));
+  cmd->add_flag_callback(
+      "--no-region-anchors", [&options] { options.mesh.region_anchors = false; },
+      "With a region: mesh its samples alone, without anchors on the fixed paths that meet it (the region's "
+      "curves then follow the handles up to the held junction ends; docs/binding.md)");
   cmd->add_flag("--at-control-points", options.mesh.at_control_points,
                "Bind the control points instead of curve samples (the paper's Fig. 8 comparison; no refit)");
 }
