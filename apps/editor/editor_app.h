@@ -17,6 +17,7 @@
 #include "dcshape/render/renderer.h"
 
 struct ImDrawList;
+struct ImVec2;
 
 namespace dcshape::editor {
 
@@ -162,6 +163,9 @@ class EditorApp {
   void select(Selection paths, bool add);
   void bind_selection();
   void draw_selection(ImDrawList* dl);
+  // `path` as a polyline in window pixels: each segment in pieces of about `piece_px` on
+  // screen, 1 to `max_pieces`.
+  void window_polyline(const Path& path, double piece_px, int max_pieces, std::vector<ImVec2>& out) const;
   enum class Area { kNone, kPending, kBox, kLasso };
   Area area_ = Area::kNone;
   bool area_add_ = false;

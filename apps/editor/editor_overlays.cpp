@@ -123,6 +123,17 @@ void EditorApp::draw_cage_overlay(ImDrawList* dl) {
   }
 }
 
+void EditorApp::window_polyline(const Path& path, double piece_px, int max_pieces, std::vector<ImVec2>& out) const {
+  out.clear();
+  for (int s = 0; s < path.segment_count(); ++s) {
+    const Cubic c = path.segment(s);
+    // As many pieces as the control polygon is long on screen / piece_px, 1 to max_pieces.
+    const double len = (distance(c.p[0], c.p[1]) + distance(c.p[1], c.p[2]) + distance(c.p[2], c.p[3])) * view_.zoom;
+    const int n = std::clamp(int(std::ceil(len / piece_px)), 1, max_pieces);
+    for (int k = (s == 0 ? 0 : 1); k <= n; ++k) out.push_back(iv(view_.to_window(c.eval(double(k) / n))));
+  }
+}
+
 void EditorApp::draw_overlays() {
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const Document& d = session_->document();
@@ -133,14 +144,7 @@ void EditorApp::draw_overlays() {
   if (show_paths_) {
     std::vector<ImVec2> pts;
     for (const Path& p : d.paths) {
-      pts.clear();
-      for (int s = 0; s < p.segment_count(); ++s) {
-        const Cubic c = p.segment(s);
-        // As many pieces as the control polygon is long on screen / 6 px, 1 to 12.
-        const double len = (distance(c.p[0], c.p[1]) + distance(c.p[1], c.p[2]) + distance(c.p[2], c.p[3])) * view_.zoom;
-        const int n = std::clamp(int(std::ceil(len / 6.0)), 1, 12);
-        for (int k = (s == 0 ? 0 : 1); k <= n; ++k) pts.push_back(iv(view_.to_window(c.eval(double(k) / n))));
-      }
+      window_polyline(p, 6.0, 12, pts);
       if (pts.size() >= 2) dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(20, 20, 20, 110), 0, 1.0f);
     }
   }
@@ -251,14 +255,7 @@ void EditorApp::draw_selection(ImDrawList* dl) {
   std::vector<ImVec2> pts;
   for (int p : session_->selection()) {
     if (p < 0 || p >= int(d.paths.size())) continue;
-    const Path& path = d.paths[std::size_t(p)];
-    pts.clear();
-    for (int s = 0; s < path.segment_count(); ++s) {
-      const Cubic c = path.segment(s);
-      const double len = (distance(c.p[0], c.p[1]) + distance(c.p[1], c.p[2]) + distance(c.p[2], c.p[3])) * view_.zoom;
-      const int n = std::clamp(int(std::ceil(len / 4.0)), 1, 24);
-      for (int k = (s == 0 ? 0 : 1); k <= n; ++k) pts.push_back(iv(view_.to_window(c.eval(double(k) / n))));
-    }
+    window_polyline(d.paths[std::size_t(p)], 4.0, 24, pts);
     if (pts.size() < 2) continue;
     dl->AddPolyline(pts.data(), int(pts.size()), dark, 0, 4.0f);
     dl->AddPolyline(pts.data(), int(pts.size()), accent, 0, 2.0f);

@@ -37,11 +37,14 @@ TEST(RigJson, EmptyListsAndAbsentListsAreFine) {
   EXPECT_EQ(r->handle_count(), 0);
 }
 
+// The message parse_rig gives for `text` (as rig.json), or "ok".
+std::string rig_error(const std::string& text) {
+  Result<Rig> r = parse_rig(text, "rig.json");
+  return r.ok() ? std::string("ok") : r.error().message;
+}
+
 TEST(RigJson, ErrorsNameTheFileAndTheJsonPath) {
-  auto err = [](const std::string& text) {
-    Result<Rig> r = parse_rig(text, "rig.json");
-    return r.ok() ? std::string("ok") : r.error().message;
-  };
+  const auto err = rig_error;
   EXPECT_EQ(err(R"({"version": 1, "handles": [{"rest": [0, 0]}, {"rest": [1, 1]}, {"rest": [1]}]})"),
             "rig.json: handles[2].rest: expected [x, y] numbers");
   EXPECT_NE(err(R"({"version": 2})").find("version"), std::string::npos);
@@ -82,10 +85,7 @@ TEST(RigJson, RegionAndPinsRoundTrip) {
 }
 
 TEST(RigJson, PinsCannotMoveAndRegionsAreIndices) {
-  auto err = [](const std::string& text) {
-    Result<Rig> r = parse_rig(text, "rig.json");
-    return r.ok() ? std::string("ok") : r.error().message;
-  };
+  const auto err = rig_error;
   EXPECT_EQ(err(R"({"version": 1, "handles": [{"rest": [0, 0], "pin": true, "translate": [3, 0]}]})"),
             "rig.json: handles[0]: a pin cannot move (translate [0, 0], rotate 0 and scale 1, or \"pin\": false)");
   EXPECT_EQ(err(R"({"version": 1, "handles": [{"rest": [0, 0], "pin": "yes"}]})"),

@@ -1,18 +1,12 @@
 #include "dcshape/model/groups.h"
 
 #include <algorithm>
-#include <cctype>
+
+#include "dcshape/util/text.h"
 
 namespace dcshape {
 
 namespace {
-
-std::string trimmed(const std::string& s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
 
 void add_unique(std::vector<std::string>& names, const std::string& name) {
   if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
@@ -25,7 +19,7 @@ std::vector<std::string> split_groups(const std::string& text) {
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string name = trimmed(text.substr(start, comma - start));
+    const std::string name = trim_spaces(text.substr(start, comma - start));
     if (!name.empty()) add_unique(out, name);
     start = comma + 1;
   }
@@ -58,7 +52,7 @@ Selection group_paths(const Document& doc, const std::string& name) {
 }
 
 Status add_to_group(Document& doc, const Selection& selection, const std::string& name) {
-  const std::string n = trimmed(name);
+  const std::string n = trim_spaces(name);
   if (n.empty()) return Error{"group: a group needs a name"};
   if (n.find(',') != std::string::npos) return Error{"group: '" + n + "': a group name cannot contain a comma"};
   for (int p : selection)

@@ -6,17 +6,11 @@
 #include <numeric>
 
 #include "dcshape/model/junctions.h"
+#include "dcshape/util/text.h"
 
 namespace dcshape {
 
 namespace {
-
-std::string trim(const std::string& s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
 
 // A non-negative decimal index (at most 9 digits), or −1.
 long long index_of(const std::string& s) {
@@ -30,11 +24,11 @@ long long index_of(const std::string& s) {
 
 Result<Selection> parse_selection(const std::string& text, int path_count, const std::string& what) {
   Selection out;
-  if (trim(text).empty()) return Error{what + ": no paths given (expected indices such as 0,3-7)"};
+  if (trim_spaces(text).empty()) return Error{what + ": no paths given (expected indices such as 0,3-7)"};
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string entry = trim(text.substr(start, comma - start));
+    const std::string entry = trim_spaces(text.substr(start, comma - start));
     start = comma + 1;
     if (entry.empty()) return Error{what + ": an empty entry in '" + text + "' (expected indices such as 0,3-7)"};
     long long a = -1, b = -1;
@@ -43,8 +37,8 @@ Result<Selection> parse_selection(const std::string& text, int path_count, const
     if (dash == std::string::npos) {
       a = b = index_of(entry);
     } else {
-      a = index_of(trim(entry.substr(0, dash)));
-      b = index_of(trim(entry.substr(dash + 1)));
+      a = index_of(trim_spaces(entry.substr(0, dash)));
+      b = index_of(trim_spaces(entry.substr(dash + 1)));
     }
     if (a < 0 || b < 0)
       return Error{what + ": '" + entry + "' is not a path index or a range A-B (indices are whole numbers from 0)"};
