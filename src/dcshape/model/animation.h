@@ -1,0 +1,73 @@
+// Animation: poses of a rig on a timeline — keyframes of every handle's and cage vertex's
+// transform — and the pose between them.
+//
+// Index: Interpolation · HandlePose · Keyframe · Animation · pose_at · frame_count / frame_time.
+//
+// A key holds, for each point handle of the rig (in its order), a translate (pixels), a rotate
+// (degrees) and a scale, and for each cage vertex a translate; a pin keeps the identity whatever
+// its key says. The interpolation named by key k shapes the span from key k to key k + 1:
+//   - constant: key k's pose until key k + 1;
+//   - linear: translate and rotate linear in time (rotation as an angle, so 350° to 10° turns
+//     back through 180°, as typed), scale geometric (s_k^(1−u) · s_{k+1}^u);
+//   - smooth: a cubic Hermite through the keys with Catmull–Rom tangents (for non-uniform times:
+//     m_k = (p_{k+1} − p_{k−1}) / (t_{k+1} − t_{k−1}); one-sided at the first and last key), on
+//     translate, rotate and log(scale). Where neighbouring spans are both smooth the motion is
+//     C1 in time at the key; it passes through every key.
+// Before the first key the pose is the first key's, after the last the last's.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dcshape/model/rig.h"
+
+namespace dcshape {
+
+enum class Interpolation { kConstant, kLinear, kSmooth };
+
+/// "constant", "linear", "smooth".
+const char* to_string(Interpolation i);
+
+/// One handle's transform in a key (PointHandle's translate, rotate_deg, scale).
+struct HandlePose {
+  Vec2 translate;           ///< pixels
+  double rotate_deg = 0.0;  ///< degrees, clockwise on screen
+  double scale = 1.0;       ///< > 0 (interpolated geometrically)
+  bool operator==(const HandlePose&) const = default;
+};
+
+struct Keyframe {
+  double time = 0.0;  ///< seconds, ≥ 0; strictly increasing along Animation::keys
+  Interpolation interpolation = Interpolation::kSmooth;  ///< of the span that starts here
+  std::vector<HandlePose> handles;  ///< #point handles of the rig
+  std::vector<Vec2> cage;           ///< #cage vertices: each one's translate, pixels
+  bool operator==(const Keyframe&) const = default;
+};
+
+struct Animation {
+  /// The document animated and the rig file, as written in the animation file (relative to
+  /// it); `rig` is the rig's rest state (its transforms are ignored: the keys give them).
+  std::string document;
+  std::string rig_file;
+  Rig rig;
+  double fps = 24.0;      ///< frames per second, > 0
+  double duration = 0.0;  ///< seconds; 0: the last key's time
+  std::vector<Keyframe> keys;
+  /// The whole file as read, so that unknown fields survive a round trip (formats/animation_json.h).
+  nlohmann::json extra = nlohmann::json::object();
+
+  /// The length played: `duration`, or the last key's time when it is 0.
+  double length() const;
+};
+
+/// The rig at time `t` (seconds): `anim.rig`'s rest positions with the interpolated transforms
+/// (see above). `anim` must have at least one key, and every key the rig's handle and cage
+/// vertex counts (parse_animation checks both).
+Rig pose_at(const Animation& anim, double t);
+
+/// Frames of the animation: floor(length · fps + 1e-9) + 1 (frame 0 at t = 0, the last at or
+/// before the end); frame i is at i / fps.
+int frame_count(const Animation& anim);
+inline double frame_time(const Animation& anim, int frame) { return frame / anim.fps; }
+
+}  // namespace dcshape
