@@ -29,6 +29,7 @@ Runner add_deform_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_assemble_command(CLI::App& app);
 Runner add_group_command(CLI::App& app);
+Runner add_animate_command(CLI::App& app);
 
 /// The meshing and weight options shared by `bind` and `deform` (--samples, --merge-tolerance,
 /// --min-angle, --max-edge, --margin, --threads, --at-control-points).

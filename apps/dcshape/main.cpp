@@ -62,6 +62,7 @@ int main(int argc, char** argv) {
   runners["bench"] = add_bench_command(app);
   runners["assemble"] = add_assemble_command(app);
   runners["group"] = add_group_command(app);
+  runners["animate"] = add_animate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -143,6 +143,10 @@ void EditorApp::handle_canvas_input() {
     return;
   }
   wheel_input(mouse, cm);
+  if (tool_ != Tool::kSelect && area_ != Area::kNone) {
+    area_ = Area::kNone;  // a box or lasso ends with its tool
+    lasso_.clear();
+  }
   if (tool_ == Tool::kCage) {
     cage_tool_input(cm, kCageVertex * 2.0 / view_.zoom);
     return;

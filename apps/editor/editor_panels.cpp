@@ -14,6 +14,7 @@
 #include "dcshape/formats/rig_json.h"
 #include "dcshape/mesh/scalar_raster.h"
 #include "dcshape/model/groups.h"
+#include "dcshape/util/text.h"
 #include "editor_app.h"
 #include "editor_common.h"
 
@@ -330,8 +331,9 @@ void EditorApp::draw_path_prompt() {
         case Prompt::kGroupName:
           s = session_->set_group(session_->selection(), p, true);
           if (s) {
-            group_name_ = p;
-            say("group '" + p + "': " + std::to_string(group_paths(session_->document(), p).size()) + " paths");
+            group_name_ = trim_spaces(p);
+            say("group '" + group_name_ + "': " + std::to_string(group_paths(session_->document(), group_name_).size()) +
+                " paths");
           }
           break;
         case Prompt::kNone: break;

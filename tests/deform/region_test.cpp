@@ -8,6 +8,7 @@
 #include <cstring>
 #include <random>
 
+#include "common/shapes.h"
 #include "dcshape/deform/adaptive_refit.h"
 #include "dcshape/edit/area_select.h"
 #include "dcshape/deform/deformer.h"
@@ -275,6 +276,28 @@ TEST(Region, BadRegionIsRefusedNamingTheEntry) {
   Result<Binding> b = bind(doc, rig, BindOptions{}, nullptr, {}, "rig.json");
   ASSERT_FALSE(b.ok());
   EXPECT_EQ(b.error().message, "rig.json: region[2]: path 500 does not exist (the document has 38 paths, numbered from 0)");
+}
+
+// A binding with a region is saved and read back (the .dcbind cache), and deforms the same.
+TEST(Region, BindingWithARegionSurvivesSaveAndLoad) {
+  const Document doc = load_region_example("lady_bug.xml");
+  Rig rig = region_rig("lady_bug_cage.json");
+  const double w = doc.width, h = doc.height;
+  rig.region = paths_inside(doc, {{w / 4, h / 4}, {3 * w / 4, h / 4}, {3 * w / 4, 3 * h / 4}, {w / 4, 3 * h / 4}});
+  Result<Binding> b = bind(doc, rig, BindOptions{});
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  const std::string path = ::testing::TempDir() + "/region_binding.dcbind";
+  ASSERT_TRUE(save_binding(*b, path).ok());
+  Result<Binding> back = load_binding(path);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->region, rig.region);
+  EXPECT_TRUE(back->matches(doc, rig));
+  Result<Deformer> d1 = Deformer::build(doc, std::make_shared<const Binding>(std::move(*b)));
+  Result<Deformer> d2 = Deformer::build(doc, std::make_shared<const Binding>(std::move(*back)));
+  ASSERT_TRUE(d1.ok() && d2.ok());
+  Result<Document> o1 = d1->deform(handle_transforms(rig)), o2 = d2->deform(handle_transforms(rig));
+  ASSERT_TRUE(o1.ok() && o2.ok());
+  EXPECT_LT(testing::max_point_distance(*o1, *o2), 1e-9);
 }
 
 }  // namespace

@@ -562,6 +562,17 @@ TEST(EditorSessionRegion, PinsRegionSelectionAndGroups) {
   EXPECT_EQ(s.selection(), (Selection{0, 1, 2, 3, 4, 7}));  // sorted, the index out of range dropped
   ASSERT_TRUE(s.set_region(s.selection()).ok());
   EXPECT_EQ(s.undo_label(), "bind selection");
+  {
+    // A region set over a live whole-document binding: that binding no longer drags anything.
+    EditorSession t(original, quick());
+    t.add_handle({150, 150});
+    t.start_bind();
+    t.wait_for_bind();
+    ASSERT_TRUE(t.can_drag_handle(0));
+    ASSERT_TRUE(t.set_region({0, 1}).ok());
+    EXPECT_FALSE(t.can_drag_handle(0));
+    EXPECT_EQ(t.bind_state(), BindState::kStale);
+  }
   EXPECT_EQ(s.rig().region, (Selection{0, 1, 2, 3, 4, 7}));
   EXPECT_FALSE(s.set_region({500}).ok());
   s.start_bind();

@@ -27,6 +27,14 @@ bool same(const std::vector<PointHandle>& a, const std::vector<PointHandle>& b) 
 
 bool same(const Cage& a, const Cage& b) { return a.rest == b.rest && a.target == b.target; }
 
+// The same canvas and control points (what a binding depends on; groups and colours aside).
+bool same_geometry(const Document& a, const Document& b) {
+  if (a.width != b.width || a.height != b.height || a.paths.size() != b.paths.size()) return false;
+  for (std::size_t p = 0; p < a.paths.size(); ++p)
+    if (a.paths[p].points != b.paths[p].points) return false;
+  return true;
+}
+
 // The index i < n whose position_of(i) is nearest p within radius (canvas pixels), or −1.
 template <class PositionOf>
 int nearest_within(int n, PositionOf&& position_of, Vec2 p, double radius) {
@@ -70,7 +78,6 @@ struct EditorSession::Job {
   std::vector<PointHandle> rests;  // the handles bound, at rest with identity transforms
   Cage cage;                       // the cage bound, target == rest
   Selection region;                // the paths bound (empty: all)
-  std::uint64_t version = 0;
   std::shared_ptr<const Binding> previous;  // the last binding, the weights' start
   std::shared_ptr<const Deformer> result;
   std::string error;
@@ -170,11 +177,18 @@ void EditorSession::set_selection(Selection selection) {
 Status EditorSession::set_region(Selection region) {
   std::sort(region.begin(), region.end());
   region.erase(std::unique(region.begin(), region.end()), region.end());
-  if (Status ok = check_region(region, doc_, "region"); !ok) return ok;
+  if (Status ok = check_region(region, doc_, "bind selection"); !ok && !region.empty()) {
+    // Paths without segments (nothing to deform) are left out; an index out of range is an error.
+    if (region.back() >= int(doc_.paths.size()) || region.front() < 0) return ok;
+    region.erase(std::remove_if(region.begin(), region.end(),
+                                [this](int p) { return doc_.paths[std::size_t(p)].segment_count() == 0; }),
+                 region.end());
+  }
   if (region == region_) return {};
   cancel_handle_drag();
   SessionStep s = begin_step(region.empty() ? "bind every path" : "bind selection");
   region_ = std::move(region);
+  live_ = deformer_is_live();  // the last binding was made for another region: it waits for the next
   commit_step(std::move(s));
   return {};
 }
@@ -360,7 +374,6 @@ void EditorSession::start_bind() {
   job->rests = rebased(handles_);
   job->cage = Cage{cage_.target, cage_.target};
   job->region = region_;
-  job->version = generation_;
   if (deformer_) job->previous = deformer_->shared_binding();
   job_ = job;
   const SessionOptions options = options_;
@@ -406,9 +419,10 @@ bool EditorSession::poll() {
   std::shared_ptr<Job> job = std::move(job_);
   job_.reset();
   bind_seconds_ = job->seconds;
-  // Edits made while the bind ran make its result stale: keep it only if nothing changed.
-  const bool current = job->version == generation_ && same(job->rests, rebased(handles_)) &&
-                       job->cage.rest == cage_.target && job->region == region_ && job->doc == doc_;
+  // Edits made while the bind ran make its result stale: keep it only if the rig and the
+  // geometry are as they were (a group named meanwhile does not matter).
+  const bool current = same(job->rests, rebased(handles_)) && job->cage.rest == cage_.target &&
+                       job->region == region_ && same_geometry(job->doc, doc_);
   if (!job->error.empty()) {
     if (job->error != "cancelled") bind_error_ = job->error;
     stale_ = true;
@@ -579,21 +593,18 @@ bool EditorSession::deformer_is_live() const {
   if (!deformer_->update(t, points)) return false;
   Document d = deformer_->rest();
   deformer_->apply(points, d);
-  // The geometry (a group changed since the bind does not matter to the deformation).
-  if (d.paths.size() != doc_.paths.size()) return false;
-  for (std::size_t p = 0; p < d.paths.size(); ++p)
-    if (d.paths[p].points != doc_.paths[p].points) return false;
-  return true;
+  return same_geometry(d, doc_);  // a group changed since the bind does not matter to it
 }
 
 Status EditorSession::set_group(const Selection& paths, const std::string& name, bool add) {
+  cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
   Document after = doc_;
   if (add) {
     if (Status ok = add_to_group(after, paths, name); !ok) return ok;
   } else {
     remove_from_group(after, paths, name);
   }
-  cancel_handle_drag();
   SessionStep s = begin_step(add ? "add to group" : "remove from group");
   s.paths = make_step(doc_, after, s.label);
   s.handles_after = handles_;

@@ -366,8 +366,11 @@ bool Builder::map_samples() {
   Cdt::Face_handle hint;
   for (std::size_t s = 0; s < S; ++s) {
     if ((s & 4095) == 0 && stop()) return false;
-    if (!fixed_sample.empty() && fixed_sample[s]) continue;
     const Vec2 p = map.position[s];
+    // A fixed sample (outside the region) that insert_samples did not look at: it is placed
+    // too, so that the sample map is whole (its weights are dropped: drop_fixed_rows).
+    if (!fixed_sample.empty() && fixed_sample[s] && mesh.domain.is_cage && !point_in_polygon(boundary(), p))
+      map.outside[s] = 1;
     if (map.outside[s]) {
       // Outside the cage: the weights of the nearest boundary point (constant along the
       // normal), which the cage-edge constraints make linear in the cage vertices.

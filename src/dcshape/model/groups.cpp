@@ -64,10 +64,11 @@ Status add_to_group(Document& doc, const Selection& selection, const std::string
 }
 
 void remove_from_group(Document& doc, const Selection& selection, const std::string& name) {
+  const std::string n = trim_spaces(name);
   for (int p : selection) {
     if (p < 0 || std::size_t(p) >= doc.paths.size()) continue;
     auto& g = doc.paths[std::size_t(p)].groups;
-    g.erase(std::remove(g.begin(), g.end(), name), g.end());
+    g.erase(std::remove(g.begin(), g.end(), n), g.end());
   }
 }
 

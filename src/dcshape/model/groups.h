@@ -29,7 +29,7 @@ Selection group_paths(const Document& doc, const std::string& name);
 /// Puts the paths of `selection` into group `name` (trimmed). Errors: an empty name, a name
 /// with a comma, an index that is not a path of `doc` (nothing changes then).
 Status add_to_group(Document& doc, const Selection& selection, const std::string& name);
-/// Takes the paths of `selection` out of group `name` (indices out of range are ignored).
+/// Takes the paths of `selection` out of group `name` (trimmed; indices out of range are ignored).
 void remove_from_group(Document& doc, const Selection& selection, const std::string& name);
 
 }  // namespace dcshape

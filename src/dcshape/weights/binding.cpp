@@ -318,8 +318,10 @@ Result<Binding> bind(const Document& doc, const Rig& rig, const BindOptions& opt
   if (!sol) return sol.error();
   rep.weights_seconds = seconds_since(t1);
   rep.factor_seconds = sol->factor_seconds;
-  rep.iterations = sol->iterations;
-  for (int f : sol->fallback) rep.fallback_handles += f;
+  // The handles' figures (the anchors' function, when there is one, is the last).
+  const std::size_t handles = mesh->mesh.handle_vertex.size();
+  rep.iterations.assign(sol->iterations.begin(), sol->iterations.begin() + std::ptrdiff_t(std::min(handles, sol->iterations.size())));
+  for (std::size_t i = 0; i < std::min(handles, sol->fallback.size()); ++i) rep.fallback_handles += sol->fallback[i];
   Eigen::MatrixXd W = std::move(sol->W);
   if (options.partition == PartitionOfUnity::kJoint) {
     // From the normalized per-handle weights, whose zeros are the first guess of the held pairs.

@@ -1,0 +1,203 @@
+// dcshape animate FILE --animation ANIM.json -o OUT [--frames A-B] [--xml PATTERN] [--width W
+//   --height H | --scale S] [--binding PATH | --no-cache] [bind options] [--json]: render an
+// animation's frames to numbered PNGs (and their documents).
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "dcshape/animate/animation_frames.h"
+#include "dcshape/command.h"
+#include "dcshape/formats/animation_json.h"
+#include "dcshape/weights/binding_cache.h"
+
+namespace dcshape::cli {
+
+namespace {
+
+double elapsed_ms(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+double median_ms(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// OUT as a printf pattern of one integer: OUT itself if it holds one conversion (%d, %04d, …)
+// and ends in `kind` (".png", ".xml"), else the folder OUT with %04d`kind` in it. Empty with
+// *error set if OUT is neither.
+std::string frame_pattern(const std::string& out, std::string* error, const std::string& kind) {
+  const std::size_t pct = out.find('%');
+  if (pct == std::string::npos) {
+    const std::string ext = std::filesystem::path(out).extension().string();
+    if (!ext.empty()) {
+      *error = out + ": give a folder (frames go in it as 0000" + kind + ", 0001" + kind +
+               ", …) or a pattern such as frames/%04d" + kind + "; " + ext + " output is not supported";
+      return "";
+    }
+    return (std::filesystem::path(out) / ("%04d" + kind)).string();
+  }
+  // One conversion: %, an optional 0 and width, d; no other %.
+  std::size_t i = pct + 1;
+  if (i < out.size() && out[i] == '0') ++i;
+  while (i < out.size() && std::isdigit(static_cast<unsigned char>(out[i]))) ++i;
+  if (i >= out.size() || out[i] != 'd' || out.find('%', i) != std::string::npos || i - pct > 4) {
+    *error = out + ": the pattern must hold one %d (or %04d) and no other %";
+    return "";
+  }
+  if (std::filesystem::path(out).extension() != kind) {
+    *error = out + ": the pattern must end in " + kind;
+    return "";
+  }
+  return out;
+}
+
+std::string frame_path(const std::string& pattern, int frame) {
+  char buf[4096];
+  std::snprintf(buf, sizeof buf, pattern.c_str(), frame);
+  return buf;
+}
+
+}  // namespace
+
+Runner add_animate_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("animate", "Render an animation (keyframed handle poses) to numbered PNG frames");
+  struct Args {
+    std::string file, animation, output, frames, binding, xml;
+    int width = 0, height = 0, threads = 0;
+    double scale = 1.0;
+    bool json = false, no_cache = false;
+    BindOptions options;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("FILE", args->file, "The document animated (CurveSetXML or SceneXML)")->required();
+  cmd->add_option("--animation", args->animation, "Animation file (JSON: the rig and its keyframes)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "A folder (frames go in it as 0000.png, 0001.png, …) or a pattern such as frames/%04d.png")
+      ->required();
+  cmd->add_option("--frames", args->frames,
+                  "Render frames A to B only (A-B, numbered from 0; the files are the ones a whole run writes)");
+  auto* w = cmd->add_option("--width", args->width, "Frame width, pixels (0: the canvas's × --scale)");
+  cmd->add_option("--height", args->height, "Frame height, pixels (0: the canvas's × --scale, or kept aspect)");
+  cmd->add_option("--scale", args->scale, "Frame size as a multiple of the canvas")
+      ->capture_default_str()->check(CLI::PositiveNumber)->excludes(w);
+  cmd->add_option("--xml", args->xml,
+                  "Also write each frame's deformed document (CurveSetXML) to this pattern, e.g. frames/%04d.xml");
+  cmd->add_option("--binding", args->binding, "Binding cache file (default: the animation's path with .dcbind)");
+  cmd->add_flag("--no-cache", args->no_cache, "Neither read nor write a cached binding");
+  add_bind_options(cmd, args->options);
+  cmd->add_flag("--json", args->json, "Print one JSON object with the figures on stdout");
+  return [args]() -> int {
+    Result<LoadedDocument> loaded = load_and_warn(args->file);
+    if (!loaded) return fail(loaded.error());
+    const Document& doc = loaded->document;
+    Result<Animation> anim = read_animation(args->animation);
+    if (!anim) return fail(anim.error());
+    std::string error;
+    const std::string pattern = frame_pattern(args->output, &error, ".png");
+    if (pattern.empty()) return fail(error);
+    const std::string xml_pattern = args->xml.empty() ? "" : frame_pattern(args->xml, &error, ".xml");
+    if (!args->xml.empty() && xml_pattern.empty()) return fail(error);
+
+    // Bind (or read the cache), then the frames.
+    const std::string cache =
+        args->no_cache ? "" : (args->binding.empty() ? default_binding_path(args->animation) : args->binding);
+    const auto t_bind = std::chrono::steady_clock::now();
+    Result<CachedBinding> cb = load_or_bind(doc, anim->rig, args->options, cache, {}, args->animation + ": rig");
+    if (!cb) return fail(cb.error());
+    const double bind_seconds = elapsed_ms(t_bind) / 1000.0;
+    if (!cb->note.empty()) std::fprintf(stderr, "dcshape: note: %s\n", cb->note.c_str());
+    Result<AnimationFrames> frames = AnimationFrames::make(doc, *anim, cb->binding, {}, args->options.solver.threads);
+    if (!frames) return fail(args->animation + ": " + frames.error().message);
+    const int n = frames->frame_count();
+    int first = 0, last = n - 1;
+    if (!args->frames.empty()) {
+      int a = -1, b = -1;
+      char dash = 0, extra = 0;
+      if (std::sscanf(args->frames.c_str(), "%d%c%d%c", &a, &dash, &b, &extra) != 3 || dash != '-' || a < 0 || b < a)
+        return fail("--frames: '" + args->frames + "' is not A-B (0 ≤ A ≤ B)");
+      if (b >= n)
+        return fail("--frames: '" + args->frames + "': the animation has " + std::to_string(n) + " frames, 0-" +
+                    std::to_string(n - 1));
+      first = a;
+      last = b;
+    }
+    for (const std::string& p : {pattern, xml_pattern}) {
+      if (p.empty()) continue;
+      const std::filesystem::path folder = std::filesystem::path(frame_path(p, 0)).parent_path();
+      std::error_code ec;
+      if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+      if (ec) return fail(folder.string() + ": cannot make the folder (" + ec.message() + ")");
+    }
+    Document frame_doc;
+
+    RenderOptions ro;
+    ro.width = args->width;
+    ro.height = args->height;
+    ro.scale = args->scale;
+    ThreadPool pool(args->options.solver.threads);
+    Image image;
+    std::vector<double> update_ms, render_ms, encode_ms;
+    const bool progress = !args->json && ::isatty(2);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int f = first; f <= last; ++f) {
+      if (Status s = frames->render(f, ro, image); !s) return fail(args->animation + ": frame " + std::to_string(f) + ": " + s.error().message);
+      update_ms.push_back(frames->last_update_ms());
+      render_ms.push_back(frames->last_render_ms());
+      const auto te = std::chrono::steady_clock::now();
+      if (Status s = write_png(to_rgb8(image, &pool), frame_path(pattern, f), &pool); !s) return fail(s.error());
+      encode_ms.push_back(elapsed_ms(te));
+      if (!xml_pattern.empty()) {
+        if (Status s = frames->document(f, frame_doc); !s) return fail(args->animation + ": " + s.error().message);
+        if (Status s = save_document(frame_doc, frame_path(xml_pattern, f)); !s) return fail(s.error());
+      }
+      if (progress) {
+        const int done = f - first + 1, total = last - first + 1;
+        const double secs = elapsed_ms(t0) / 1000.0, rate = done / std::max(secs, 1e-9);
+        std::fprintf(stderr, "\rframe %d/%d (%d %%) · %.1f frames/s · %.1f s left   ", done, total, 100 * done / total, rate,
+                     (total - done) / rate);
+        std::fflush(stderr);
+      }
+    }
+    if (progress) std::fprintf(stderr, "\n");
+    const double seconds = elapsed_ms(t0) / 1000.0;
+    const int written = last - first + 1;
+    if (args->json) {
+      nlohmann::json j;
+      j["file"] = args->file;
+      j["animation"] = args->animation;
+      j["output"] = pattern;
+      j["xml"] = xml_pattern.empty() ? nlohmann::json(nullptr) : nlohmann::json(xml_pattern);
+      j["frames"] = written;
+      j["first"] = first;
+      j["last"] = last;
+      j["animation_frames"] = n;
+      j["fps"] = anim->fps;
+      j["width"] = image.width;
+      j["height"] = image.height;
+      j["bind_seconds"] = bind_seconds;
+      j["binding_cached"] = cb->from_cache;
+      j["seconds"] = seconds;
+      j["frames_per_second"] = written / std::max(seconds, 1e-9);
+      j["update_ms"] = median_ms(update_ms);
+      j["render_ms"] = median_ms(render_ms);
+      j["encode_ms"] = median_ms(encode_ms);
+      print_json(j);
+      return 0;
+    }
+    std::printf("animation     %s: %d frames at %g fps (%.2f s), %d × %d\n", args->animation.c_str(), n, anim->fps,
+                anim->length(), image.width, image.height);
+    std::printf("wrote         frames %d-%d to %s in %.2f s: %.1f frames/s (median update %.3f ms, render %.1f ms, "
+                "PNG %.1f ms)\n",
+                first, last, pattern.c_str(), seconds, written / std::max(seconds, 1e-9), median_ms(update_ms),
+                median_ms(render_ms), median_ms(encode_ms));
+    return 0;
+  };
+}
+
+}  // namespace dcshape::cli

@@ -1,0 +1,77 @@
+#include "dcshape/animate/animation_frames.h"
+
+#include <chrono>
+
+namespace dcshape {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+Result<AnimationFrames> AnimationFrames::make(const Document& rest, const Animation& anim,
+                                              std::shared_ptr<const Binding> binding, const DeformOptions& options,
+                                              int threads) {
+  if (anim.keys.empty()) return Error{"animate: the animation has no keys"};
+  if (!binding || !binding->matches(rest, anim.rig))
+    return Error{"animate: the binding was made for another document or rig"};
+  Result<Deformer> d = Deformer::build(rest, std::move(binding), options);
+  if (!d) return d.error();
+  AnimationFrames f;
+  f.rest_ = rest;
+  f.anim_ = anim;
+  f.deformer_ = std::make_unique<Deformer>(std::move(*d));
+  f.threads_ = threads;
+  f.frames_ = dcshape::frame_count(anim);
+  return f;
+}
+
+Status AnimationFrames::document(int frame, Document& out) const {
+  if (frame < 0 || frame >= frames_)
+    return Error{"animate: frame " + std::to_string(frame) + " is not in 0.." + std::to_string(frames_ - 1)};
+  thread_local std::vector<Vec2> points;
+  if (Status s = deformer_->update(handle_transforms(pose_at(anim_, frame_time(anim_, frame))), points); !s) return s;
+  for (Vec2 p : points)
+    if (!is_finite(p)) return Error{"animate: frame " + std::to_string(frame) + ": the deformed shape is not finite"};
+  if (out.paths.size() != rest_.paths.size()) out = rest_;
+  deformer_->apply(points, out);
+  return {};
+}
+
+Status AnimationFrames::render_one(int frame, const RenderOptions& options, Image& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  thread_local Document doc;
+  if (Status s = document(frame, doc); !s) return s;
+  update_ms_ = ms_since(t0);
+  // The first frame of a group starts cold (the renderer keeps its buffers, not its solution):
+  // its pixels depend on nothing rendered before.
+  if (!renderer_) renderer_ = std::make_unique<Renderer>(threads_);
+  const bool cold = frame % kColdEvery == 0 || last_ != frame - 1;
+  if (cold) renderer_->reset_warm_start();
+  const auto t1 = std::chrono::steady_clock::now();
+  RenderOptions o = options;
+  o.warm_start = !cold;
+  if (Status s = renderer_->render_into(doc, o, out); !s) {
+    last_ = -1;
+    return s;
+  }
+  render_ms_ = ms_since(t1);
+  last_ = frame;
+  return {};
+}
+
+Status AnimationFrames::render(int frame, const RenderOptions& options, Image& out) {
+  if (frame < 0 || frame >= frames_)
+    return Error{"animate: frame " + std::to_string(frame) + " is not in 0.." + std::to_string(frames_ - 1)};
+  if (last_ != frame - 1 || frame % kColdEvery == 0) {
+    // Out of order: the frames of this group before it first, as a run from its start would.
+    for (int f = frame - frame % kColdEvery; f < frame; ++f)
+      if (Status s = render_one(f, options, out); !s) return s;
+  }
+  return render_one(frame, options, out);
+}
+
+}  // namespace dcshape
