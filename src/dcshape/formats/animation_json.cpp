@@ -5,6 +5,7 @@
 
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/json_depth.h"
+#include "dcshape/formats/json_values.h"
 #include "dcshape/formats/rig_json.h"
 
 namespace dcshape {
@@ -13,56 +14,35 @@ namespace {
 
 using nlohmann::json;
 
-Error bad(const std::string& name, const std::string& where, const std::string& what) {
-  return Error{name + ": " + where + ": " + what};
-}
-
-Result<double> number(const json& j, const std::string& name, const std::string& where) {
-  if (!j.is_number()) return bad(name, where, "expected a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) return bad(name, where, "not a finite number");
-  return v;
-}
-
-Result<Vec2> pair(const json& j, const std::string& name, const std::string& where) {
-  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
-    return bad(name, where, "expected [x, y] numbers");
-  const Vec2 p{j[0].get<double>(), j[1].get<double>()};
-  if (!is_finite(p)) return bad(name, where, "not finite numbers");
-  return p;
-}
-
 Result<Interpolation> interpolation(const json& j, const std::string& name, const std::string& where) {
   const std::string s = j.is_string() ? j.get<std::string>() : "";
   if (s == "constant") return Interpolation::kConstant;
   if (s == "linear") return Interpolation::kLinear;
   if (s == "smooth") return Interpolation::kSmooth;
-  return bad(name, where, "expected \"constant\", \"linear\" or \"smooth\", found " + j.dump());
+  return field_error(name, where, "expected \"constant\", \"linear\" or \"smooth\", found " + j.dump());
 }
 
 Result<HandlePose> handle_pose(const json& h, const std::string& name, const std::string& at) {
-  if (!h.is_object()) return bad(name, at, "expected an object with translate, rotate and scale");
+  if (!h.is_object()) return field_error(name, at, "expected an object with translate, rotate and scale");
   HandlePose p;
   if (h.contains("translate")) {
-    Result<Vec2> t = pair(h["translate"], name, at + ".translate");
+    Result<Vec2> t = json_point(h["translate"], name, at + ".translate");
     if (!t) return t.error();
     p.translate = *t;
   }
   if (h.contains("rotate")) {
-    Result<double> r = number(h["rotate"], name, at + ".rotate");
+    Result<double> r = json_number(h["rotate"], name, at + ".rotate");
     if (!r) return r.error();
     p.rotate_deg = *r;
   }
   if (h.contains("scale")) {
-    Result<double> s = number(h["scale"], name, at + ".scale");
+    Result<double> s = json_number(h["scale"], name, at + ".scale");
     if (!s) return s.error();
-    if (!(*s > 0)) return bad(name, at + ".scale", "must be > 0 (it is interpolated geometrically)");
+    if (!(*s > 0)) return field_error(name, at + ".scale", "must be > 0 (it is interpolated geometrically)");
     p.scale = *s;
   }
   return p;
 }
-
-json to_json(Vec2 p) { return json::array({p.x, p.y}); }
 
 }  // namespace
 
@@ -82,9 +62,9 @@ Result<Animation> parse_animation(const std::string& text, const std::string& na
     return Error{name + ": version: expected 1, found " + root["version"].dump()};
   Animation a;
   if (!root.contains("document") || !root["document"].is_string() || root["document"].get<std::string>().empty())
-    return bad(name, "document", "expected the document's file name");
+    return field_error(name, "document", "expected the document's file name");
   a.document = root["document"].get<std::string>();
-  if (!root.contains("rig")) return bad(name, "rig", "missing (a rig file's name, or a rig object)");
+  if (!root.contains("rig")) return field_error(name, "rig", "missing (a rig file's name, or a rig object)");
   if (root["rig"].is_string()) {
     a.rig_file = root["rig"].get<std::string>();
     const std::filesystem::path p = std::filesystem::path(folder) / a.rig_file;
@@ -96,34 +76,34 @@ Result<Animation> parse_animation(const std::string& text, const std::string& na
     if (!r) return r.error();
     a.rig = std::move(*r);
   } else {
-    return bad(name, "rig", "expected a rig file's name or a rig object");
+    return field_error(name, "rig", "expected a rig file's name or a rig object");
   }
   if (root.contains("fps")) {
-    Result<double> f = number(root["fps"], name, "fps");
+    Result<double> f = json_number(root["fps"], name, "fps");
     if (!f) return f.error();
-    if (!(*f > 0 && *f <= 1000)) return bad(name, "fps", "must be in (0, 1000]");
+    if (!(*f > 0 && *f <= 1000)) return field_error(name, "fps", "must be in (0, 1000]");
     a.fps = *f;
   }
   if (root.contains("duration")) {
-    Result<double> d = number(root["duration"], name, "duration");
+    Result<double> d = json_number(root["duration"], name, "duration");
     if (!d) return d.error();
-    if (!(*d >= 0 && *d <= 1e6)) return bad(name, "duration", "must be in [0, 10^6] seconds");
+    if (!(*d >= 0 && *d <= 1e6)) return field_error(name, "duration", "must be in [0, 10^6] seconds");
     a.duration = *d;
   }
   if (!root.contains("keys") || !root["keys"].is_array() || root["keys"].empty())
-    return bad(name, "keys", "expected a list of at least one key");
+    return field_error(name, "keys", "expected a list of at least one key");
   const std::size_t nh = a.rig.handles.size(), nc = a.rig.cage.rest.size();
   for (std::size_t i = 0; i < root["keys"].size(); ++i) {
     const json& k = root["keys"][i];
     const std::string at = "keys[" + std::to_string(i) + "]";
-    if (!k.is_object()) return bad(name, at, "expected an object");
+    if (!k.is_object()) return field_error(name, at, "expected an object");
     Keyframe key;
-    if (!k.contains("time")) return bad(name, at + ".time", "missing");
-    Result<double> t = number(k["time"], name, at + ".time");
+    if (!k.contains("time")) return field_error(name, at + ".time", "missing");
+    Result<double> t = json_number(k["time"], name, at + ".time");
     if (!t) return t.error();
-    if (!(*t >= 0)) return bad(name, at + ".time", "must be ≥ 0 seconds");
+    if (!(*t >= 0)) return field_error(name, at + ".time", "must be ≥ 0 seconds");
     if (!a.keys.empty() && !(*t > a.keys.back().time))
-      return bad(name, at + ".time", "must be later than the key before (" + std::to_string(a.keys.back().time) + " s)");
+      return field_error(name, at + ".time", "must be later than the key before (" + std::to_string(a.keys.back().time) + " s)");
     key.time = *t;
     if (k.contains("interpolation")) {
       Result<Interpolation> ip = interpolation(k["interpolation"], name, at + ".interpolation");
@@ -133,7 +113,7 @@ Result<Animation> parse_animation(const std::string& text, const std::string& na
     const json none = json::array();
     const json& hs = k.contains("handles") ? k["handles"] : none;
     if (!hs.is_array() || hs.size() != nh)
-      return bad(name, at + ".handles", "expected " + std::to_string(nh) + " handle poses (the rig's point handles), found " +
+      return field_error(name, at + ".handles", "expected " + std::to_string(nh) + " handle poses (the rig's point handles), found " +
                                             (hs.is_array() ? std::to_string(hs.size()) : hs.dump()));
     for (std::size_t h = 0; h < nh; ++h) {
       Result<HandlePose> p = handle_pose(hs[h], name, at + ".handles[" + std::to_string(h) + "]");
@@ -142,10 +122,10 @@ Result<Animation> parse_animation(const std::string& text, const std::string& na
     }
     const json& cs = k.contains("cage") ? k["cage"] : none;
     if (!cs.is_array() || cs.size() != nc)
-      return bad(name, at + ".cage", "expected " + std::to_string(nc) + " cage vertex translates (the rig's cage), found " +
+      return field_error(name, at + ".cage", "expected " + std::to_string(nc) + " cage vertex translates (the rig's cage), found " +
                                          (cs.is_array() ? std::to_string(cs.size()) : cs.dump()));
     for (std::size_t v = 0; v < nc; ++v) {
-      Result<Vec2> d = pair(cs[v], name, at + ".cage[" + std::to_string(v) + "]");
+      Result<Vec2> d = json_point(cs[v], name, at + ".cage[" + std::to_string(v) + "]");
       if (!d) return d.error();
       key.cage.push_back(*d);
     }
@@ -183,14 +163,14 @@ std::string write_animation(const Animation& a) {
     json hs = json::array();
     for (std::size_t h = 0; h < k.handles.size(); ++h) {
       json ho = h < old_handles.size() && old_handles[h].is_object() ? old_handles[h] : json::object();
-      ho["translate"] = to_json(k.handles[h].translate);
+      ho["translate"] = json_pair(k.handles[h].translate);
       ho["rotate"] = k.handles[h].rotate_deg;
       ho["scale"] = k.handles[h].scale;
       hs.push_back(std::move(ho));
     }
     o["handles"] = std::move(hs);
     json cs = json::array();
-    for (Vec2 d : k.cage) cs.push_back(to_json(d));
+    for (Vec2 d : k.cage) cs.push_back(json_pair(d));
     o["cage"] = std::move(cs);
     keys.push_back(std::move(o));
   }

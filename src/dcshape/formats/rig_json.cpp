@@ -5,46 +5,11 @@
 
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/json_depth.h"
+#include "dcshape/formats/json_values.h"
 
 namespace dcshape {
 
-namespace {
-
 using nlohmann::json;
-
-Error bad(const std::string& name, const std::string& where, const std::string& what) {
-  return Error{name + ": " + where + ": " + what};
-}
-
-Result<double> number(const json& j, const std::string& name, const std::string& where) {
-  if (!j.is_number()) return bad(name, where, "expected a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) return bad(name, where, "not a finite number");
-  return v;
-}
-
-Result<Vec2> point(const json& j, const std::string& name, const std::string& where) {
-  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
-    return bad(name, where, "expected [x, y] numbers");
-  const Vec2 p{j[0].get<double>(), j[1].get<double>()};
-  if (!is_finite(p)) return bad(name, where, "not finite numbers");
-  return p;
-}
-
-Result<std::vector<Vec2>> point_list(const json& j, const std::string& name, const std::string& where) {
-  if (!j.is_array()) return bad(name, where, "expected a list of [x, y] points");
-  std::vector<Vec2> out;
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    Result<Vec2> p = point(j[i], name, where + "[" + std::to_string(i) + "]");
-    if (!p) return p.error();
-    out.push_back(*p);
-  }
-  return out;
-}
-
-json to_json(Vec2 p) { return json::array({p.x, p.y}); }
-
-}  // namespace
 
 Result<Rig> parse_rig(const std::string& text, const std::string& name) {
   if (const std::size_t at = json_too_deep_at(text); at != std::string::npos) {
@@ -64,47 +29,47 @@ Result<Rig> parse_rig(const std::string& text, const std::string& name) {
   Rig rig;
   if (root.contains("handles") && !root["handles"].is_null()) {
     const json& hs = root["handles"];
-    if (!hs.is_array()) return bad(name, "handles", "expected a list");
+    if (!hs.is_array()) return field_error(name, "handles", "expected a list");
     for (std::size_t i = 0; i < hs.size(); ++i) {
       const std::string at = "handles[" + std::to_string(i) + "]";
       const json& h = hs[i];
-      if (!h.is_object()) return bad(name, at, "expected an object");
-      if (!h.contains("rest")) return bad(name, at + ".rest", "missing");
+      if (!h.is_object()) return field_error(name, at, "expected an object");
+      if (!h.contains("rest")) return field_error(name, at + ".rest", "missing");
       PointHandle ph;
-      Result<Vec2> rest = point(h["rest"], name, at + ".rest");
+      Result<Vec2> rest = json_point(h["rest"], name, at + ".rest");
       if (!rest) return rest.error();
       ph.rest = *rest;
       if (h.contains("translate")) {
-        Result<Vec2> t = point(h["translate"], name, at + ".translate");
+        Result<Vec2> t = json_point(h["translate"], name, at + ".translate");
         if (!t) return t.error();
         ph.translate = *t;
       }
       if (h.contains("rotate")) {
-        Result<double> r = number(h["rotate"], name, at + ".rotate");
+        Result<double> r = json_number(h["rotate"], name, at + ".rotate");
         if (!r) return r.error();
         ph.rotate_deg = *r;
       }
       if (h.contains("scale")) {
-        Result<double> s = number(h["scale"], name, at + ".scale");
+        Result<double> s = json_number(h["scale"], name, at + ".scale");
         if (!s) return s.error();
         ph.scale = *s;
       }
       if (h.contains("pin")) {
-        if (!h["pin"].is_boolean()) return bad(name, at + ".pin", "expected true or false");
+        if (!h["pin"].is_boolean()) return field_error(name, at + ".pin", "expected true or false");
         ph.pin = h["pin"].get<bool>();
       }
       if (ph.pin && (ph.translate != Vec2{0, 0} || ph.rotate_deg != 0.0 || ph.scale != 1.0))
-        return bad(name, at, "a pin cannot move (translate [0, 0], rotate 0 and scale 1, or \"pin\": false)");
+        return field_error(name, at, "a pin cannot move (translate [0, 0], rotate 0 and scale 1, or \"pin\": false)");
       rig.handles.push_back(ph);
     }
   }
   if (root.contains("region") && !root["region"].is_null()) {
     const json& r = root["region"];
-    if (!r.is_array()) return bad(name, "region", "expected a list of path indices");
+    if (!r.is_array()) return field_error(name, "region", "expected a list of path indices");
     for (std::size_t i = 0; i < r.size(); ++i) {
       const std::string at = "region[" + std::to_string(i) + "]";
       if (!r[i].is_number_integer() || r[i].get<long long>() < 0 || r[i].get<long long>() > (1LL << 30))
-        return bad(name, at, "expected a path index (an integer from 0), found " + r[i].dump());
+        return field_error(name, at, "expected a path index (an integer from 0), found " + r[i].dump());
       rig.region.push_back(int(r[i].get<long long>()));
     }
     std::sort(rig.region.begin(), rig.region.end());
@@ -112,17 +77,17 @@ Result<Rig> parse_rig(const std::string& text, const std::string& name) {
   }
   if (root.contains("cage") && !root["cage"].is_null()) {
     const json& c = root["cage"];
-    if (!c.is_object()) return bad(name, "cage", "expected an object with \"rest\" (and \"target\")");
+    if (!c.is_object()) return field_error(name, "cage", "expected an object with \"rest\" (and \"target\")");
     if (c.contains("rest")) {
-      Result<std::vector<Vec2>> r = point_list(c["rest"], name, "cage.rest");
+      Result<std::vector<Vec2>> r = json_point_list(c["rest"], name, "cage.rest");
       if (!r) return r.error();
       rig.cage.rest = *r;
     }
     if (c.contains("target")) {
-      Result<std::vector<Vec2>> t = point_list(c["target"], name, "cage.target");
+      Result<std::vector<Vec2>> t = json_point_list(c["target"], name, "cage.target");
       if (!t) return t.error();
       if (!t->empty() && t->size() != rig.cage.rest.size())
-        return bad(name, "cage.target", "has " + std::to_string(t->size()) + " points, cage.rest has " +
+        return field_error(name, "cage.target", "has " + std::to_string(t->size()) + " points, cage.rest has " +
                                             std::to_string(rig.cage.rest.size()));
       rig.cage.target = *t;
     }
@@ -148,8 +113,8 @@ std::string write_rig(const Rig& rig) {
     if (root.contains("handles") && root["handles"].is_array() && i < root["handles"].size() &&
         root["handles"][i].is_object())
       o = root["handles"][i];
-    o["rest"] = to_json(h.rest);
-    o["translate"] = to_json(h.translate);
+    o["rest"] = json_pair(h.rest);
+    o["translate"] = json_pair(h.translate);
     o["rotate"] = h.rotate_deg;
     o["scale"] = h.scale;
     if (h.pin)
@@ -166,8 +131,8 @@ std::string write_rig(const Rig& rig) {
   if (rig.has_cage()) {
     json c = root.contains("cage") && root["cage"].is_object() ? root["cage"] : json::object();
     json r = json::array(), t = json::array();
-    for (Vec2 p : rig.cage.rest) r.push_back(to_json(p));
-    for (Vec2 p : rig.cage.target) t.push_back(to_json(p));
+    for (Vec2 p : rig.cage.rest) r.push_back(json_pair(p));
+    for (Vec2 p : rig.cage.target) t.push_back(json_pair(p));
     c["rest"] = std::move(r);
     c["target"] = std::move(t);
     root["cage"] = std::move(c);
