@@ -1,4 +1,5 @@
-# libFuzzer targets for the readers of untrusted files: CurveSetXML, SceneXML, rig JSON, replay JSON.
+# libFuzzer targets for the readers of untrusted files: CurveSetXML, SceneXML, rig JSON, replay JSON,
+# animation JSON.
 #
 # Configured on its own (the top-level CMakeLists returns after this file when DCSHAPE_FUZZ is
 # ON): `cmake --preset fuzz`, or scripts/fuzz.sh, which also runs them. Only the sources the
@@ -27,6 +28,10 @@ add_library(dcshape_fuzz_core STATIC
   "${_src}/model/junctions.cpp"
   "${_src}/model/path.cpp"
   "${_src}/model/rig.cpp"
+  "${_src}/model/groups.cpp"
+  "${_src}/model/selection.cpp"
+  "${_src}/model/animation.cpp"
+  "${_src}/util/text.cpp"
   "${_src}/formats/atomic_file.cpp"
   "${_src}/formats/curveset_xml.cpp"
   "${_src}/formats/document_io.cpp"
@@ -34,13 +39,15 @@ add_library(dcshape_fuzz_core STATIC
   "${_src}/formats/scene_xml.cpp"
   "${_src}/formats/json_depth.cpp"
   "${_src}/formats/rig_json.cpp"
+  "${_src}/formats/json_values.cpp"
+  "${_src}/formats/animation_json.cpp"
   "${_src}/edit/replay.cpp")
 target_include_directories(dcshape_fuzz_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(dcshape_fuzz_core PUBLIC pugixml::pugixml nlohmann_json::nlohmann_json
                                                Threads::Threads)
 target_compile_options(dcshape_fuzz_core PRIVATE ${DCSHAPE_FUZZ_FLAGS} -Wall -Wextra)
 
-foreach(target curveset_xml scene_xml rig replay)
+foreach(target curveset_xml scene_xml rig replay animation)
   add_executable(fuzz_${target} "${target}_fuzz.cpp")
   target_link_libraries(fuzz_${target} PRIVATE dcshape_fuzz_core)
   target_include_directories(fuzz_${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -19,14 +19,15 @@ void check_same_rig(const Rig& a, const Rig& b) {
     const PointHandle& p = a.handles[i];
     const PointHandle& q = b.handles[i];
     DCSHAPE_FUZZ_CHECK(p.rest == q.rest && p.translate == q.translate &&
-                           p.rotate_deg == q.rotate_deg && p.scale == q.scale,
+                           p.rotate_deg == q.rotate_deg && p.scale == q.scale && p.pin == q.pin,
                        "handle " + std::to_string(i) + " changed");
   }
   DCSHAPE_FUZZ_CHECK(a.cage.rest == b.cage.rest, "cage rest changed");
   DCSHAPE_FUZZ_CHECK(a.cage.target == b.cage.target, "cage target changed");
+  DCSHAPE_FUZZ_CHECK(a.region == b.region, "region changed");
   // Unknown top-level fields survive (the known ones are rewritten from the rig).
   for (auto it = a.extra.begin(); it != a.extra.end(); ++it) {
-    if (it.key() == "version" || it.key() == "handles" || it.key() == "cage") continue;
+    if (it.key() == "version" || it.key() == "handles" || it.key() == "cage" || it.key() == "region") continue;
     DCSHAPE_FUZZ_CHECK(b.extra.contains(it.key()) && b.extra.at(it.key()) == it.value(),
                        "unknown field '" + it.key() + "' lost");
   }
