@@ -1,6 +1,6 @@
-// dcshape animate FILE --animation ANIM.json -o OUT [--frames A-B] [--xml PATTERN] [--width W
-//   --height H | --scale S] [--binding PATH | --no-cache] [bind options] [--json]: render an
-// animation's frames to numbered PNGs (and their documents).
+// dcshape animate FILE --animation ANIM.json -o OUT [--frames A-B] [--fps F] [--xml PATTERN]
+//   [--width W --height H | --scale S] [--binding PATH | --no-cache] [bind options] [--json]:
+// render an animation's frames to numbered PNGs or one animated PNG (and their documents).
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -12,6 +12,7 @@
 #include "dcshape/animate/animation_frames.h"
 #include "dcshape/command.h"
 #include "dcshape/formats/animation_json.h"
+#include "dcshape/render/apng_writer.h"
 #include "dcshape/weights/binding_cache.h"
 
 namespace dcshape::cli {
@@ -37,7 +38,8 @@ std::string frame_pattern(const std::string& out, std::string* error, const std:
     const std::string ext = std::filesystem::path(out).extension().string();
     if (!ext.empty()) {
       *error = out + ": give a folder (frames go in it as 0000" + kind + ", 0001" + kind +
-               ", …) or a pattern such as frames/%04d" + kind + "; " + ext + " output is not supported";
+               ", …), a pattern such as frames/%04d" + kind + (kind == ".png" ? " or one animated PNG (OUT.png)" : "") +
+               "; " + ext + " output is not supported";
       return "";
     }
     return (std::filesystem::path(out) / ("%04d" + kind)).string();
@@ -70,7 +72,7 @@ Runner add_animate_command(CLI::App& app) {
   struct Args {
     std::string file, animation, output, frames, binding, xml;
     int width = 0, height = 0, threads = 0;
-    double scale = 1.0;
+    double scale = 1.0, fps = 0.0;
     bool json = false, no_cache = false;
     BindOptions options;
   };
@@ -78,8 +80,11 @@ Runner add_animate_command(CLI::App& app) {
   cmd->add_option("FILE", args->file, "The document animated (CurveSetXML or SceneXML)")->required();
   cmd->add_option("--animation", args->animation, "Animation file (JSON: the rig and its keyframes)")->required();
   cmd->add_option("-o,--output", args->output,
-                  "A folder (frames go in it as 0000.png, 0001.png, …) or a pattern such as frames/%04d.png")
+                  "A folder (frames go in it as 0000.png, 0001.png, …), a pattern such as frames/%04d.png, or "
+                  "OUT.png: one animated PNG (APNG)")
       ->required();
+  cmd->add_option("--fps", args->fps, "Frames per second to sample the animation at (default: the file's)")
+      ->check(CLI::Range(0.001, 1000.0));
   cmd->add_option("--frames", args->frames,
                   "Render frames A to B only (A-B, numbered from 0; the files are the ones a whole run writes)");
   auto* w = cmd->add_option("--width", args->width, "Frame width, pixels (0: the canvas's × --scale)");
@@ -99,8 +104,12 @@ Runner add_animate_command(CLI::App& app) {
     Result<Animation> anim = read_animation(args->animation);
     if (!anim) return fail(anim.error());
     std::string error;
-    const std::string pattern = frame_pattern(args->output, &error, ".png");
+    // OUT.png without a %: one animated PNG; else numbered frames.
+    const bool apng = args->output.find('%') == std::string::npos &&
+                      std::filesystem::path(args->output).extension() == ".png";
+    const std::string pattern = apng ? args->output : frame_pattern(args->output, &error, ".png");
     if (pattern.empty()) return fail(error);
+    if (args->fps > 0) anim->fps = args->fps;
     const std::string xml_pattern = args->xml.empty() ? "" : frame_pattern(args->xml, &error, ".xml");
     if (!args->xml.empty() && xml_pattern.empty()) return fail(error);
 
@@ -127,7 +136,7 @@ Runner add_animate_command(CLI::App& app) {
       first = a;
       last = b;
     }
-    for (const std::string& p : {pattern, xml_pattern}) {
+    for (const std::string& p : {apng ? std::string() : pattern, xml_pattern}) {
       if (p.empty()) continue;
       const std::filesystem::path folder = std::filesystem::path(frame_path(p, 0)).parent_path();
       std::error_code ec;
@@ -141,6 +150,14 @@ Runner add_animate_command(CLI::App& app) {
     ro.height = args->height;
     ro.scale = args->scale;
     ThreadPool pool(args->options.solver.threads);
+    std::unique_ptr<ApngWriter> movie;
+    if (apng) {
+      Result<std::pair<int, int>> size = output_size(doc, ro);
+      if (!size) return fail(args->file + ": " + size.error().message);
+      Result<std::unique_ptr<ApngWriter>> w = ApngWriter::open(pattern, size->first, size->second, last - first + 1, anim->fps);
+      if (!w) return fail(w.error());
+      movie = std::move(*w);
+    }
     Image image;
     std::vector<double> update_ms, render_ms, encode_ms;
     const bool progress = !args->json && ::isatty(2);
@@ -150,7 +167,10 @@ Runner add_animate_command(CLI::App& app) {
       update_ms.push_back(frames->last_update_ms());
       render_ms.push_back(frames->last_render_ms());
       const auto te = std::chrono::steady_clock::now();
-      if (Status s = write_png(to_rgb8(image, &pool), frame_path(pattern, f), &pool); !s) return fail(s.error());
+      if (Status s = movie ? movie->add_frame(to_rgb8(image, &pool), &pool)
+                           : write_png(to_rgb8(image, &pool), frame_path(pattern, f), &pool);
+          !s)
+        return fail(s.error());
       encode_ms.push_back(elapsed_ms(te));
       if (!xml_pattern.empty()) {
         if (Status s = frames->document(f, frame_doc); !s) return fail(args->animation + ": " + s.error().message);
@@ -165,6 +185,8 @@ Runner add_animate_command(CLI::App& app) {
       }
     }
     if (progress) std::fprintf(stderr, "\n");
+    if (movie)
+      if (Status s = movie->finish(); !s) return fail(s.error());
     const double seconds = elapsed_ms(t0) / 1000.0;
     const int written = last - first + 1;
     if (args->json) {
@@ -172,6 +194,7 @@ Runner add_animate_command(CLI::App& app) {
       j["file"] = args->file;
       j["animation"] = args->animation;
       j["output"] = pattern;
+      j["format"] = apng ? "apng" : "png frames";
       j["xml"] = xml_pattern.empty() ? nlohmann::json(nullptr) : nlohmann::json(xml_pattern);
       j["frames"] = written;
       j["first"] = first;

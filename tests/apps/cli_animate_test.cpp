@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/run_cli.h"
+#include "dcshape/render/image.h"
 
 namespace {
 
@@ -89,12 +90,36 @@ TEST_F(CliAnimate, BadInputIsRefusedAndWritesNothing) {
   r = run_cli("animate " + kAnimPoivron + " -o '" + at("out.mp4") + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find(".mp4 output is not supported"), std::string::npos) << r.err;
+  r = run_cli("animate " + kAnimPoivron + " -o '" + at("out.png") + "' --frames 3-1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--frames: '3-1' is not A-B"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(at("out.png")));
   std::ofstream(at("bad.json")) << R"({"version": 1, "document": "p.xml", "rig": {"version": 1, "handles": [{"rest": [1, 1]}]},
     "keys": [{"time": 0, "handles": [{"scale": -1}]}]})";
   r = run_cli("animate '" + kExamples + "/poivron.xml' --animation '" + at("bad.json") + "' -o '" + at("out") + "'");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("bad.json: keys[0].handles[0].scale: must be > 0"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(at("out")));
+}
+
+// OUT.png: one animated PNG of the frames; a PNG reader sees its first frame, which is the
+// first numbered frame's pixels, and it announces every frame.
+TEST_F(CliAnimate, AnAnimatedPngHoldsTheFrames) {
+  CliRun r = run_cli("animate " + kAnimPoivron + " -o '" + at("movie.png") + "' --frames 0-5 --scale 0.25 --no-cache --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["format"], "apng");
+  r = run_cli("animate " + kAnimPoivron + " -o '" + at("frames") + "' --frames 0-5 --scale 0.25 --no-cache");
+  ASSERT_EQ(r.status, 0) << r.err;
+  dcshape::Result<dcshape::Image8> first = dcshape::read_png(at("movie.png")), png = dcshape::read_png(at("frames/0000.png"));
+  ASSERT_TRUE(first.ok() && png.ok());
+  EXPECT_EQ(first->data, png->data);
+  const std::string bytes = read_bytes(at("movie.png"));
+  const std::size_t actl = bytes.find("acTL");
+  ASSERT_NE(actl, std::string::npos);
+  EXPECT_EQ(std::uint8_t(bytes[actl + 7]), 6);  // num_frames, big-endian
+  std::size_t fctl = 0;
+  for (std::size_t at = bytes.find("fcTL"); at != std::string::npos; at = bytes.find("fcTL", at + 4)) ++fctl;
+  EXPECT_EQ(fctl, 6u);
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
-// encode_png: PNG bytes of an 8-bit image, compressed in parallel strips (zlib).
+// encode_png: PNG bytes of an 8-bit image, compressed in parallel strips (zlib); the same
+// encoding streamed (PngStreamWriter, png_stream.h) and as an animated PNG's frames
+// (ApngWriter, apng_writer.h).
 //
 // Every row is filtered with PNG's "up" filter (the difference to the row above: diffusion
 // curve images are smooth, and "up" alone compresses them within 2 % of libpng's adaptive
@@ -12,10 +14,12 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "dcshape/render/apng_writer.h"
 #include "dcshape/render/image.h"
 #include "dcshape/render/png_stream.h"
 
@@ -195,6 +199,82 @@ Status PngStreamWriter::finish() {
   if (rows_done_ != height_)
     return Error{path_ + ": only " + std::to_string(rows_done_) + " of " + std::to_string(height_) +
                  " rows were made; the file was not written"};
+  std::string end;
+  put_chunk(end, "IEND", "", 0);
+  if (Status s = file_->append(end); !s) return s;
+  return file_->commit();
+}
+
+Result<std::unique_ptr<ApngWriter>> ApngWriter::open(const std::string& path, int width, int height, int frames,
+                                                     double fps) {
+  if (width <= 0 || height <= 0 || width > (1 << 24) || height > (1 << 24) || frames <= 0)
+    return Error{path + ": cannot write " + std::to_string(frames) + " frames of " + std::to_string(width) + " × " +
+                 std::to_string(height) + " pixels as an animated PNG"};
+  if (!(fps > 0 && fps <= 1000)) return Error{path + ": an animated PNG's frame rate must be in (0, 1000]"};
+  Result<std::unique_ptr<AtomicFileWriter>> file = AtomicFileWriter::open(path);
+  if (!file) return file.error();
+  std::unique_ptr<ApngWriter> w(new ApngWriter);
+  w->file_ = std::move(*file);
+  w->path_ = path;
+  w->width_ = width;
+  w->height_ = height;
+  w->frames_ = frames;
+  // The delay of a frame, num / den seconds: 1 / fps when fps is whole, else in milliseconds.
+  if (fps == std::floor(fps)) {
+    w->delay_num_ = 1;
+    w->delay_den_ = unsigned(fps);
+  } else {
+    w->delay_num_ = unsigned(std::lround(1000.0 / fps));
+    w->delay_den_ = 1000;
+  }
+  std::string head = png_header(width, height, 3);
+  std::string actl;
+  put_u32(actl, std::uint32_t(frames));
+  put_u32(actl, 0);  // plays: 0, forever
+  put_chunk(head, "acTL", actl.data(), actl.size());
+  if (Status s = w->file_->append(head); !s) return s.error();
+  return w;
+}
+
+ApngWriter::~ApngWriter() = default;
+
+Status ApngWriter::add_frame(const Image8& frame, ThreadPool* pool) {
+  if (frame.width != width_ || frame.height != height_ || frame.channels != 3 ||
+      frame.data.size() != std::size_t(width_) * height_ * 3)
+    return Error{path_ + ": every frame must be " + std::to_string(width_) + " × " + std::to_string(height_) + " RGB"};
+  if (added_ >= frames_) return Error{path_ + ": more frames than the " + std::to_string(frames_) + " announced"};
+  std::string stream = {char(0x78), char(0x01)};
+  uLong adler = 1;
+  if (!deflate_rows(frame.data.data(), std::size_t(width_) * 3, height_, nullptr, true, pool, stream, adler))
+    return Error{path_ + ": zlib failed while compressing frame " + std::to_string(added_)};
+  put_u32(stream, std::uint32_t(adler));
+  std::string chunks, fctl;
+  put_u32(fctl, sequence_++);
+  put_u32(fctl, std::uint32_t(width_));
+  put_u32(fctl, std::uint32_t(height_));
+  put_u32(fctl, 0);  // x offset
+  put_u32(fctl, 0);  // y offset
+  fctl += {char(delay_num_ >> 8), char(delay_num_), char(delay_den_ >> 8), char(delay_den_)};
+  fctl += {char(0), char(0)};  // dispose: none; blend: source (every frame is whole)
+  put_chunk(chunks, "fcTL", fctl.data(), fctl.size());
+  if (added_ == 0) {
+    put_idat(chunks, stream);  // the first frame is the PNG's own image
+  } else {
+    for (std::size_t at = 0; at < stream.size(); at += kIdat) {
+      std::string fdat;
+      put_u32(fdat, sequence_++);
+      fdat.append(stream, at, std::min(kIdat, stream.size() - at));
+      put_chunk(chunks, "fdAT", fdat.data(), fdat.size());
+    }
+  }
+  ++added_;
+  return file_->append(chunks);
+}
+
+Status ApngWriter::finish() {
+  if (added_ != frames_)
+    return Error{path_ + ": only " + std::to_string(added_) + " of " + std::to_string(frames_) +
+                 " frames were made; the file was not written"};
   std::string end;
   put_chunk(end, "IEND", "", 0);
   if (Status s = file_->append(end); !s) return s;
