@@ -63,6 +63,11 @@ endif()
 set(DCSHAPE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 get_filename_component(DCSHAPE_SHARED_DATASETS "${CMAKE_CURRENT_SOURCE_DIR}/../shared/datasets" ABSOLUTE)
 
+# Video (dcshape animate -o OUT.mp4 / OUT.webm): FFmpeg's libraries from Debian (libavcodec with
+# libx264 and libvpx, libavformat, libswscale).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+
 # ---------------------------------------------------------------------------------------------
 # The core library: model and formats, render, mesh, weights, deform, edit. No UI.
 file(GLOB_RECURSE DCSHAPE_CORE_SOURCES CONFIGURE_DEPENDS
@@ -72,7 +77,8 @@ add_library(dcshape::core ALIAS dcshape_core)
 target_include_directories(dcshape_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_include_directories(dcshape_core SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
 target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE pugixml::pugixml PNG::PNG ZLIB::ZLIB ${CHOLMOD_LIBRARY} CGAL::CGAL nlohmann_json::nlohmann_json)
+  PRIVATE pugixml::pugixml PNG::PNG ZLIB::ZLIB ${CHOLMOD_LIBRARY} CGAL::CGAL nlohmann_json::nlohmann_json
+          PkgConfig::LIBAV)
 target_compile_options(dcshape_core PRIVATE -Wall -Wextra -Wpedantic)
 if(NOT DCSHAPE_SANITIZE)
   target_compile_options(dcshape_core PRIVATE $<$<CONFIG:Release>:-O3>)
@@ -94,7 +100,6 @@ target_compile_definitions(dcshape PRIVATE DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}
 
 # The interactive editor: Dear ImGui (its GLFW and OpenGL 3 backends come with libimgui-dev),
 # GLFW, OpenGL. Built when they are installed (scripts/install-deps.sh installs them).
-find_package(PkgConfig)
 if(PkgConfig_FOUND)
   pkg_check_modules(IMGUI IMPORTED_TARGET imgui stb)
   pkg_check_modules(GLFW IMPORTED_TARGET glfw3)

@@ -7,12 +7,14 @@ set -euo pipefail
 # fuzzers (scripts/fuzz.sh): clang, its libFuzzer and sanitizer runtimes (libclang-rt-dev), and
 # llvm-symbolizer (llvm) for readable crash stacks; the editor: Dear ImGui (with its GLFW and
 # OpenGL 3 backends), GLFW, OpenGL, and Xvfb with Mesa's software OpenGL for headless replays;
-# xdotool types real X key events at the editor in one test (fast key taps).
+# xdotool types real X key events at the editor in one test (fast key taps); FFmpeg's libraries
+# (libavcodec with libx264 and libvpx, libavformat, libswscale) write the animations' videos.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
   libgtest-dev libbenchmark-dev
+  libavcodec-dev libavformat-dev libswscale-dev
   clang libclang-rt-dev llvm
   libimgui-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
 )

@@ -14,7 +14,8 @@ foreach(part ${DCSHAPE_TEST_PARTS})
     if(part_sources)
       set(target "test_${part}")
       add_executable(${target} ${part_sources})
-      target_link_libraries(${target} PRIVATE dcshape::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+      target_link_libraries(${target} PRIVATE dcshape::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                                              PkgConfig::LIBAV)
       target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
       target_compile_definitions(${target} PRIVATE
         DCSHAPE_DATA_DIR="${DCSHAPE_DATA_DIR}"

@@ -13,6 +13,7 @@
 #include "dcshape/command.h"
 #include "dcshape/formats/animation_json.h"
 #include "dcshape/render/apng_writer.h"
+#include "dcshape/render/video_writer.h"
 #include "dcshape/weights/binding_cache.h"
 
 namespace dcshape::cli {
@@ -38,7 +39,8 @@ std::string frame_pattern(const std::string& out, std::string* error, const std:
     const std::string ext = std::filesystem::path(out).extension().string();
     if (!ext.empty()) {
       *error = out + ": give a folder (frames go in it as 0000" + kind + ", 0001" + kind +
-               ", …), a pattern such as frames/%04d" + kind + (kind == ".png" ? " or one animated PNG (OUT.png)" : "") +
+               ", …), a pattern such as frames/%04d" + kind +
+               (kind == ".png" ? ", one animated PNG (OUT.png) or a video (OUT.mp4, OUT.webm)" : "") +
                "; " + ext + " output is not supported";
       return "";
     }
@@ -80,8 +82,8 @@ Runner add_animate_command(CLI::App& app) {
   cmd->add_option("FILE", args->file, "The document animated (CurveSetXML or SceneXML)")->required();
   cmd->add_option("--animation", args->animation, "Animation file (JSON: the rig and its keyframes)")->required();
   cmd->add_option("-o,--output", args->output,
-                  "A folder (frames go in it as 0000.png, 0001.png, …), a pattern such as frames/%04d.png, or "
-                  "OUT.png: one animated PNG (APNG)")
+                  "A folder (frames go in it as 0000.png, 0001.png, …), a pattern such as frames/%04d.png, "
+                  "OUT.png: one animated PNG (APNG), or a video: OUT.mp4 (H.264) or OUT.webm (VP9)")
       ->required();
   cmd->add_option("--fps", args->fps, "Frames per second to sample the animation at (default: the file's)")
       ->check(CLI::Range(0.001, 1000.0));
@@ -104,10 +106,11 @@ Runner add_animate_command(CLI::App& app) {
     Result<Animation> anim = read_animation(args->animation);
     if (!anim) return fail(anim.error());
     std::string error;
-    // OUT.png without a %: one animated PNG; else numbered frames.
+    // OUT.png without a %: one animated PNG; OUT.mp4 / OUT.webm: a video; else numbered frames.
     const bool apng = args->output.find('%') == std::string::npos &&
                       std::filesystem::path(args->output).extension() == ".png";
-    const std::string pattern = apng ? args->output : frame_pattern(args->output, &error, ".png");
+    const bool video = !video_container_of(args->output).empty();
+    const std::string pattern = apng || video ? args->output : frame_pattern(args->output, &error, ".png");
     if (pattern.empty()) return fail(error);
     if (args->fps > 0) anim->fps = args->fps;
     const std::string xml_pattern = args->xml.empty() ? "" : frame_pattern(args->xml, &error, ".xml");
@@ -136,7 +139,7 @@ Runner add_animate_command(CLI::App& app) {
       first = a;
       last = b;
     }
-    for (const std::string& p : {apng ? std::string() : pattern, xml_pattern}) {
+    for (const std::string& p : {apng || video ? std::string() : pattern, xml_pattern}) {
       if (p.empty()) continue;
       const std::filesystem::path folder = std::filesystem::path(frame_path(p, 0)).parent_path();
       std::error_code ec;
@@ -151,12 +154,19 @@ Runner add_animate_command(CLI::App& app) {
     ro.scale = args->scale;
     ThreadPool pool(args->options.solver.threads);
     std::unique_ptr<ApngWriter> movie;
-    if (apng) {
+    std::unique_ptr<VideoWriter> film;
+    if (apng || video) {
       Result<std::pair<int, int>> size = output_size(doc, ro);
       if (!size) return fail(args->file + ": " + size.error().message);
-      Result<std::unique_ptr<ApngWriter>> w = ApngWriter::open(pattern, size->first, size->second, last - first + 1, anim->fps);
-      if (!w) return fail(w.error());
-      movie = std::move(*w);
+      if (apng) {
+        Result<std::unique_ptr<ApngWriter>> w = ApngWriter::open(pattern, size->first, size->second, last - first + 1, anim->fps);
+        if (!w) return fail(w.error());
+        movie = std::move(*w);
+      } else {
+        Result<std::unique_ptr<VideoWriter>> w = VideoWriter::open(pattern, size->first, size->second, anim->fps);
+        if (!w) return fail(w.error());
+        film = std::move(*w);
+      }
     }
     Image image;
     std::vector<double> update_ms, render_ms, encode_ms;
@@ -167,8 +177,9 @@ Runner add_animate_command(CLI::App& app) {
       update_ms.push_back(frames->last_update_ms());
       render_ms.push_back(frames->last_render_ms());
       const auto te = std::chrono::steady_clock::now();
-      if (Status s = movie ? movie->add_frame(to_rgb8(image, &pool), &pool)
-                           : write_png(to_rgb8(image, &pool), frame_path(pattern, f), &pool);
+      if (Status s = movie  ? movie->add_frame(to_rgb8(image, &pool), &pool)
+                     : film ? film->add_frame(to_rgb8(image, &pool))
+                            : write_png(to_rgb8(image, &pool), frame_path(pattern, f), &pool);
           !s)
         return fail(s.error());
       encode_ms.push_back(elapsed_ms(te));
@@ -187,6 +198,8 @@ Runner add_animate_command(CLI::App& app) {
     if (progress) std::fprintf(stderr, "\n");
     if (movie)
       if (Status s = movie->finish(); !s) return fail(s.error());
+    if (film)
+      if (Status s = film->finish(); !s) return fail(s.error());
     const double seconds = elapsed_ms(t0) / 1000.0;
     const int written = last - first + 1;
     if (args->json) {
@@ -194,7 +207,7 @@ Runner add_animate_command(CLI::App& app) {
       j["file"] = args->file;
       j["animation"] = args->animation;
       j["output"] = pattern;
-      j["format"] = apng ? "apng" : "png frames";
+      j["format"] = apng ? "apng" : video ? video_container_of(pattern) : "png frames";
       j["xml"] = xml_pattern.empty() ? nlohmann::json(nullptr) : nlohmann::json(xml_pattern);
       j["frames"] = written;
       j["first"] = first;

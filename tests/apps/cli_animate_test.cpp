@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/run_cli.h"
+#include "common/video_read.h"
 #include "dcshape/render/image.h"
 
 namespace {
@@ -87,9 +88,9 @@ TEST_F(CliAnimate, BadInputIsRefusedAndWritesNothing) {
   CliRun r = run_cli("animate " + kAnimPoivron + " -o '" + at("out") + "' --frames 90-200");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--frames: '90-200': the animation has 97 frames, 0-96"), std::string::npos) << r.err;
-  r = run_cli("animate " + kAnimPoivron + " -o '" + at("out.mp4") + "'");
+  r = run_cli("animate " + kAnimPoivron + " -o '" + at("out.avi") + "'");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find(".mp4 output is not supported"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(".avi output is not supported"), std::string::npos) << r.err;
   r = run_cli("animate " + kAnimPoivron + " -o '" + at("out.png") + "' --frames 3-1");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--frames: '3-1' is not A-B"), std::string::npos) << r.err;
@@ -120,6 +121,28 @@ TEST_F(CliAnimate, AnAnimatedPngHoldsTheFrames) {
   std::size_t fctl = 0;
   for (std::size_t at = bytes.find("fcTL"); at != std::string::npos; at = bytes.find("fcTL", at + 4)) ++fctl;
   EXPECT_EQ(fctl, 6u);
+}
+
+// OUT.mp4: an H.264 video of the frames; decoded (libavformat), it has as many frames of the
+// same size, and its first frame is the first PNG frame within codec error (PSNR ≥ 35 dB).
+TEST_F(CliAnimate, AVideoDecodesToTheFrames) {
+  CliRun r = run_cli("animate " + kAnimPoivron + " -o '" + at("movie.mp4") + "' --frames 0-11 --scale 0.25 --no-cache --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["format"], "mp4");
+  r = run_cli("animate " + kAnimPoivron + " -o '" + at("frames") + "' --frames 0-11 --scale 0.25 --no-cache");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const dcshape::testing::DecodedVideo v = dcshape::testing::decode_video(at("movie.mp4"));
+  ASSERT_TRUE(v.ok) << v.error;
+  EXPECT_EQ(v.frames.size(), 12u);
+  EXPECT_EQ(v.width, 128);
+  EXPECT_EQ(v.height, 128);
+  EXPECT_NEAR(v.fps, 24.0, 1e-6);
+  dcshape::Result<dcshape::Image8> png = dcshape::read_png(at("frames/0000.png"));
+  ASSERT_TRUE(png.ok());
+  ASSERT_FALSE(v.frames.empty());
+  const double psnr = dcshape::testing::psnr_rgb(v.frames[0].data(), v.width, png->data.data(), png->width, 128, 128);
+  std::printf("poivron 128², H.264: first frame %.1f dB PSNR against the PNG\n", psnr);
+  EXPECT_GE(psnr, 35.0);
 }
 
 }  // namespace
