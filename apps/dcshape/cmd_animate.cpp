@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -62,9 +63,11 @@ std::string frame_pattern(const std::string& out, std::string* error, const std:
 }
 
 std::string frame_path(const std::string& pattern, int frame) {
-  char buf[4096];
-  std::snprintf(buf, sizeof buf, pattern.c_str(), frame);
-  return buf;
+  const int n = std::snprintf(nullptr, 0, pattern.c_str(), frame);
+  std::string out(std::size_t(std::max(n, 0)) + 1, '\0');
+  std::snprintf(out.data(), out.size(), pattern.c_str(), frame);
+  out.resize(std::size_t(std::max(n, 0)));
+  return out;
 }
 
 }  // namespace
@@ -107,12 +110,17 @@ Runner add_animate_command(CLI::App& app) {
     if (!anim) return fail(anim.error());
     std::string error;
     // OUT.png without a %: one animated PNG; OUT.mp4 / OUT.webm: a video; else numbered frames.
-    const bool apng = args->output.find('%') == std::string::npos &&
-                      std::filesystem::path(args->output).extension() == ".png";
+    std::string ext = std::filesystem::path(args->output).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const bool apng = args->output.find('%') == std::string::npos && ext == ".png";
     const bool video = !video_container_of(args->output).empty();
     const std::string pattern = apng || video ? args->output : frame_pattern(args->output, &error, ".png");
     if (pattern.empty()) return fail(error);
-    if (args->fps > 0) anim->fps = args->fps;
+    if (args->fps > 0) {
+      anim->fps = args->fps;
+      if (anim->length() * anim->fps >= double(kMaxAnimationFrames))
+        return fail("--fps: " + args->animation + " would have more than " + std::to_string(kMaxAnimationFrames) + " frames");
+    }
     const std::string xml_pattern = args->xml.empty() ? "" : frame_pattern(args->xml, &error, ".xml");
     if (!args->xml.empty() && xml_pattern.empty()) return fail(error);
 
@@ -129,10 +137,17 @@ Runner add_animate_command(CLI::App& app) {
     const int n = frames->frame_count();
     int first = 0, last = n - 1;
     if (!args->frames.empty()) {
-      int a = -1, b = -1;
-      char dash = 0, extra = 0;
-      if (std::sscanf(args->frames.c_str(), "%d%c%d%c", &a, &dash, &b, &extra) != 3 || dash != '-' || a < 0 || b < a)
-        return fail("--frames: '" + args->frames + "' is not A-B (0 ≤ A ≤ B)");
+      // A-B: two whole numbers (at most 9 digits each) and a dash.
+      const std::string& t = args->frames;
+      const std::size_t dash = t.find('-');
+      auto whole = [](const std::string& d) {
+        return !d.empty() && d.size() <= 9 && std::all_of(d.begin(), d.end(), [](unsigned char c) { return std::isdigit(c); })
+                   ? std::atoi(d.c_str())
+                   : -1;
+      };
+      const int a = dash == std::string::npos ? -1 : whole(t.substr(0, dash));
+      const int b = dash == std::string::npos ? -1 : whole(t.substr(dash + 1));
+      if (a < 0 || b < a) return fail("--frames: '" + args->frames + "' is not A-B (0 ≤ A ≤ B)");
       if (b >= n)
         return fail("--frames: '" + args->frames + "': the animation has " + std::to_string(n) + " frames, 0-" +
                     std::to_string(n - 1));

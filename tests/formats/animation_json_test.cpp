@@ -67,6 +67,9 @@ TEST(AnimationJson, BadFilesAreRefusedNamingTheField) {
             "a.json: keys[0].interpolation: expected \"constant\", \"linear\" or \"smooth\", found \"cubic\"");
   EXPECT_EQ(err(R"([{"handles": [{}]}])"), "a.json: keys[0].time: missing");
   EXPECT_EQ(err(R"([{"time": 0, "handles": [{}]}])", R"(, "fps": 0)"), "a.json: fps: must be in (0, 1000]");
+  EXPECT_EQ(err(R"([{"time": 0, "handles": [{"scale": 1e-7}]}])"), "a.json: keys[0].handles[0].scale: must be in [10^-6, 10^6]");
+  EXPECT_EQ(err(R"([{"time": 0, "handles": [{}]}])", R"(, "fps": 1000, "duration": 100000)"),
+            "a.json: duration: the animation would have more than 10000000 frames at 1000.000000 fps");
   EXPECT_EQ(err(R"([{"time": 0, "handles": [{"translate": [1, "a"]}]}])"),
             "a.json: keys[0].handles[0].translate: expected [x, y] numbers");
   Result<Animation> v = parse_animation(R"({"version": 2})", "a.json", ".");

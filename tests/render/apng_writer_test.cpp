@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace dcshape {
@@ -127,6 +128,24 @@ TEST(ApngWriter, MissingFramesWriteNothing) {
   EXPECT_NE(s.error().message.find("only 1 of 2 frames"), std::string::npos);
   a->reset();
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// A frame lasts the 16-bit fraction nearest 1 / fps: NTSC's 29.97 is 100/2997 s.
+TEST(ApngWriter, DelayIsTheNearestSixteenBitFraction) {
+  for (const auto& [fps, num, den] : {std::tuple{29.97, 100, 2997}, std::tuple{24.0, 1, 24}, std::tuple{0.001, 1000, 1}}) {
+    const std::string path = ::testing::TempDir() + "/anim_delay.png";
+    Result<std::unique_ptr<ApngWriter>> a = ApngWriter::open(path, 4, 4, 1, fps);
+    ASSERT_TRUE(a.ok());
+    ASSERT_TRUE((*a)->add_frame(gradient(4, 4, 0)).ok());
+    ASSERT_TRUE((*a)->finish().ok());
+    std::ifstream file(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(file)), {});
+    for (const Chunk& c : apng_chunks(bytes))
+      if (c.type == "fcTL") {
+        EXPECT_EQ(std::uint8_t(c.data[20]) << 8 | std::uint8_t(c.data[21]), num) << fps;
+        EXPECT_EQ(std::uint8_t(c.data[22]) << 8 | std::uint8_t(c.data[23]), den) << fps;
+      }
+  }
 }
 
 }  // namespace

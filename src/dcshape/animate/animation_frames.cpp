@@ -32,25 +32,26 @@ Result<AnimationFrames> AnimationFrames::make(const Document& rest, const Animat
 Status AnimationFrames::document(int frame, Document& out) const {
   if (frame < 0 || frame >= frames_)
     return Error{"animate: frame " + std::to_string(frame) + " is not in 0.." + std::to_string(frames_ - 1)};
-  thread_local std::vector<Vec2> points;
+  std::vector<Vec2>& points = points_;
   if (Status s = deformer_->update(handle_transforms(pose_at(anim_, frame_time(anim_, frame))), points); !s) return s;
   for (Vec2 p : points)
     if (!is_finite(p)) return Error{"animate: frame " + std::to_string(frame) + ": the deformed shape is not finite"};
-  if (out.paths.size() != rest_.paths.size()) out = rest_;
+  out = rest_;
   deformer_->apply(points, out);
   return {};
 }
 
 Status AnimationFrames::render_one(int frame, const RenderOptions& options, Image& out) {
   const auto t0 = std::chrono::steady_clock::now();
-  thread_local Document doc;
+  Document& doc = frame_doc_;
   if (Status s = document(frame, doc); !s) return s;
   update_ms_ = ms_since(t0);
-  // The first frame of a group starts cold (the renderer keeps its buffers, not its solution):
-  // its pixels depend on nothing rendered before.
-  if (!renderer_) renderer_ = std::make_unique<Renderer>(threads_);
+  // The first frame of a group starts cold, in a fresh renderer on the same threads: its pixels
+  // depend on nothing rendered before (a renderer that only dropped its solution still knows
+  // which pixels the curves touched since its last frame, and a large cold render relaxes those).
   const bool cold = frame % kColdEvery == 0 || last_ != frame - 1;
-  if (cold) renderer_->reset_warm_start();
+  if (!pool_) pool_ = std::make_shared<ThreadPool>(threads_);
+  if (cold || !renderer_) renderer_ = std::make_unique<Renderer>(pool_);
   const auto t1 = std::chrono::steady_clock::now();
   RenderOptions o = options;
   o.warm_start = !cold;

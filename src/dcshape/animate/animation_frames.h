@@ -3,11 +3,11 @@
 //
 // Index: kColdEvery · AnimationFrames (make · document · render).
 //
-// Frames come in groups of kColdEvery (24): the first frame of a group is rendered cold (the
-// renderer's last solution dropped), the others warm from the frame before (RenderOptions::warm_tolerance). A frame
+// Frames come in groups of kColdEvery (24): the first frame of a group is rendered cold (by a
+// fresh renderer), the others warm from the frame before (RenderOptions::warm_tolerance). A frame
 // asked for out of order first renders, without returning them, the frames of its group before
-// it. So a frame's pixels depend on its number alone, and any range of frames — one process or
-// many (`dcshape animate --frames A-B`) — gives the same bytes.
+// it. So a frame's pixels depend on its number (and the thread count) alone, and any range of
+// frames — one process or many (`dcshape animate --frames A-B`) — gives the same bytes.
 #pragma once
 
 #include <memory>
@@ -55,6 +55,9 @@ class AnimationFrames {
   Animation anim_;
   std::unique_ptr<Deformer> deformer_;
   std::unique_ptr<Renderer> renderer_;
+  std::shared_ptr<ThreadPool> pool_;
+  Document frame_doc_;                   // the frame being rendered
+  mutable std::vector<Vec2> points_;     // document()'s control points
   int threads_ = 0;
   int frames_ = 0;
   int last_ = -1;  // the frame the renderer holds, −1: none

@@ -39,6 +39,7 @@ Result<HandlePose> handle_pose(const json& h, const std::string& name, const std
     Result<double> s = json_number(h["scale"], name, at + ".scale");
     if (!s) return s.error();
     if (!(*s > 0)) return field_error(name, at + ".scale", "must be > 0 (it is interpolated geometrically)");
+    if (!(*s >= 1e-6 && *s <= 1e6)) return field_error(name, at + ".scale", "must be in [10^-6, 10^6]");
     p.scale = *s;
   }
   return p;
@@ -131,6 +132,10 @@ Result<Animation> parse_animation(const std::string& text, const std::string& na
     }
     a.keys.push_back(std::move(key));
   }
+  if (a.length() * a.fps >= double(kMaxAnimationFrames))
+    return field_error(name, a.duration > 0 ? "duration" : "keys", "the animation would have more than " +
+                                                                     std::to_string(kMaxAnimationFrames) +
+                                                                     " frames at " + std::to_string(a.fps) + " fps");
   a.extra = std::move(root);
   return a;
 }

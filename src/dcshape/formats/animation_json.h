@@ -25,7 +25,8 @@ inline constexpr int kAnimationVersion = 1;
 /// must be > 0 (it is interpolated geometrically)"); `folder` is where relative paths start (a
 /// rig given as a file is read from there). Refused: invalid JSON, another version, wrong types,
 /// non-finite numbers, no keys, times not increasing, a key whose handle or cage vertex count
-/// differs from the rig's, a scale ≤ 0, fps ≤ 0, a duration < 0, a rig the rig reader refuses.
+/// differs from the rig's, a scale outside [10^-6, 10^6], fps outside (0, 1000], a duration < 0,
+/// more than kMaxAnimationFrames frames, a rig the rig reader refuses.
 Result<Animation> parse_animation(const std::string& text, const std::string& name, const std::string& folder);
 /// Reads and parses a file; messages name `path`, relative paths start at its folder.
 Result<Animation> read_animation(const std::string& path);

@@ -97,7 +97,8 @@ Rig pose_at(const Animation& anim, double t) {
 
 int frame_count(const Animation& anim) {
   const double n = std::floor(anim.length() * anim.fps + 1e-9);
-  return n >= 0 && n < 1e8 ? int(n) + 1 : 1;
+  if (!(n >= 0)) return 1;
+  return n >= kMaxAnimationFrames ? kMaxAnimationFrames : int(n) + 1;
 }
 
 }  // namespace dcshape

@@ -65,8 +65,11 @@ struct Animation {
 /// vertex counts (parse_animation checks both).
 Rig pose_at(const Animation& anim, double t);
 
+/// The most frames an animation may have (the animation reader refuses more).
+inline constexpr int kMaxAnimationFrames = 10'000'000;
+
 /// Frames of the animation: floor(length · fps + 1e-9) + 1 (frame 0 at t = 0, the last at or
-/// before the end); frame i is at i / fps.
+/// before the end), at most kMaxAnimationFrames; frame i is at i / fps.
 int frame_count(const Animation& anim);
 inline double frame_time(const Animation& anim, int frame) { return frame / anim.fps; }
 

@@ -17,7 +17,7 @@ class ApngWriter {
  public:
   /// Starts an animated 8-bit RGB PNG of `frames` frames of width × height pixels at `fps`
   /// frames per second (> 0), looping forever, at `path` (written atomically: the file appears
-  /// only when finish() succeeds).
+  /// only when finish() succeeds). A frame lasts the 16-bit fraction nearest 1 / fps seconds.
   static Result<std::unique_ptr<ApngWriter>> open(const std::string& path, int width, int height, int frames, double fps);
   ~ApngWriter();
 

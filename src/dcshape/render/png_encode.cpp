@@ -219,13 +219,23 @@ Result<std::unique_ptr<ApngWriter>> ApngWriter::open(const std::string& path, in
   w->width_ = width;
   w->height_ = height;
   w->frames_ = frames;
-  // The delay of a frame, num / den seconds: 1 / fps when fps is whole, else in milliseconds.
-  if (fps == std::floor(fps)) {
-    w->delay_num_ = 1;
-    w->delay_den_ = unsigned(fps);
-  } else {
-    w->delay_num_ = unsigned(std::lround(1000.0 / fps));
-    w->delay_den_ = 1000;
+  // The delay of a frame, num / den seconds (16 bits each): the fraction nearest 1 / fps
+  // (continued fractions: 29.97 gives 100/2997, 23.976 gives 125/2997).
+  {
+    const double target = 1.0 / fps;
+    unsigned long p0 = 0, q0 = 1, p1 = 1, q1 = 0;
+    double x = target;
+    for (int k = 0; k < 40; ++k) {
+      const double a = std::floor(x);
+      const unsigned long p2 = (unsigned long)(a) * p1 + p0, q2 = (unsigned long)(a) * q1 + q0;
+      if (a > 1e9 || p2 > 65535 || q2 > 65535) break;
+      p0 = p1, q0 = q1, p1 = p2, q1 = q2;
+      if (x - a < 1e-12) break;
+      x = 1.0 / (x - a);
+    }
+    if (q1 == 0 || p1 == 0) p1 = std::min<unsigned long>(65535, std::max<unsigned long>(1, (unsigned long)std::lround(target))), q1 = 1;
+    w->delay_num_ = unsigned(p1);
+    w->delay_den_ = unsigned(q1);
   }
   std::string head = png_header(width, height, 3);
   std::string actl;

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -75,6 +77,7 @@ struct VideoWriter::State {
       r = avcodec_receive_packet(codec, packet);
       if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return {};
       if (r < 0) return fail("the video encoder failed", r);
+      if (packet->duration == 0) packet->duration = 1;  // one frame (MP4's last sample needs it)
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
       r = av_interleaved_write_frame(format, packet);
@@ -119,7 +122,8 @@ Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::string& path, 
   int r = avformat_alloc_output_context2(&s.format, nullptr, container.c_str(), s.temp.c_str());
   if (r < 0 || !s.format) return s.fail("cannot make a " + container + " file", r);
   const bool h264 = container == "mp4";
-  const AVCodec* enc = avcodec_find_encoder(h264 ? AV_CODEC_ID_H264 : AV_CODEC_ID_VP9);
+  // libx264 and libvpx-vp9 by name: their options (crf, preset, deadline) are what is set below.
+  const AVCodec* enc = avcodec_find_encoder_by_name(h264 ? "libx264" : "libvpx-vp9");
   if (!enc) return s.fail(std::string("this FFmpeg has no ") + (h264 ? "H.264 (libx264)" : "VP9 (libvpx)") + " encoder", 0);
   s.stream = avformat_new_stream(s.format, nullptr);
   s.codec = avcodec_alloc_context3(enc);
@@ -136,15 +140,13 @@ Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::string& path, 
   s.codec->color_primaries = AVCOL_PRI_SMPTE170M;
   s.codec->color_trc = AVCOL_TRC_SMPTE170M;
   if (s.format->oformat->flags & AVFMT_GLOBALHEADER) s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  if (h264) {
-    av_opt_set(s.codec->priv_data, "crf", "18", 0);
-    av_opt_set(s.codec->priv_data, "preset", "medium", 0);
-  } else {
-    av_opt_set(s.codec->priv_data, "crf", "24", 0);
-    av_opt_set(s.codec->priv_data, "deadline", "good", 0);
-    av_opt_set(s.codec->priv_data, "cpu-used", "4", 0);
-    s.codec->bit_rate = 0;
-  }
+  const std::vector<std::pair<const char*, const char*>> settings =
+      h264 ? std::vector<std::pair<const char*, const char*>>{{"crf", "18"}, {"preset", "medium"}}
+           : std::vector<std::pair<const char*, const char*>>{{"crf", "24"}, {"deadline", "good"}, {"cpu-used", "4"}};
+  for (const auto& [key, value] : settings)
+    if (int e = av_opt_set(s.codec->priv_data, key, value, 0); e < 0)
+      return s.fail(std::string("the encoder refused ") + key + " = " + value, e);
+  if (!h264) s.codec->bit_rate = 0;  // constant quality
   r = avcodec_open2(s.codec, enc, nullptr);
   if (r < 0) return s.fail("cannot open the video encoder", r);
   r = avcodec_parameters_from_context(s.stream->codecpar, s.codec);
