@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -15,21 +14,12 @@
 #include "dcshape/formats/animation_json.h"
 #include "dcshape/render/apng_writer.h"
 #include "dcshape/render/video_writer.h"
+#include "dcshape/util/measure.h"
 #include "dcshape/weights/binding_cache.h"
 
 namespace dcshape::cli {
 
 namespace {
-
-double elapsed_ms(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-double median_ms(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 // OUT as a printf pattern of one integer: OUT itself if it holds one conversion (%d, %04d, …)
 // and ends in `kind` (".png", ".xml"), else the folder OUT with %04d`kind` in it. Empty with
@@ -127,10 +117,10 @@ Runner add_animate_command(CLI::App& app) {
     // Bind (or read the cache), then the frames.
     const std::string cache =
         args->no_cache ? "" : (args->binding.empty() ? default_binding_path(args->animation) : args->binding);
-    const auto t_bind = std::chrono::steady_clock::now();
+    const double t_bind = now_ms();
     Result<CachedBinding> cb = load_or_bind(doc, anim->rig, args->options, cache, {}, args->animation + ": rig");
     if (!cb) return fail(cb.error());
-    const double bind_seconds = elapsed_ms(t_bind) / 1000.0;
+    const double bind_seconds = (now_ms() - t_bind) / 1000.0;
     if (!cb->note.empty()) std::fprintf(stderr, "dcshape: note: %s\n", cb->note.c_str());
     Result<AnimationFrames> frames = AnimationFrames::make(doc, *anim, cb->binding, {}, args->options.solver.threads);
     if (!frames) return fail(args->animation + ": " + frames.error().message);
@@ -186,25 +176,25 @@ Runner add_animate_command(CLI::App& app) {
     Image image;
     std::vector<double> update_ms, render_ms, encode_ms;
     const bool progress = !args->json && ::isatty(2);
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = now_ms();
     for (int f = first; f <= last; ++f) {
       if (Status s = frames->render(f, ro, image); !s) return fail(args->animation + ": frame " + std::to_string(f) + ": " + s.error().message);
       update_ms.push_back(frames->last_update_ms());
       render_ms.push_back(frames->last_render_ms());
-      const auto te = std::chrono::steady_clock::now();
+      const double te = now_ms();
       if (Status s = movie  ? movie->add_frame(to_rgb8(image, &pool), &pool)
                      : film ? film->add_frame(to_rgb8(image, &pool))
                             : write_png(to_rgb8(image, &pool), frame_path(pattern, f), &pool);
           !s)
         return fail(s.error());
-      encode_ms.push_back(elapsed_ms(te));
+      encode_ms.push_back(now_ms() - te);
       if (!xml_pattern.empty()) {
         if (Status s = frames->document(f, frame_doc); !s) return fail(args->animation + ": " + s.error().message);
         if (Status s = save_document(frame_doc, frame_path(xml_pattern, f)); !s) return fail(s.error());
       }
       if (progress) {
         const int done = f - first + 1, total = last - first + 1;
-        const double secs = elapsed_ms(t0) / 1000.0, rate = done / std::max(secs, 1e-9);
+        const double secs = (now_ms() - t0) / 1000.0, rate = done / std::max(secs, 1e-9);
         std::fprintf(stderr, "\rframe %d/%d (%d %%) · %.1f frames/s · %.1f s left   ", done, total, 100 * done / total, rate,
                      (total - done) / rate);
         std::fflush(stderr);
@@ -215,7 +205,7 @@ Runner add_animate_command(CLI::App& app) {
       if (Status s = movie->finish(); !s) return fail(s.error());
     if (film)
       if (Status s = film->finish(); !s) return fail(s.error());
-    const double seconds = elapsed_ms(t0) / 1000.0;
+    const double seconds = (now_ms() - t0) / 1000.0;
     const int written = last - first + 1;
     if (args->json) {
       nlohmann::json j;
@@ -235,9 +225,9 @@ Runner add_animate_command(CLI::App& app) {
       j["binding_cached"] = cb->from_cache;
       j["seconds"] = seconds;
       j["frames_per_second"] = written / std::max(seconds, 1e-9);
-      j["update_ms"] = median_ms(update_ms);
-      j["render_ms"] = median_ms(render_ms);
-      j["encode_ms"] = median_ms(encode_ms);
+      j["update_ms"] = median(update_ms);
+      j["render_ms"] = median(render_ms);
+      j["encode_ms"] = median(encode_ms);
       print_json(j);
       return 0;
     }
@@ -245,8 +235,8 @@ Runner add_animate_command(CLI::App& app) {
                 anim->length(), image.width, image.height);
     std::printf("wrote         frames %d-%d to %s in %.2f s: %.1f frames/s (median update %.3f ms, render %.1f ms, "
                 "PNG %.1f ms)\n",
-                first, last, pattern.c_str(), seconds, written / std::max(seconds, 1e-9), median_ms(update_ms),
-                median_ms(render_ms), median_ms(encode_ms));
+                first, last, pattern.c_str(), seconds, written / std::max(seconds, 1e-9), median(update_ms),
+                median(render_ms), median(encode_ms));
     return 0;
   };
 }

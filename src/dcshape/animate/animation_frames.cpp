@@ -1,16 +1,8 @@
 #include "dcshape/animate/animation_frames.h"
 
-#include <chrono>
+#include "dcshape/util/measure.h"
 
 namespace dcshape {
-
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
-
-}  // namespace
 
 Result<AnimationFrames> AnimationFrames::make(const Document& rest, const Animation& anim,
                                               std::shared_ptr<const Binding> binding, const DeformOptions& options,
@@ -42,24 +34,24 @@ Status AnimationFrames::document(int frame, Document& out) const {
 }
 
 Status AnimationFrames::render_one(int frame, const RenderOptions& options, Image& out) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = now_ms();
   Document& doc = frame_doc_;
   if (Status s = document(frame, doc); !s) return s;
-  update_ms_ = ms_since(t0);
+  update_ms_ = now_ms() - t0;
   // The first frame of a group starts cold, in a fresh renderer on the same threads: its pixels
   // depend on nothing rendered before (a renderer that only dropped its solution still knows
   // which pixels the curves touched since its last frame, and a large cold render relaxes those).
   const bool cold = frame % kColdEvery == 0 || last_ != frame - 1;
   if (!pool_) pool_ = std::make_shared<ThreadPool>(threads_);
   if (cold || !renderer_) renderer_ = std::make_unique<Renderer>(pool_);
-  const auto t1 = std::chrono::steady_clock::now();
+  const double t1 = now_ms();
   RenderOptions o = options;
   o.warm_start = !cold;
   if (Status s = renderer_->render_into(doc, o, out); !s) {
     last_ = -1;
     return s;
   }
-  render_ms_ = ms_since(t1);
+  render_ms_ = now_ms() - t1;
   last_ = frame;
   return {};
 }
