@@ -10,57 +10,14 @@
 #include <filesystem>
 
 #include "dcshape/animate/animation_frames.h"
+#include "dcshape/animate/frame_sink.h"
 #include "dcshape/command.h"
 #include "dcshape/formats/animation_json.h"
-#include "dcshape/render/apng_writer.h"
 #include "dcshape/render/video_writer.h"
 #include "dcshape/util/measure.h"
 #include "dcshape/weights/binding_cache.h"
 
 namespace dcshape::cli {
-
-namespace {
-
-// OUT as a printf pattern of one integer: OUT itself if it holds one conversion (%d, %04d, …)
-// and ends in `kind` (".png", ".xml"), else the folder OUT with %04d`kind` in it. Empty with
-// *error set if OUT is neither.
-std::string frame_pattern(const std::string& out, std::string* error, const std::string& kind) {
-  const std::size_t pct = out.find('%');
-  if (pct == std::string::npos) {
-    const std::string ext = std::filesystem::path(out).extension().string();
-    if (!ext.empty()) {
-      *error = out + ": give a folder (frames go in it as 0000" + kind + ", 0001" + kind +
-               ", …), a pattern such as frames/%04d" + kind +
-               (kind == ".png" ? ", one animated PNG (OUT.png) or a video (OUT.mp4, OUT.webm)" : "") +
-               "; " + ext + " output is not supported";
-      return "";
-    }
-    return (std::filesystem::path(out) / ("%04d" + kind)).string();
-  }
-  // One conversion: %, an optional 0 and width, d; no other %.
-  std::size_t i = pct + 1;
-  if (i < out.size() && out[i] == '0') ++i;
-  while (i < out.size() && std::isdigit(static_cast<unsigned char>(out[i]))) ++i;
-  if (i >= out.size() || out[i] != 'd' || out.find('%', i) != std::string::npos || i - pct > 4) {
-    *error = out + ": the pattern must hold one %d (or %04d) and no other %";
-    return "";
-  }
-  if (std::filesystem::path(out).extension() != kind) {
-    *error = out + ": the pattern must end in " + kind;
-    return "";
-  }
-  return out;
-}
-
-std::string frame_path(const std::string& pattern, int frame) {
-  const int n = std::snprintf(nullptr, 0, pattern.c_str(), frame);
-  std::string out(std::size_t(std::max(n, 0)) + 1, '\0');
-  std::snprintf(out.data(), out.size(), pattern.c_str(), frame);
-  out.resize(std::size_t(std::max(n, 0)));
-  return out;
-}
-
-}  // namespace
 
 Runner add_animate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("animate", "Render an animation (keyframed handle poses) to numbered PNG frames");
@@ -98,21 +55,25 @@ Runner add_animate_command(CLI::App& app) {
     const Document& doc = loaded->document;
     Result<Animation> anim = read_animation(args->animation);
     if (!anim) return fail(anim.error());
-    std::string error;
     // OUT.png without a %: one animated PNG; OUT.mp4 / OUT.webm: a video; else numbered frames.
+    // Checked before binding (FrameSink::open checks the same once the size is known).
     std::string ext = std::filesystem::path(args->output).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    const bool apng = args->output.find('%') == std::string::npos && ext == ".png";
-    const bool video = !video_container_of(args->output).empty();
-    const std::string pattern = apng || video ? args->output : frame_pattern(args->output, &error, ".png");
-    if (pattern.empty()) return fail(error);
+    const bool single = (args->output.find('%') == std::string::npos && ext == ".png") ||
+                        !video_container_of(args->output).empty();
+    if (!single)
+      if (Result<std::string> p = frame_pattern(args->output, ".png"); !p) return fail(p.error());
     if (args->fps > 0) {
       anim->fps = args->fps;
       if (anim->length() * anim->fps >= double(kMaxAnimationFrames))
         return fail("--fps: " + args->animation + " would have more than " + std::to_string(kMaxAnimationFrames) + " frames");
     }
-    const std::string xml_pattern = args->xml.empty() ? "" : frame_pattern(args->xml, &error, ".xml");
-    if (!args->xml.empty() && xml_pattern.empty()) return fail(error);
+    std::string xml_pattern;
+    if (!args->xml.empty()) {
+      Result<std::string> p = frame_pattern(args->xml, ".xml");
+      if (!p) return fail(p.error());
+      xml_pattern = *p;
+    }
 
     // Bind (or read the cache), then the frames.
     const std::string cache =
@@ -144,9 +105,8 @@ Runner add_animate_command(CLI::App& app) {
       first = a;
       last = b;
     }
-    for (const std::string& p : {apng || video ? std::string() : pattern, xml_pattern}) {
-      if (p.empty()) continue;
-      const std::filesystem::path folder = std::filesystem::path(frame_path(p, 0)).parent_path();
+    if (!xml_pattern.empty()) {
+      const std::filesystem::path folder = std::filesystem::path(frame_path(xml_pattern, 0)).parent_path();
       std::error_code ec;
       if (!folder.empty()) std::filesystem::create_directories(folder, ec);
       if (ec) return fail(folder.string() + ": cannot make the folder (" + ec.message() + ")");
@@ -158,69 +118,55 @@ Runner add_animate_command(CLI::App& app) {
     ro.height = args->height;
     ro.scale = args->scale;
     ThreadPool pool(args->options.solver.threads);
-    std::unique_ptr<ApngWriter> movie;
-    std::unique_ptr<VideoWriter> film;
-    if (apng || video) {
-      Result<std::pair<int, int>> size = output_size(doc, ro);
-      if (!size) return fail(args->file + ": " + size.error().message);
-      if (apng) {
-        Result<std::unique_ptr<ApngWriter>> w = ApngWriter::open(pattern, size->first, size->second, last - first + 1, anim->fps);
-        if (!w) return fail(w.error());
-        movie = std::move(*w);
-      } else {
-        Result<std::unique_ptr<VideoWriter>> w = VideoWriter::open(pattern, size->first, size->second, anim->fps);
-        if (!w) return fail(w.error());
-        film = std::move(*w);
-      }
-    }
-    Image image;
+    Result<std::pair<int, int>> size = output_size(doc, ro);
+    if (!size) return fail(args->file + ": " + size.error().message);
+    Result<std::unique_ptr<FrameSink>> sink = FrameSink::open(args->output, size->first, size->second, first, last, anim->fps);
+    if (!sink) return fail(sink.error());
     std::vector<double> update_ms, render_ms, encode_ms;
     const bool progress = !args->json && ::isatty(2);
     const double t0 = now_ms();
-    for (int f = first; f <= last; ++f) {
-      if (Status s = frames->render(f, ro, image); !s) return fail(args->animation + ": frame " + std::to_string(f) + ": " + s.error().message);
-      update_ms.push_back(frames->last_update_ms());
-      render_ms.push_back(frames->last_render_ms());
-      const double te = now_ms();
-      if (Status s = movie  ? movie->add_frame(to_rgb8(image, &pool), &pool)
-                     : film ? film->add_frame(to_rgb8(image, &pool))
-                            : write_png(to_rgb8(image, &pool), frame_path(pattern, f), &pool);
-          !s)
-        return fail(s.error());
-      encode_ms.push_back(now_ms() - te);
+    std::string xml_error;
+    const Status done = render_frames(*frames, first, last, ro, **sink, &pool, [&](const FrameTimes& t) {
+      update_ms.push_back(t.update_ms);
+      render_ms.push_back(t.render_ms);
+      encode_ms.push_back(t.encode_ms);
       if (!xml_pattern.empty()) {
-        if (Status s = frames->document(f, frame_doc); !s) return fail(args->animation + ": " + s.error().message);
-        if (Status s = save_document(frame_doc, frame_path(xml_pattern, f)); !s) return fail(s.error());
+        Status s = frames->document(t.frame, frame_doc);
+        if (s) s = save_document(frame_doc, frame_path(xml_pattern, t.frame));
+        if (!s) {
+          xml_error = s.error().message;
+          return false;
+        }
       }
       if (progress) {
-        const int done = f - first + 1, total = last - first + 1;
-        const double secs = (now_ms() - t0) / 1000.0, rate = done / std::max(secs, 1e-9);
-        std::fprintf(stderr, "\rframe %d/%d (%d %%) · %.1f frames/s · %.1f s left   ", done, total, 100 * done / total, rate,
-                     (total - done) / rate);
+        const int n_done = t.frame - first + 1, total = last - first + 1;
+        const double secs = (now_ms() - t0) / 1000.0, rate = n_done / std::max(secs, 1e-9);
+        std::fprintf(stderr, "\rframe %d/%d (%d %%) · %.1f frames/s · %.1f s left   ", n_done, total, 100 * n_done / total,
+                     rate, (total - n_done) / rate);
         std::fflush(stderr);
       }
-    }
+      return true;
+    });
     if (progress) std::fprintf(stderr, "\n");
-    if (movie)
-      if (Status s = movie->finish(); !s) return fail(s.error());
-    if (film)
-      if (Status s = film->finish(); !s) return fail(s.error());
+    if (!xml_error.empty()) return fail(xml_error);
+    if (!done) return fail(done.error().message.rfind("frame ", 0) == 0 ? args->animation + ": " + done.error().message
+                                                                      : done.error().message);
     const double seconds = (now_ms() - t0) / 1000.0;
     const int written = last - first + 1;
     if (args->json) {
       nlohmann::json j;
       j["file"] = args->file;
       j["animation"] = args->animation;
-      j["output"] = pattern;
-      j["format"] = apng ? "apng" : video ? video_container_of(pattern) : "png frames";
+      j["output"] = (*sink)->target();
+      j["format"] = (*sink)->format();
       j["xml"] = xml_pattern.empty() ? nlohmann::json(nullptr) : nlohmann::json(xml_pattern);
       j["frames"] = written;
       j["first"] = first;
       j["last"] = last;
       j["animation_frames"] = n;
       j["fps"] = anim->fps;
-      j["width"] = image.width;
-      j["height"] = image.height;
+      j["width"] = size->first;
+      j["height"] = size->second;
       j["bind_seconds"] = bind_seconds;
       j["binding_cached"] = cb->from_cache;
       j["seconds"] = seconds;
@@ -232,10 +178,10 @@ Runner add_animate_command(CLI::App& app) {
       return 0;
     }
     std::printf("animation     %s: %d frames at %g fps (%.2f s), %d × %d\n", args->animation.c_str(), n, anim->fps,
-                anim->length(), image.width, image.height);
+                anim->length(), size->first, size->second);
     std::printf("wrote         frames %d-%d to %s in %.2f s: %.1f frames/s (median update %.3f ms, render %.1f ms, "
                 "PNG %.1f ms)\n",
-                first, last, pattern.c_str(), seconds, written / std::max(seconds, 1e-9), median(update_ms),
+                first, last, (*sink)->target().c_str(), seconds, written / std::max(seconds, 1e-9), median(update_ms),
                 median(render_ms), median(encode_ms));
     return 0;
   };

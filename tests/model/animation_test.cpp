@@ -77,3 +77,82 @@ TEST(Animation, FramesCoverTheLength) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+TEST(AnimationKeys, PutReplacesWithinHalfAFrameElseInsertsInOrder) {
+  Animation a = three_keys(Interpolation::kLinear);
+  a.fps = 10;  // half a frame: 0.05 s
+  Keyframe k = a.keys[1];
+  k.time = 2.0;
+  k.handles[0].translate = {1, 2};
+  Result<int> at = put_key(a, k);
+  ASSERT_TRUE(at);
+  EXPECT_EQ(*at, 2);
+  ASSERT_EQ(a.keys.size(), 4u);
+  EXPECT_EQ(a.keys[2].handles[0].translate, Vec2(1, 2));
+  k.time = 2.04;  // replaces the key at 2.0
+  k.handles[0].translate = {3, 4};
+  at = put_key(a, k);
+  ASSERT_TRUE(at);
+  EXPECT_EQ(*at, 2);
+  ASSERT_EQ(a.keys.size(), 4u);
+  EXPECT_EQ(a.keys[2].time, 2.04);
+  EXPECT_EQ(a.keys[2].handles[0].translate, Vec2(3, 4));
+  for (std::size_t i = 1; i < a.keys.size(); ++i) EXPECT_LT(a.keys[i - 1].time, a.keys[i].time);
+  // Refused, nothing changes: a wrong count, a bad scale, a bad time.
+  const Animation before = a;
+  Keyframe bad = k;
+  bad.handles.pop_back();
+  EXPECT_NE(put_key(a, bad).error().message.find("1 handles, the rig has 2"), std::string::npos);
+  bad = k;
+  bad.handles[1].scale = 0;
+  EXPECT_NE(put_key(a, bad).error().message.find("handles[1].scale"), std::string::npos);
+  bad = k;
+  bad.time = std::nan("");
+  EXPECT_FALSE(put_key(a, bad));
+  EXPECT_EQ(a.keys, before.keys);
+}
+
+TEST(AnimationKeys, MoveKeepsOrderAndRefusesACollision) {
+  Animation a = three_keys(Interpolation::kLinear);  // keys at 0, 1, 3
+  Result<int> at = move_key(a, 0, 2.0);              // passes the key at 1
+  ASSERT_TRUE(at);
+  EXPECT_EQ(*at, 1);
+  EXPECT_EQ(a.keys[0].time, 1.0);
+  EXPECT_EQ(a.keys[1].time, 2.0);
+  EXPECT_EQ(a.keys[1].handles[0].translate, Vec2(0, 0));  // it carried its pose
+  const Animation before = a;
+  Result<int> clash = move_key(a, 0, 3.0 + 0.01);
+  ASSERT_FALSE(clash);
+  EXPECT_NE(clash.error().message.find("key 2 is already at"), std::string::npos);
+  EXPECT_FALSE(move_key(a, 7, 1.0));
+  EXPECT_EQ(a.keys, before.keys);
+  ASSERT_TRUE(remove_key(a, 1));
+  EXPECT_EQ(a.keys.size(), 2u);
+  EXPECT_FALSE(remove_key(a, 2));
+}
+
+TEST(AnimationKeys, KeyOfAPosedRigPosesItBack) {
+  const Animation a = three_keys(Interpolation::kSmooth);
+  for (double t : {0.0, 0.4, 1.0, 2.2, 3.0}) {
+    const Rig posed = pose_at(a, t);
+    const Keyframe k = key_of_rig(posed, t);
+    const Keyframe direct = pose_key_at(a, t);
+    EXPECT_EQ(k.handles, direct.handles) << t;
+    for (std::size_t v = 0; v < k.cage.size(); ++v) {
+      EXPECT_NEAR(k.cage[v].x, direct.cage[v].x, 1e-12);
+      EXPECT_NEAR(k.cage[v].y, direct.cage[v].y, 1e-12);
+    }
+  }
+  // At a key's time the key comes back exactly (the pin: the identity).
+  Keyframe k1 = key_of_rig(pose_at(a, 1.0), 1.0);
+  EXPECT_EQ(k1.handles[0], a.keys[1].handles[0]);
+  EXPECT_EQ(k1.handles[1], HandlePose{});
+  EXPECT_EQ(key_near(a, 1.01, 0.02), 1);
+  EXPECT_EQ(key_near(a, 1.5, 0.02), -1);
+}
+
+}  // namespace
+}  // namespace dcshape

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -119,8 +120,16 @@ int EditorSession::cage_vertex_at(Vec2 p, double radius) const {
 }
 
 void EditorSession::push(SessionStep step) {
+  if (posed_) {
+    // The pose set_time made is folded in: the step starts where the last one ended.
+    step.paths = make_step(posed_->doc, doc_, step.label);
+    step.handles_before = std::move(posed_->handles);
+    step.cage_before = std::move(posed_->cage);
+    posed_.reset();
+  }
+  if (!step.timeline_before && !step.timeline_after) step.timeline_before = step.timeline_after = timeline_;
   if (step.paths.empty() && same(step.handles_before, step.handles_after) && same(step.cage_before, step.cage_after) &&
-      step.region_before == step.region_after)
+      step.region_before == step.region_after && step.timeline_before == step.timeline_after)
     return;
   step.id = next_step_id_++;
   undo_.push_back(std::move(step));
@@ -620,6 +629,7 @@ void EditorSession::apply_step(const SessionStep& s, bool forward) {
   if (!same(s.handles_before, s.handles_after)) handles_ = forward ? s.handles_after : s.handles_before;
   if (!same(s.cage_before, s.cage_after)) cage_ = forward ? s.cage_after : s.cage_before;
   if (s.region_before != s.region_after) region_ = forward ? s.region_after : s.region_before;
+  if (s.timeline_before != s.timeline_after) timeline_ = forward ? s.timeline_after : s.timeline_before;
   live_ = deformer_is_live();
   stale_ = !(live_ && std::size_t(deformer_->handle_count()) == cage_.rest.size() + handles_.size());
   local_->document_changed();
@@ -629,6 +639,7 @@ void EditorSession::apply_step(const SessionStep& s, bool forward) {
 bool EditorSession::undo() {
   cancel_handle_drag();
   if (local_->dragging()) local_->cancel_drag();
+  drop_pose();
   if (undo_.empty()) return false;
   SessionStep s = std::move(undo_.back());
   undo_.pop_back();
@@ -641,6 +652,7 @@ bool EditorSession::undo() {
 bool EditorSession::redo() {
   cancel_handle_drag();
   if (local_->dragging()) local_->cancel_drag();
+  drop_pose();
   if (redo_.empty()) return false;
   SessionStep s = std::move(redo_.back());
   redo_.pop_back();
@@ -651,5 +663,212 @@ bool EditorSession::redo() {
 }
 
 Rig EditorSession::rig() const { return rig_of(handles_, cage_, region_); }
+
+// --- Animation.
+
+namespace {
+
+Status check_timing(double fps, double duration) {
+  if (!(fps > 0 && fps <= 1000)) return Error{"animation: fps must be in (0, 1000]"};
+  if (!(duration >= 0 && duration <= 1e6)) return Error{"animation: the duration must be in [0, 10^6] seconds"};
+  return {};
+}
+
+// The rig at rest: the same rest positions and cage, identity transforms.
+Rig rest_rig(const Rig& r) {
+  Rig out = r;
+  for (PointHandle& h : out.handles) h = at_rest(h, h.rest);
+  out.cage.target = out.cage.rest;
+  return out;
+}
+
+}  // namespace
+
+void EditorSession::push_timeline(Timeline next, const char* label) {
+  cancel_handle_drag();
+  SessionStep s = begin_step(label);
+  s.handles_after = handles_;
+  s.cage_after = cage_;
+  s.timeline_before = timeline_;
+  timeline_ = std::make_shared<const Timeline>(std::move(next));
+  s.timeline_after = timeline_;
+  push(std::move(s));
+}
+
+Status EditorSession::new_animation(double fps, double duration) {
+  if (Status ok = check_timing(fps, duration); !ok) return ok;
+  if (dragging_handle() || dragging_local()) return Error{"new animation: a drag is running"};
+  if (bind_state() != BindState::kReady || bound_handles() != int(handles_.size()))
+    return Error{"new animation: the rig must be bound first (every handle)"};
+  Timeline t;
+  t.animation.rig = rest_rig(rig());
+  t.animation.fps = fps;
+  t.animation.duration = duration;
+  t.animation.keys.push_back(key_of_rig(rig(), 0.0));
+  t.rest = std::make_shared<const Document>(deformer_->rest());
+  time_ = 0;
+  push_timeline(std::move(t), "new animation");
+  return {};
+}
+
+Status EditorSession::load_animation(Animation anim) {
+  if (anim.keys.empty()) return Error{"animation: it has no keys"};
+  drop_pose();
+  for (std::size_t k = 0; k < anim.keys.size(); ++k)
+    if (anim.keys[k].handles.size() != anim.rig.handles.size() || anim.keys[k].cage.size() != anim.rig.cage.rest.size())
+      return Error{"animation: keys[" + std::to_string(k) + "]: other handle or cage vertex counts than its rig's"};
+  anim.rig = rest_rig(anim.rig);
+  Result<std::vector<Vec2>> polygon = cage_polygon_of(anim.rig);
+  if (!polygon) return polygon.error();
+  if (Status ok = check_region(anim.rig.region, doc_, "animation: rig"); !ok) return ok;
+  cancel_handle_drag();
+  live_ = false;
+  SessionStep s = begin_step("load animation");
+  handles_ = anim.rig.handles;
+  cage_.rest = cage_.target = *polygon;
+  region_ = anim.rig.region;
+  s.timeline_before = timeline_;
+  timeline_ = std::make_shared<const Timeline>(Timeline{std::move(anim), std::make_shared<const Document>(doc_)});
+  s.timeline_after = timeline_;
+  time_ = 0;
+  commit_step(std::move(s));
+  return {};
+}
+
+void EditorSession::close_animation() {
+  if (!timeline_) return;
+  cancel_handle_drag();
+  SessionStep s = begin_step("close animation");
+  s.handles_after = handles_;
+  s.cage_after = cage_;
+  s.timeline_before = timeline_;
+  timeline_.reset();
+  push(std::move(s));
+}
+
+std::string EditorSession::pose_problem() const {
+  if (!timeline_) return "there is no animation (Animation > New animation)";
+  if (dragging_handle() || dragging_local()) return "a drag is running";
+  const BindState b = bind_state();
+  if (b == BindState::kRunning) return "the rig is binding";
+  const Rig& r = timeline_->animation.rig;
+  const bool same_rig = handles_.size() == r.handles.size() && cage_.rest == r.cage.rest && region_ == r.region &&
+                        std::equal(handles_.begin(), handles_.end(), r.handles.begin(),
+                                   [](const PointHandle& a, const PointHandle& h) { return a.rest == h.rest && a.pin == h.pin; });
+  if (!same_rig || (b == BindState::kReady && !same_geometry(deformer_->rest(), *timeline_->rest)))
+    return "the rig or the curves changed since the animation began (a handle, the cage, the region or a curve "
+           "edit): undo back, or start a new animation";
+  if (b != BindState::kReady || bound_handles() != int(handles_.size())) return "the rig is not bound yet";
+  return "";
+}
+
+void EditorSession::drop_pose() {
+  if (!posed_) return;
+  doc_ = std::move(posed_->doc);
+  handles_ = std::move(posed_->handles);
+  cage_ = std::move(posed_->cage);
+  posed_.reset();
+  local_->document_changed();
+  ++poses_;
+}
+
+Status EditorSession::set_time(double t) {
+  if (!std::isfinite(t)) return Error{"time: not a finite number"};
+  if (std::string why = pose_problem(); !why.empty()) return Error{"cannot pose the animation: " + why};
+  const Keyframe pose = pose_key_at(timeline_->animation, t);
+  if (!posed_) posed_ = std::make_unique<Unposed>(Unposed{doc_, handles_, cage_});
+  for (std::size_t i = 0; i < handles_.size(); ++i) {
+    handles_[i].translate = pose.handles[i].translate;
+    handles_[i].rotate_deg = pose.handles[i].rotate_deg;
+    handles_[i].scale = pose.handles[i].scale;
+  }
+  for (std::size_t v = 0; v < cage_.rest.size(); ++v) cage_.target[v] = cage_.rest[v] + pose.cage[v];
+  time_ = t;
+  ++poses_;
+  if (same(handles_, posed_->handles) && same(cage_, posed_->cage)) {
+    doc_ = std::move(posed_->doc);  // back where the last step left it, bit for bit
+    posed_.reset();
+  } else {
+    update_document();
+  }
+  local_->document_changed();
+  return {};
+}
+
+Keyframe EditorSession::current_key(double t) const { return key_of_rig(rig(), t); }
+
+Result<int> EditorSession::set_key(double t, std::optional<Interpolation> interpolation) {
+  if (std::string why = pose_problem(); !why.empty()) return Error{"set key: " + why};
+  Timeline next = *timeline_;
+  const int near = key_near(next.animation, t, key_tolerance(next.animation));
+  Keyframe key = current_key(t);
+  key.interpolation = interpolation ? *interpolation
+                      : near >= 0  ? next.animation.keys[std::size_t(near)].interpolation
+                                   : Interpolation::kSmooth;
+  Result<int> at = put_key(next.animation, std::move(key));
+  if (!at) return at.error();
+  push_timeline(std::move(next), near >= 0 ? "replace key" : "set key");
+  return at;
+}
+
+Result<int> EditorSession::paste_key(double t, Keyframe key) {
+  if (!timeline_) return Error{"paste pose: there is no animation"};
+  Timeline next = *timeline_;
+  key.time = t;
+  Result<int> at = put_key(next.animation, std::move(key));
+  if (!at) return Error{"paste pose: " + at.error().message};
+  push_timeline(std::move(next), "paste pose");
+  return at;
+}
+
+Status EditorSession::delete_key(int k) {
+  if (!timeline_) return Error{"delete key: there is no animation"};
+  Timeline next = *timeline_;
+  if (Status ok = remove_key(next.animation, k); !ok) return Error{"delete key: " + ok.error().message};
+  push_timeline(std::move(next), "delete key");
+  return {};
+}
+
+Result<int> EditorSession::move_key(int k, double t) {
+  if (!timeline_) return Error{"move key: there is no animation"};
+  Timeline next = *timeline_;
+  Result<int> at = dcshape::move_key(next.animation, k, t);
+  if (!at) return at.error();
+  if (next.animation.keys == timeline_->animation.keys) return at;
+  push_timeline(std::move(next), "move key");
+  return at;
+}
+
+Status EditorSession::set_key_interpolation(int k, Interpolation interpolation) {
+  if (!timeline_ || k < 0 || k >= int(timeline_->animation.keys.size())) return Error{"interpolation: no key " + std::to_string(k)};
+  if (timeline_->animation.keys[std::size_t(k)].interpolation == interpolation) return {};
+  Timeline next = *timeline_;
+  next.animation.keys[std::size_t(k)].interpolation = interpolation;
+  push_timeline(std::move(next), "interpolation");
+  return {};
+}
+
+Status EditorSession::set_animation_timing(double fps, double duration) {
+  if (!timeline_) return Error{"animation: there is none"};
+  if (Status ok = check_timing(fps, duration); !ok) return ok;
+  if (timeline_->animation.fps == fps && timeline_->animation.duration == duration) return {};
+  Timeline next = *timeline_;
+  next.animation.fps = fps;
+  next.animation.duration = duration;
+  push_timeline(std::move(next), "animation timing");
+  return {};
+}
+
+void EditorSession::commit_pose() {
+  if (!posed_) return;
+  char label[64];
+  std::snprintf(label, sizeof label, "pose at %.2f s", time_);
+  SessionStep s;
+  s.label = label;
+  s.handles_after = handles_;
+  s.cage_after = cage_;
+  s.region_before = s.region_after = region_;
+  push(std::move(s));  // folds the pose in
+}
 
 }  // namespace dcshape

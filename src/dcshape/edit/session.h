@@ -1,8 +1,9 @@
 // EditorSession: everything the editor edits, with no window — the document, the point handles
 // and their binding, global and local edits in any order, and one undo history over both.
 //
-// Index: SessionOptions · BindState · SessionStep · EditorSession (handles · cage · binding on a
-// worker thread · handle and cage drags · local drags · undo/redo · saved state · recovery).
+// Index: SessionOptions · BindState · Timeline · SessionStep · EditorSession (handles · cage ·
+// binding on a worker thread · handle and cage drags · local drags · animation · undo/redo ·
+// saved state · recovery).
 //
 // Global and local editing combine like this. A binding is made for the document as it is
 // (the "base") and the handles' rest positions; a handle drag sets that handle's transform and
@@ -23,6 +24,13 @@
 // The cage (at most one) is a closed polygon whose vertices are translation-only handles; with a
 // cage the binding's domain is the cage (model/rig.h: cage vertices come first in the weights'
 // order), and samples outside it follow the nearest point of its boundary.
+//
+// Animation (model/animation.h): a timeline's keys pose the rig as it rested when the animation
+// began, over the document it was bound to. Moving the time cursor (set_time) poses the rig and
+// deforms the document without a step, as scrubbing does in animation tools; the next step folds
+// that pose in (its "before" is the state before the scrub), and undo or redo first drops it.
+// Key edits are steps. Posing needs the binding ready and the rig and curves as the animation
+// began (pose_problem() says why not: a handle added, a curve edited since).
 #pragma once
 
 #include <atomic>
@@ -36,6 +44,7 @@
 
 #include "dcshape/deform/deformer.h"
 #include "dcshape/edit/local_edit.h"
+#include "dcshape/model/animation.h"
 #include "dcshape/model/selection.h"
 
 namespace dcshape {
@@ -57,12 +66,20 @@ enum class BindState {
   kFailed,     ///< the last bind failed (bind_error() says why); editing the rig retries
 };
 
+/// The animation the session keys: `animation.rig` is the rest rig (identity transforms) and
+/// `rest` the document its keys pose (the binding's rest document).
+struct Timeline {
+  Animation animation;
+  std::shared_ptr<const Document> rest;
+};
+
 /// One undoable step: the paths it changed and the handles and cage before and after.
 struct SessionStep {
   EditStep paths;
   std::vector<PointHandle> handles_before, handles_after;
   Cage cage_before, cage_after;
   Selection region_before, region_after;  ///< the rig's region of interest (equal: unchanged)
+  std::shared_ptr<const Timeline> timeline_before, timeline_after;  ///< the same pointer: unchanged
   std::string label;
   std::uint64_t id = 0;  ///< unique in the session, increasing (the saved state is a step id)
 };
@@ -193,6 +210,45 @@ class EditorSession {
   void set_pick_radii(double radius, double end_radius);
   EditMode local_mode() const { return local_->options().pick.mode; }
 
+  // --- Animation (see above). Key edits are steps; errors change nothing.
+  /// The animation being keyed, or null.
+  const Timeline* timeline() const { return timeline_.get(); }
+  /// Starts an animation of the rig as it rests now, with `fps`, a length of `duration` seconds
+  /// and a first key at 0 s: the current pose (one step). Errors: the binding is not ready (every
+  /// handle bound), a drag runs, fps outside (0, 1000], duration outside [0, 10^6].
+  Status new_animation(double fps = 24.0, double duration = 3.0);
+  /// Takes `anim` (read from a file; its document is this session's) as the timeline: the rig
+  /// becomes its rest rig (set_rig), one step; posing waits for that rig's bind. Errors:
+  /// set_rig's, an animation without keys or with other counts than its rig's.
+  Status load_animation(Animation anim);
+  /// Drops the animation (one step; the document stays as it is).
+  void close_animation();
+  /// "" when the rig can be posed now (set_time, set_key), else why not, in full.
+  std::string pose_problem() const;
+  bool can_pose() const { return pose_problem().empty(); }
+  /// Poses the rig at `t` seconds (pose_key_at) and deforms the document: not a step (see above).
+  Status set_time(double t);
+  /// The time last posed, seconds.
+  double time() const { return time_; }
+  /// The current pose as a key at `t` (key_of_rig of the handles' transforms and cage).
+  Keyframe current_key(double t) const;
+  /// Sets a key at `t` from the current pose (replacing a key within half a frame): one step.
+  /// `interpolation`: the replaced key's, else smooth, unless given. Returns the key's index.
+  /// Errors: pose_problem(), put_key's.
+  Result<int> set_key(double t, std::optional<Interpolation> interpolation = std::nullopt);
+  /// Puts `key` (a copied pose) at `t`: one step. Errors: no animation, put_key's.
+  Result<int> paste_key(double t, Keyframe key);
+  Status delete_key(int k);
+  /// Moves key k to `t`: one step. Returns its new index. Errors: move_key's.
+  Result<int> move_key(int k, double t);
+  Status set_key_interpolation(int k, Interpolation interpolation);
+  /// Sets fps (0, 1000] and duration [0, 10^6] s (0: the last key's time): one step.
+  Status set_animation_timing(double fps, double duration);
+  /// Makes a pose set by set_time a step of its own ("pose at 1.50 s"); nothing if there is none.
+  void commit_pose();
+  /// True while the document shows a pose of set_time that no step holds.
+  bool posed() const { return posed_ != nullptr; }
+
   // --- History.
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
@@ -203,11 +259,16 @@ class EditorSession {
 
   // --- Saved state: modified() follows the history: false exactly when the steps applied are
   // those applied at the last mark_saved (undoing back to the saved state is clean again).
-  bool modified() const { return unsaved_ || top_step() != saved_step_; }
+  bool modified() const { return unsaved_ || posed_ || top_step() != saved_step_; }
   /// Counts every change of document, handles or cage (steps, undo, redo): the editor autosaves
   /// when it moves.
   std::uint64_t generation() const { return generation_; }
+  /// Counts every change of what is shown: generation() and every set_time (the editor renders
+  /// when it moves; it autosaves on generation() only).
+  std::uint64_t shown_version() const { return generation_ + poses_; }
+  /// The document as it is now is saved (a pose of set_time becomes a step first).
   void mark_saved() {
+    commit_pose();
     saved_step_ = top_step();
     unsaved_ = false;
   }
@@ -251,6 +312,8 @@ class EditorSession {
   // that the drag's undo step restores; the caller then sets which element is dragged.
   bool start_rig_drag(int index, int count);
   void apply_step(const SessionStep& s, bool forward);
+  void drop_pose();  // back to the state before set_time posed it
+  void push_timeline(Timeline next, const char* label);  // one step: the timeline becomes `next`
 
   SessionOptions options_;
   Document doc_;
@@ -277,6 +340,17 @@ class EditorSession {
   std::vector<PointHandle> drag_start_handles_;
   Cage drag_start_cage_;
   double update_ms_ = 0;
+
+  std::shared_ptr<const Timeline> timeline_;
+  double time_ = 0;
+  // The state before set_time posed the document (null: not posed).
+  struct Unposed {
+    Document doc;
+    std::vector<PointHandle> handles;
+    Cage cage;
+  };
+  std::unique_ptr<Unposed> posed_;
+  std::uint64_t poses_ = 0;
 
   std::vector<SessionStep> undo_, redo_;
   std::uint64_t top_step() const { return undo_.empty() ? 0 : undo_.back().id; }

@@ -1,7 +1,8 @@
 // Animation: poses of a rig on a timeline — keyframes of every handle's and cage vertex's
 // transform — and the pose between them.
 //
-// Index: Interpolation · HandlePose · Keyframe · Animation · pose_at · frame_count / frame_time.
+// Index: Interpolation · HandlePose · Keyframe · Animation · pose_at / pose_key_at · frame_count /
+// frame_time · editing keys (key_of_rig, key_near, put_key, remove_key, move_key).
 //
 // A key holds, for each point handle of the rig (in its order), a translate (pixels), a rotate
 // (degrees) and a scale, and for each cage vertex a translate; a pin keeps the identity whatever
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "dcshape/model/rig.h"
+#include "dcshape/util/result.h"
 
 namespace dcshape {
 
@@ -64,6 +66,10 @@ struct Animation {
 /// (see above). `anim` must have at least one key, and every key the rig's handle and cage
 /// vertex counts (parse_animation checks both).
 Rig pose_at(const Animation& anim, double t);
+/// The same pose as a key at time t (its interpolation: the span's): #rig point handles'
+/// transforms (pins: the identity) and #cage vertices' translates. No rig copy: what the
+/// editor calls every played frame.
+Keyframe pose_key_at(const Animation& anim, double t);
 
 /// The most frames an animation may have (the animation reader refuses more).
 inline constexpr int kMaxAnimationFrames = 10'000'000;
@@ -72,5 +78,25 @@ inline constexpr int kMaxAnimationFrames = 10'000'000;
 /// before the end), at most kMaxAnimationFrames; frame i is at i / fps.
 int frame_count(const Animation& anim);
 inline double frame_time(const Animation& anim, int frame) { return frame / anim.fps; }
+
+// --- Editing keys (the editor's timeline; each keeps `keys` sorted by time).
+
+/// The key of `posed`'s transforms at time `t`: each point handle's translate, rotate and scale
+/// (pins: the identity), each cage vertex's target − rest (#target == #rest, or no cage).
+Keyframe key_of_rig(const Rig& posed, double t, Interpolation interpolation = Interpolation::kSmooth);
+/// The key nearest `t` within `tolerance` seconds (≥ 0), or −1.
+int key_near(const Animation& anim, double t, double tolerance);
+/// Half a frame, seconds: keys closer than this to a time are "at" it (put_key replaces them).
+inline double key_tolerance(const Animation& anim) { return 0.5 / anim.fps; }
+/// Puts `key` into the animation: it replaces the key within key_tolerance of key.time, else
+/// goes in time order. Returns its index. Errors (nothing changes): a time that is negative or
+/// not finite; handle or cage vertex counts other than the rig's; a scale outside
+/// [10^-6, 10^6] or a non-finite value (named: "handles[2].scale").
+Result<int> put_key(Animation& anim, Keyframe key);
+/// Removes key k. Errors: k out of range.
+Status remove_key(Animation& anim, int k);
+/// Moves key k to time `t` (the keys stay sorted: it may pass others). Returns its new index.
+/// Errors (nothing changes): k out of range, a bad time, another key within key_tolerance of t.
+Result<int> move_key(Animation& anim, int k, double t);
 
 }  // namespace dcshape

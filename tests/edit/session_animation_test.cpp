@@ -1,0 +1,194 @@
+// EditorSession's timeline: keys set from drags, scrubbing that poses without a step and folds
+// into the next one, undo of key edits, the pose at a key equal to `dcshape animate`'s frame
+// (AnimationFrames) bit for bit, and posing refused once the rig or the curves changed.
+#include <gtest/gtest.h>
+
+#include "dcshape/animate/animation_frames.h"
+#include "dcshape/edit/session.h"
+#include "common/shapes.h"
+#include "edit/edit_test_util.h"
+
+namespace dcshape {
+namespace {
+
+SessionOptions fast_bind() {
+  SessionOptions o;
+  o.bind.mesh.samples_per_segment = 20;
+  return o;
+}
+
+// poivron with two handles, bound.
+std::unique_ptr<EditorSession> bound_poivron() {
+  auto s = std::make_unique<EditorSession>(testing::load_example("poivron.xml"), fast_bind());
+  s->add_handle({150, 150});
+  s->add_handle({360, 370});
+  s->start_bind();
+  s->wait_for_bind();
+  EXPECT_EQ(s->bind_state(), BindState::kReady) << s->bind_error();
+  return s;
+}
+
+void drag(EditorSession& s, int h, Vec2 to, double rotate = 0, double scale = 1) {
+  ASSERT_TRUE(s.begin_handle_drag(h));
+  s.move_handle_drag(to, rotate, scale);
+  ASSERT_TRUE(s.end_handle_drag());
+}
+
+TEST(SessionAnimation, KeysFromDragsPoseTheDocumentAsTheFramesDo) {
+  auto s = bound_poivron();
+  const Document rest = s->document();
+  EXPECT_FALSE(s->can_pose());
+  EXPECT_NE(s->pose_problem().find("no animation"), std::string::npos);
+  ASSERT_TRUE(s->new_animation(24, 2));
+  ASSERT_TRUE(s->can_pose()) << s->pose_problem();
+  ASSERT_EQ(s->timeline()->animation.keys.size(), 1u);  // the rest pose at 0 s
+  EXPECT_EQ(s->undo_label(), "new animation");
+
+  drag(*s, 0, {190, 130}, 20, 1.2);
+  Result<int> k1 = s->set_key(1.0, Interpolation::kLinear);
+  ASSERT_TRUE(k1) << k1.error().message;
+  EXPECT_EQ(*k1, 1);
+  const Document at_key1 = s->document();
+  drag(*s, 1, {330, 400});
+  ASSERT_TRUE(s->set_key(2.0));
+  const Document at_key2 = s->document();
+
+  // Scrubbing: at a key the document is what the drags made, between keys it moves, at 0 the
+  // rest document comes back; none of it is a step.
+  const std::string label = s->undo_label();
+  ASSERT_TRUE(s->set_time(1.0));
+  EXPECT_EQ(s->document(), at_key1);
+  ASSERT_TRUE(s->set_time(0.0));
+  EXPECT_EQ(s->document(), rest);
+  ASSERT_TRUE(s->set_time(0.5));
+  EXPECT_GT(testing::max_point_distance(s->document(), rest), 1.0);
+  EXPECT_TRUE(s->posed());
+  EXPECT_EQ(s->undo_label(), label);
+  ASSERT_TRUE(s->set_time(2.0));
+  EXPECT_EQ(s->document(), at_key2);
+  EXPECT_FALSE(s->posed());  // the pose the last step left: nothing to fold
+
+  // Every frame's document is AnimationFrames' (what `dcshape animate --xml` writes), bit for bit.
+  Animation anim = s->timeline()->animation;
+  Result<AnimationFrames> frames =
+      AnimationFrames::make(*s->timeline()->rest, anim, s->deformer()->shared_binding(), {}, 1);
+  ASSERT_TRUE(frames) << frames.error().message;
+  ASSERT_EQ(frames->frame_count(), 49);
+  Document frame_doc;
+  for (int f : {0, 7, 12, 24, 31, 48}) {
+    ASSERT_TRUE(s->set_time(frame_time(anim, f)));
+    ASSERT_TRUE(frames->document(f, frame_doc));
+    EXPECT_EQ(s->document(), frame_doc) << "frame " << f;
+  }
+}
+
+TEST(SessionAnimation, UndoCoversKeyEditsAndDropsAScrub) {
+  auto s = bound_poivron();
+  const Document rest = s->document();
+  ASSERT_TRUE(s->new_animation(24, 3));
+  drag(*s, 0, {200, 150});
+  ASSERT_TRUE(s->set_key(1.0));
+  const Document keyed = s->document();
+  ASSERT_TRUE(s->set_time(0.25));  // scrub: a pose no step holds
+  const Document scrubbed = s->document();
+  EXPECT_TRUE(s->modified());
+  // Undo drops the scrub first, then undoes the key.
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->undo_label(), "move handle");
+  EXPECT_EQ(s->timeline()->animation.keys.size(), 1u);
+  EXPECT_EQ(s->document(), keyed);
+  ASSERT_TRUE(s->redo());
+  EXPECT_EQ(s->timeline()->animation.keys.size(), 2u);
+
+  // A drag from a scrubbed pose folds the pose in: one undo goes back to before the scrub.
+  ASSERT_TRUE(s->set_time(0.5));
+  drag(*s, 1, {380, 380});
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->document(), keyed);
+  EXPECT_EQ(s->handles()[0].translate, Vec2(50, 0));
+
+  // Move, interpolation, delete: each one step, each undone exactly.
+  const std::vector<Keyframe> two = s->timeline()->animation.keys;
+  Result<int> moved = s->move_key(1, 2.5);
+  ASSERT_TRUE(moved);
+  EXPECT_EQ(s->timeline()->animation.keys[1].time, 2.5);
+  ASSERT_TRUE(s->set_key_interpolation(0, Interpolation::kConstant));
+  ASSERT_TRUE(s->delete_key(1));
+  EXPECT_EQ(s->timeline()->animation.keys.size(), 1u);
+  const Keyframe copied = two[1];
+  ASSERT_TRUE(s->paste_key(1.5, copied));
+  EXPECT_EQ(s->timeline()->animation.keys[1].time, 1.5);
+  EXPECT_EQ(s->timeline()->animation.keys[1].handles, copied.handles);
+  for (const char* expected : {"paste pose", "delete key", "interpolation", "move key"}) {
+    EXPECT_EQ(s->undo_label(), expected);
+    ASSERT_TRUE(s->undo());
+  }
+  EXPECT_EQ(s->timeline()->animation.keys, two);
+  // A move onto another key is refused, nothing changes.
+  Result<int> clash = s->move_key(1, 0.01);
+  ASSERT_FALSE(clash);
+  EXPECT_NE(clash.error().message.find("key 0 is already at"), std::string::npos);
+  EXPECT_EQ(s->timeline()->animation.keys, two);
+
+  // Saving commits a scrubbed pose as its own step ("pose at 0.75 s"), so the file is a state.
+  ASSERT_TRUE(s->set_time(0.75));
+  s->mark_saved();
+  EXPECT_FALSE(s->modified());
+  EXPECT_EQ(s->undo_label(), "pose at 0.75 s");
+  while (s->undo()) {
+  }
+  EXPECT_EQ(s->timeline(), nullptr);
+  EXPECT_EQ(s->document(), rest);
+}
+
+TEST(SessionAnimation, PosingIsRefusedOnceTheRigOrTheCurvesChanged) {
+  auto s = bound_poivron();
+  ASSERT_TRUE(s->new_animation());
+  drag(*s, 0, {170, 160});
+  ASSERT_TRUE(s->set_key(1.0));
+  s->add_handle({300, 300});  // a handle the keys do not know
+  Status no = s->set_time(0.5);
+  ASSERT_FALSE(no);
+  EXPECT_NE(no.error().message.find("the rig or the curves changed since the animation began"), std::string::npos)
+      << no.error().message;
+  EXPECT_FALSE(s->set_key(2.0));
+  // Key edits that need no pose still work; undoing the handle makes posing possible again
+  // (the binding never stopped fitting the two handles: no rebind).
+  ASSERT_TRUE(s->set_key_interpolation(1, Interpolation::kLinear));
+  ASSERT_TRUE(s->undo());
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->bind_state(), BindState::kReady);
+  EXPECT_TRUE(s->can_pose()) << s->pose_problem();
+  EXPECT_TRUE(s->set_time(0.5));
+  // A rebind rests the handles where they are now (posed): the keys' rest is gone.
+  s->start_bind();
+  s->wait_for_bind();
+  EXPECT_FALSE(s->can_pose());
+}
+
+TEST(SessionAnimation, LoadedAnimationPosesOnceItsRigIsBound) {
+  EditorSession s(testing::load_example("poivron.xml"), fast_bind());
+  const Document rest = s.document();
+  Animation a;
+  a.fps = 10;
+  a.rig.handles = {PointHandle{{150, 150}, {5, 5}, 0, 1}, PointHandle{{360, 370}, {}, 0, 1}};  // transforms ignored
+  a.keys = {Keyframe{0.0, Interpolation::kLinear, {HandlePose{}, HandlePose{}}, {}},
+            Keyframe{1.0, Interpolation::kLinear, {HandlePose{{20, 0}, 0, 1}, HandlePose{}}, {}}};
+  Animation bad = a;
+  bad.keys[1].handles.pop_back();
+  EXPECT_FALSE(s.load_animation(bad));
+  ASSERT_TRUE(s.load_animation(a));
+  EXPECT_EQ(s.handles()[0].rest + s.handles()[0].translate, Vec2(150, 150));
+  EXPECT_NE(s.pose_problem().find("not bound"), std::string::npos) << s.pose_problem();
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_TRUE(s.can_pose()) << s.pose_problem();
+  ASSERT_TRUE(s.set_time(0.0));
+  EXPECT_EQ(s.document(), rest);
+  ASSERT_TRUE(s.set_time(1.0));
+  EXPECT_GT(testing::max_point_distance(s.document(), rest), 5.0);
+  EXPECT_EQ(s.undo_label(), "load animation");
+}
+
+}  // namespace
+}  // namespace dcshape
