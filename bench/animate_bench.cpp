@@ -16,6 +16,7 @@
 #include <string>
 
 #include "bench_common.h"
+#include "roses_animation.h"
 #include "dcshape/animate/animation_frames.h"
 #include "dcshape/formats/animation_json.h"
 #include "dcshape/formats/document_io.h"
@@ -32,25 +33,6 @@ struct Row {
   int frames = 0, width = 0, height = 0;
   double warm_fps = 0, cold_fps = 0, render_ms = 0, encode_ms = 0, update_ms = 0, cold_render_ms = 0;
 };
-
-// Roses: 8 grid handles; keys at 0, 1, 2, 3, 4 s moving alternate handles by up to 3 % of the
-// canvas and back (smooth).
-Animation roses_animation(const Document& doc) {
-  Animation a;
-  a.document = "roses.xml";
-  a.rig = grid_handles(doc, 8);
-  const double d = 0.03 * std::max(doc.width, doc.height);
-  for (int k = 0; k <= 4; ++k) {
-    Keyframe key;
-    key.time = k;
-    for (std::size_t i = 0; i < a.rig.handles.size(); ++i) {
-      const double s = (k == 0 || k == 4) ? 0.0 : ((i + std::size_t(k)) % 2 ? 1.0 : -1.0);
-      key.handles.push_back(HandlePose{{s * d, 0.5 * s * d}, 3.0 * s, 1.0});
-    }
-    a.keys.push_back(key);
-  }
-  return a;
-}
 
 Row run(const std::string& data, const std::string& name, int max_frames, int threads) {
   Row row;

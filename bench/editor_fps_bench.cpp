@@ -5,7 +5,12 @@
 // takes at most 25 ms, else a preview of about 256² pixels; the preview size is printed), and
 // the baseline, full resolution on every frame (--preview-scale 1).
 //
-// Usage: editor_fps_bench [--frames N] [--only NAME] [--xvfb | --display]
+// --playback (issue 23): the timeline played instead — the editor opens an animation (poivron's
+// bundled one, and roses' of animate_bench), a replay presses Space and leaves the editor to its
+// own loop for 5 s of real time; the figure is the animation frames shown per real second
+// (at most the animation's 24), automatic and at full resolution (--preview-scale 1).
+//
+// Usage: editor_fps_bench [--frames N] [--only NAME] [--playback] [--xvfb | --display]
 // Runs under xvfb-run (Mesa's software OpenGL: the window's drawing is on the CPU too) unless
 // --display is given. Needs the editor built (dcshape-editor beside this program's build).
 
@@ -19,8 +24,10 @@
 #include <vector>
 
 #include "bench_common.h"
+#include "roses_animation.h"
 #include "dcshape/edit/view.h"
 #include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/animation_json.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/formats/rig_json.h"
 #include "dcshape/model/rig_presets.h"
@@ -112,20 +119,98 @@ Figures run(const std::string& editor, const std::string& doc, const std::string
   return f;
 }
 
+// Plays `animation` for `seconds` of real time in the editor: animation frames shown per second.
+struct Playback {
+  bool ok = false;
+  std::string error;
+  int frames = 0, previews = 0;
+  double seconds = 0, fps = 0, render_ms = 0;
+};
+
+Playback play(const std::string& editor, const std::string& animation, double preview, double seconds,
+              const std::string& dir, bool xvfb) {
+  Playback p;
+  const std::string replay = dir + "/play.json", stats = dir + "/play_stats.json", err = dir + "/err.txt";
+  nlohmann::json ev = nlohmann::json::array();
+  ev.push_back({{"frame", 3}, {"type", "key"}, {"key", "Space"}});
+  ev.push_back({{"frame", 5}, {"type", "idle"}, {"seconds", seconds}});
+  ev.push_back({{"frame", 6}, {"type", "key"}, {"key", "Space"}});
+  if (!write_file_atomically(replay, nlohmann::json({{"version", 1}, {"window", {1280, 800}}, {"events", ev}}).dump()))
+    return p;
+  const std::string cmd = std::string(xvfb ? "xvfb-run -a -s '-screen 0 1400x900x24' " : "") + "'" + editor + "' '" +
+                          animation + "' --replay '" + replay + "' --frame-stats '" + stats + "' --preview-scale " +
+                          std::to_string(preview) + " --autosave-interval 0 2>'" + err + "'";
+  if (std::system(cmd.c_str()) != 0) {
+    p.error = "the editor failed: " + slurp(err);
+    return p;
+  }
+  const nlohmann::json j = nlohmann::json::parse(slurp(stats), nullptr, false);
+  if (j.is_discarded()) {
+    p.error = "no frame stats";
+    return p;
+  }
+  std::vector<double> render;
+  for (const auto& fr : j["frames"])
+    if (fr["playing"].get<bool>() && fr["render_ms"].get<double>() > 0) {
+      render.push_back(fr["render_ms"].get<double>());
+      p.previews += fr["preview"].get<bool>();
+    }
+  p.frames = j["played_frames"].get<int>();
+  p.seconds = j["played_seconds"].get<double>();
+  p.fps = j["playback_fps"].get<double>();
+  p.render_ms = median(render);
+  p.ok = p.frames > 0;
+  return p;
+}
+
+int playback_section(const std::string& editor, const std::string& data, const fs::path& dir, bool xvfb) {
+  std::printf("editor_fps_bench --playback: machine %s, %s build, window 1280x800 under %s, 5 s of real-time playback\n",
+              machine_name().c_str(), kBuildType, xvfb ? "xvfb-run (Mesa llvmpipe)" : "the display");
+  std::printf("%-9s %5s | %-40s | %-40s\n", "animation", "fps", "automatic: frames/s (frames, preview draws, ms)",
+              "full size: frames/s (frames, render ms)");
+  int failures = 0;
+  for (const char* name : {"poivron", "roses"}) {
+    std::string animation = data + "/examples/animations/poivron.json";
+    double fps = 24;
+    if (std::string(name) == "roses") {
+      Result<LoadedDocument> d = load_document(data + "/examples/roses.xml");
+      if (!d) return 1;
+      Animation a = bench::roses_animation(d->document);
+      a.document = fs::absolute(data + "/examples/roses.xml").string();
+      animation = (dir / "roses_animation.json").string();
+      if (!write_file_atomically(animation, write_animation(a))) return 1;
+      fps = a.fps;
+    }
+    const Playback autom = play(editor, animation, 0.0, 5.0, dir.string(), xvfb);
+    const Playback full = play(editor, animation, 1.0, 5.0, dir.string(), xvfb);
+    if (!autom.ok || !full.ok) {
+      std::printf("%-9s error: %s\n", name, (autom.ok ? full.error : autom.error).c_str());
+      ++failures;
+      continue;
+    }
+    std::printf("%-9s %5.0f | %8.1f (%d frames, %d preview draws, %5.1f ms)| %8.1f (%d frames, %5.1f ms)\n", name, fps,
+                autom.fps, autom.frames, autom.previews, autom.render_ms, full.fps, full.frames, full.render_ms);
+  }
+  std::printf("Frames/s: distinct animation frames shown per real second while playing (at most the animation's\n"
+              "fps; a late frame is skipped, not slowed). Target (issue 23): 24 on poivron and on roses.\n");
+  return failures;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 120;
   std::string only;
-  bool xvfb = true;
+  bool xvfb = true, playback = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) frames = std::max(10, std::atoi(argv[++i]));
     else if (a == "--only" && i + 1 < argc) only = argv[++i];
     else if (a == "--display") xvfb = false;
+    else if (a == "--playback") playback = true;
     else if (a == "--xvfb") xvfb = true;
     else {
-      std::fprintf(stderr, "usage: editor_fps_bench [--frames N] [--only NAME] [--xvfb | --display]\n");
+      std::fprintf(stderr, "usage: editor_fps_bench [--frames N] [--only NAME] [--playback] [--xvfb | --display]\n");
       return 2;
     }
   }
@@ -147,6 +232,11 @@ int main(int argc, char** argv) {
   };
   const fs::path dir = fs::temp_directory_path() / ("dcshape_editor_fps_" + std::to_string(::getpid()));
   fs::create_directories(dir);
+  if (playback) {
+    const int failed = playback_section(editor, data, dir, xvfb);
+    fs::remove_all(dir);
+    return failed ? 1 : 0;
+  }
   std::printf("editor_fps_bench: machine %s, %s build, window 1280x800 under %s, drag of %d frames\n",
               machine_name().c_str(), kBuildType, xvfb ? "xvfb-run (Mesa llvmpipe)" : "the display", frames);
   std::printf("%-11s %9s %17s | %-26s | %-26s | %s\n", "file", "segments", "rig (drag the first)", "automatic: preview frame ms FPS",

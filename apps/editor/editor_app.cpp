@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "dcshape/formats/atomic_file.h"
@@ -58,6 +59,8 @@ std::string EditorApp::activity() const {
            std::to_string(session_->dragged_handle());
   }
   if (export_) return "exporting " + export_path_;
+  if (video_) return "exporting " + video_path_;
+  if (playing_) return "playing";
   return "";
 }
 
@@ -65,7 +68,10 @@ bool EditorApp::animating(double* seconds) const {
   double wait = 1e9;
   auto soon = [&](double s) { wait = std::min(wait, std::max(0.0, s)); };
   // Binding and exporting report progress; a preview waits for its full-size frame.
-  if (session_->bind_state() == BindState::kRunning || export_ || image_dirty_ || image_preview_) soon(0.1);
+  if (session_->bind_state() == BindState::kRunning || export_ || video_ || image_dirty_ || image_preview_) soon(0.1);
+  if (playing_)  // the next animation frame
+    if (const Timeline* tl = session_->timeline())
+      soon((shown_frame_ + 1) / tl->animation.fps - play_time0_ - (clock() - play_clock0_));
   if (last_view_change_ >= 0) soon(last_view_change_ + kViewSettleSeconds - clock() + 0.01);  // a view to render
   if (message_visible()) soon(message_.at + (message_.error ? kErrorSeconds : kInfoSeconds) - clock() + 0.01);
   if (wheel_gesture_) soon(wheel_gesture_end_ - clock() + 0.01);
@@ -79,6 +85,9 @@ Status EditorApp::open(const std::string& path) {
   if (!d) return d.error();
   session_ = std::make_unique<EditorSession>(d->document);
   path_ = path;
+  playing_ = false;
+  selected_key_ = dragged_key_ = -1;
+  animation_path_.clear();
   selected_handle_ = -1;
   selected_cage_vertex_ = -1;
   draft_.clear();
@@ -102,8 +111,28 @@ Status EditorApp::open(const std::string& path) {
   return {};
 }
 
+namespace {
+
+// A .json file that holds an animation (its "keys") rather than a rig.
+bool is_animation_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.contains("keys");
+}
+
+}  // namespace
+
 void EditorApp::request_open(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".json" && is_animation_file(path)) {  // its document is opened: ask about changes first
+    if (session_->modified()) {
+      pending_ = Pending::kOpen;
+      pending_path_ = path;
+      return;
+    }
+    if (Status s = open_animation(path); !s) say_error(s.error().message);
+    return;
+  }
   if (ext == ".json") {  // a rig: it adds to the document, nothing is lost
     if (Status s = load_rig(path); !s) say_error(s.error().message);
     return;
@@ -133,7 +162,8 @@ void EditorApp::run_pending() {
     quit_ = true;
   } else if (p == Pending::kOpen) {
     recovery_.discard(path_);
-    if (Status s = open(pending_path_); !s) say_error(s.error().message);
+    const bool animation = std::filesystem::path(pending_path_).extension() == ".json";
+    if (Status s = animation ? open_animation(pending_path_) : open(pending_path_); !s) say_error(s.error().message);
   }
 }
 
@@ -265,7 +295,7 @@ Status EditorApp::load_rig(const std::string& path) {
 
 bool EditorApp::busy() const {
   return session_->bind_state() == BindState::kRunning || image_dirty_ || image_preview_ || export_ != nullptr ||
-         last_view_change_ >= 0;
+         video_ != nullptr || last_view_change_ >= 0;
 }
 
 void EditorApp::fit() {
@@ -275,7 +305,8 @@ void EditorApp::fit() {
   box.add(Vec2{0, 0});
   box.add(Vec2{double(std::max(1, d.width)), double(std::max(1, d.height))});
   for (const Vec2& v : session_->cage().target) box.add(v);
-  view_.fit_box(box, win_w_, win_h_ - 50.0);
+  // Between the menu bar and the status bar (and the timeline strip when there is one).
+  view_.fit_box(box, win_w_, win_h_ - 50.0 - (session_->timeline() ? kTimelineHeight : 0.0));
   view_.offset.y += 22;  // below the menu bar
 }
 
@@ -328,9 +359,11 @@ void EditorApp::frame(int window_w, int window_h) {
     if (!menu_open) handle_shortcuts();
     handle_canvas_input();
   }
+  play_frame();
   update_image();
   autosave();
   poll_export();
+  poll_video_export();
 
   // The image, then the overlays, behind every ImGui window.
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
@@ -350,6 +383,7 @@ void EditorApp::frame(int window_w, int window_h) {
                    iv(view_.to_window(weights_box_.first)), iv(view_.to_window(weights_box_.second)));
   }
   draw_overlays();
+  draw_timeline(window_w, window_h);
   draw_status(window_w, window_h);
   if (show_help_) draw_help();
   draw_messages();

@@ -7,6 +7,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dcshape/edit/cage_draft.h"
@@ -34,8 +35,16 @@ class EditorApp {
   /// the file exists, the editor offers it.
   Status open(const std::string& path);
   Status load_rig(const std::string& path);
-  /// Opens a document (.xml) or loads a rig (.json), asking first about unsaved changes: what
-  /// File > Open, drag and drop and the command line do.
+  /// Opens an animation file (formats/animation_json.h): its document (unsaved changes are lost:
+  /// request_open asks first) and its rig, and shows its timeline; posing waits for the bind.
+  Status open_animation(const std::string& path);
+  /// Writes the timeline's animation to `path` (JSON, the rig inline; the document named
+  /// relative to it: the open file when it holds the animation's rest document, else the rest
+  /// document written beside it as <name>.rest.xml).
+  Status save_animation(const std::string& path);
+  /// Opens a document (.xml) or an animation (.json with "keys"), asking first about unsaved
+  /// changes, or loads a rig (other .json): what File > Open, drag and drop and the command
+  /// line do.
   void request_open(const std::string& path);
   /// Quits, asking first about unsaved changes (Ctrl+Q, closing the window).
   void request_quit();
@@ -69,6 +78,11 @@ class EditorApp {
   double last_upload_ms() const { return upload_ms_; }
   bool showing_preview() const { return image_preview_; }
   bool dragging() const { return session_->dragging_handle() || session_->dragging_local(); }
+  /// Playback of the timeline (Space): animation frames shown and the real seconds of the last
+  /// (or current) play, for --frame-stats.
+  bool playing() const { return playing_; }
+  int played_frames() const { return played_frames_; }
+  double played_seconds() const;
 
   /// The clock messages fade and wheel gestures end by, seconds (default: the steady clock; a
   /// replay passes one that advances 1/60 s a frame, so that it runs the same at any speed).
@@ -95,6 +109,38 @@ class EditorApp {
   int selected_function() const;
   void draw_status(int window_w, int window_h);
   void draw_help();
+  // The timeline strip (editor_timeline.cpp): time cursor, key markers, play/pause, the video
+  // export's progress; its shortcuts; playback, one animation frame at a time at real speed.
+  static constexpr float kTimelineHeight = 58.0f;
+  void draw_timeline(int window_w, int window_h);
+  void timeline_shortcuts();
+  void play_frame();
+  void set_playing(bool play);
+  void go_to_time(double t);  // poses the rig there (stops playback); errors go to the status bar
+  void set_key_here();
+  void delete_key_here();
+  void draw_animation_menu();
+  void start_video_export(const std::string& path);
+  void cancel_video_export();
+  void poll_video_export();
+  bool playing_ = false;
+  double play_clock0_ = 0, play_time0_ = 0, play_real0_ = 0, play_real_end_ = 0;
+  int played_frames_ = 0, shown_frame_ = -1;
+  // Playback's resolution relative to the view's, its renders' running average (ms), frames
+  // shown and skipped since the last look at the resolution (play_frame).
+  double play_factor_ = 1.0, play_ms_ = 0;
+  int play_renders_ = 0, play_shown_ = 0, play_skips_ = 0;
+  int selected_key_ = -1;     // the key marker selected on the strip, −1: none
+  int dragged_key_ = -1;      // a key marker being dragged along the strip
+  double dragged_key_time_ = 0;
+  bool scrubbing_ = false;
+  bool space_tap_ = false;    // Space went down with no click since: its release plays or pauses
+  std::optional<Keyframe> copied_pose_;
+  std::string animation_path_;  // the animation file last opened or saved
+  struct VideoJob;
+  std::shared_ptr<VideoJob> video_;
+  std::string video_path_;
+  int video_total_ = 0;  // frames of the export running
   void draw_path_prompt();
   bool draw_file_list();  // true: a file was double-clicked
   void draw_confirm();
@@ -224,7 +270,8 @@ class EditorApp {
   std::string activity() const;  // what is going on now, for the status bar ("" when idle)
   void draw_messages();
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
-  enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording, kGroupName };
+  enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording, kGroupName, kLoadAnimation,
+                      kSaveAnimation, kExportVideo, kTiming };
   Prompt prompt_ = Prompt::kNone;
   char prompt_text_[1024] = {};
   double fps_ = 0, last_frame_time_ = 0;

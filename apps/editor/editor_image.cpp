@@ -37,7 +37,8 @@ EditorApp::ViewRender EditorApp::view_render(double scale) const {
 
 void EditorApp::update_image() {
   upload_ms_ = 0;
-  const bool dragging = session_->dragging_handle() || session_->dragging_local();
+  // Playback shows its frames like a drag (the junction markers follow, a preview when needed).
+  const bool dragging = session_->dragging_handle() || session_->dragging_local() || playing_;
   const Document& d = session_->document();
   if (d.width <= 0 || d.height <= 0 || d.paths.empty()) {
     image_dirty_ = false;
@@ -61,6 +62,12 @@ void EditorApp::update_image() {
     // resolution again, so that one slow frame does not end it for the rest of the drag.
     use_preview = preview_scale_ > 0 ? preview_scale_ < 1.0
                                      : drag_full_ms_ > kDragBudgetMs && ++preview_frames_ % 15 != 0;
+    // Playback: one resolution for the whole play (a change of size renders cold), lowered
+    // only when its frames do not fit the animation's frame time (see play_factor_).
+    if (playing_ && preview_scale_ <= 0) {
+      use_preview = play_factor_ < 1.0;
+      preview_factor = play_factor_;
+    }
   }
   const ViewRender want = use_preview ? view_render(full.scale * preview_factor) : full;
   const bool view_changed = !(want.window == shown_.window && want.full_w == shown_.full_w && want.full_h == shown_.full_h);
@@ -114,7 +121,9 @@ void EditorApp::update_image() {
     const double sx = double(want.full_w) / d.width, sy = double(want.full_h) / d.height;
     tex_box_ = {Vec2{want.window.x / sx, want.window.y / sy},
                 Vec2{(want.window.x + want.window.width) / sx, (want.window.y + want.window.height) / sy}};
-    if (dragging && !use_preview) drag_full_ms_ = drag_full_ms_ < 0 ? render_ms_ : 0.7 * drag_full_ms_ + 0.3 * render_ms_;
+    if (dragging && !use_preview && !playing_)
+      drag_full_ms_ = drag_full_ms_ < 0 ? render_ms_ : 0.7 * drag_full_ms_ + 0.3 * render_ms_;
+    if (playing_) play_ms_ = play_renders_++ == 0 ? render_ms_ : 0.7 * play_ms_ + 0.3 * render_ms_;
   }
   if (!dragging) {
     drag_full_ms_ = -1;  // the next drag tries the full resolution first

@@ -23,6 +23,7 @@ void EditorApp::handle_shortcuts() {
   ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  timeline_shortcuts();
   if (io.KeyCtrl) {
     if (pressed(GLFW_KEY_Z) && io.KeyShift) {
       session_->redo();
@@ -35,7 +36,7 @@ void EditorApp::handle_shortcuts() {
       session_->redo();
       image_dirty_ = true;
     }
-    if (pressed(GLFW_KEY_S)) {
+    if (pressed(GLFW_KEY_S) && !io.KeyAlt) {
       if (path_.empty()) {
         prompt_ = Prompt::kSaveAs;
       } else {

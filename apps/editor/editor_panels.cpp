@@ -116,6 +116,7 @@ void EditorApp::draw_menu() {
       select(session_->region(), false);
     ImGui::EndMenu();
   }
+  draw_animation_menu();
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Fit to window", "F")) fit();
     if (ImGui::MenuItem("100 %", "1")) {
@@ -297,12 +298,15 @@ void EditorApp::draw_help() {
 void EditorApp::draw_path_prompt() {
   if (prompt_ == Prompt::kNone) return;
   static const char* titles[] = {"", "Open file", "Save as", "Export PNG", "Load handles", "Save handles",
-                                 "Save the recording", "Add the selection to a group"};
+                                 "Save the recording", "Add the selection to a group", "Load animation",
+                                 "Save animation", "Export video", "Animation timing"};
   const char* title = titles[int(prompt_)];
   ImGui::OpenPopup(title);
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    const bool naming = prompt_ == Prompt::kGroupName;
-    ImGui::Text(naming ? "Group name:" : "Path:");
+    const bool naming = prompt_ == Prompt::kGroupName || prompt_ == Prompt::kTiming;
+    ImGui::Text(prompt_ == Prompt::kTiming ? "Frames per second and duration in seconds (0: the last key's time):"
+                : naming                  ? "Group name:"
+                                          : "Path:");
     ImGui::SetNextItemWidth(480);
     const bool enter = ImGui::InputText("##path", prompt_text_, sizeof prompt_text_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
@@ -336,6 +340,17 @@ void EditorApp::draw_path_prompt() {
                 " paths");
           }
           break;
+        case Prompt::kLoadAnimation: request_open(p); break;
+        case Prompt::kSaveAnimation: s = save_animation(p); break;
+        case Prompt::kExportVideo: start_video_export(p); break;
+        case Prompt::kTiming: {
+          double fps = 0, duration = -1;
+          if (std::sscanf(p.c_str(), " %lf , %lf", &fps, &duration) != 2)
+            s = Error{"animation timing: '" + p + "' is not 'FPS, DURATION' (24, 3)"};
+          else
+            s = session_->set_animation_timing(fps, duration);
+          break;
+        }
         case Prompt::kNone: break;
       }
       if (!s) say_error(s.error().message);
@@ -358,8 +373,10 @@ bool EditorApp::draw_file_list() {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) folder = folder.parent_path();
   if (folder.empty()) folder = ".";
-  const char* want = prompt_ == Prompt::kExport ? ".png"
-                     : prompt_ == Prompt::kLoadRig || prompt_ == Prompt::kSaveRig || prompt_ == Prompt::kSaveRecording
+  const char* want = prompt_ == Prompt::kExport        ? ".png"
+                     : prompt_ == Prompt::kExportVideo ? ".mp4"
+                     : prompt_ == Prompt::kLoadRig || prompt_ == Prompt::kSaveRig || prompt_ == Prompt::kSaveRecording ||
+                             prompt_ == Prompt::kLoadAnimation || prompt_ == Prompt::kSaveAnimation
                          ? ".json"
                          : ".xml";
   std::vector<std::pair<std::string, bool>> entries;  // name, is folder

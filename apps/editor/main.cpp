@@ -14,6 +14,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -44,7 +45,9 @@ int key_code(const std::string& name) {
   static const std::map<std::string, int> named = {{"Delete", GLFW_KEY_DELETE}, {"Backspace", GLFW_KEY_BACKSPACE},
                                                    {"Escape", GLFW_KEY_ESCAPE}, {"Space", GLFW_KEY_SPACE},
                                                    {"Enter", GLFW_KEY_ENTER}, {"Plus", GLFW_KEY_EQUAL},
-                                                   {"Minus", GLFW_KEY_MINUS}};
+                                                   {"Minus", GLFW_KEY_MINUS}, {"Left", GLFW_KEY_LEFT},
+                                                   {"Right", GLFW_KEY_RIGHT}, {"Home", GLFW_KEY_HOME},
+                                                   {"End", GLFW_KEY_END}};
   auto it = named.find(name);
   return it == named.end() ? -1 : it->second;
 }
@@ -56,7 +59,8 @@ const std::vector<std::pair<std::string, int>>& named_keys() {
     for (char c = 'A'; c <= 'Z'; ++c) k.emplace_back(std::string(1, c), GLFW_KEY_A + (c - 'A'));
     for (char c = '0'; c <= '9'; ++c) k.emplace_back(std::string(1, c), GLFW_KEY_0 + (c - '0'));
     for (int n = 1; n <= 12; ++n) k.emplace_back("F" + std::to_string(n), GLFW_KEY_F1 + n - 1);
-    for (const char* n : {"Delete", "Backspace", "Escape", "Space", "Enter", "Plus", "Minus"}) k.emplace_back(n, key_code(n));
+    for (const char* n : {"Delete", "Backspace", "Escape", "Space", "Enter", "Plus", "Minus", "Left", "Right", "Home", "End"})
+      k.emplace_back(n, key_code(n));
     return k;
   }();
   return keys;
@@ -185,10 +189,13 @@ struct FrameStats {
   struct Frame {
     double t, ms, render_ms, update_ms;
     double upload_ms, app_ms, draw_ms, swap_ms;  // the frame's parts (see run)
-    bool dragging, preview, idle;
+    bool dragging, preview, idle, playing;
     std::string status;
   };
   std::vector<Frame> frames;
+  // The last playback of the timeline: animation frames shown and its real seconds.
+  int played_frames = 0;
+  double played_seconds = 0;
 
   dcshape::Status write(const std::string& path, int width, int height, double preview_scale) const {
     nlohmann::json j;
@@ -200,7 +207,8 @@ struct FrameStats {
     for (const Frame& f : frames) {
       fr.push_back({{"t", f.t}, {"ms", f.ms}, {"render_ms", f.render_ms}, {"update_ms", f.update_ms},
                     {"upload_ms", f.upload_ms}, {"app_ms", f.app_ms}, {"draw_ms", f.draw_ms}, {"swap_ms", f.swap_ms},
-                    {"dragging", f.dragging}, {"preview", f.preview}, {"idle", f.idle}, {"status", f.status}});
+                    {"dragging", f.dragging}, {"preview", f.preview}, {"idle", f.idle}, {"playing", f.playing},
+                    {"status", f.status}});
       if (f.dragging) drag.push_back(f.ms);
       idle += f.idle;
     }
@@ -211,6 +219,9 @@ struct FrameStats {
     j["dragging_median_ms"] = med;
     j["dragging_fps"] = med > 0 ? 1000.0 / med : 0.0;
     j["idle_frames"] = idle;
+    j["played_frames"] = played_frames;
+    j["played_seconds"] = played_seconds;
+    j["playback_fps"] = played_seconds > 0 ? played_frames / played_seconds : 0.0;
     return dcshape::write_file_atomically(path, j.dump(1) + "\n");
   }
 };
@@ -262,7 +273,15 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
   int settle = 0, frame = 0, replay_frame = 0, extra_frames = 2;  // replay frames stop while idle
   const Clock::time_point start = Clock::now();
   Clock::time_point idle_until = start;
-  if (replaying) editor.set_clock([&replay_frame] { return replay_frame / 60.0; });
+  // The replay's clock: 1/60 s a replay frame, and real time while an idle event lasts (a
+  // playback or a fading message goes on at real speed in it).
+  double idle_done = 0, idle_length = 0;
+  Clock::time_point idle_start = start;
+  if (replaying)
+    editor.set_clock([&] {
+      const double in_idle = std::chrono::duration<double>(Clock::now() - idle_start).count();
+      return replay_frame / 60.0 + idle_done + std::clamp(in_idle, 0.0, idle_length);
+    });
   int status = 0;
   for (; !editor.wants_quit(); ++frame) {
     const bool idling = Clock::now() < idle_until;
@@ -297,7 +316,12 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
     ImGui_ImplGlfw_NewFrame();
     if (replaying && !idling) {
       const double idle = apply_replay_frame(replay, next_event, replay_frame, in, editor);
-      if (idle > 0) idle_until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(idle));
+      if (idle > 0) {
+        idle_done += idle_length;
+        idle_length = idle;
+        idle_start = Clock::now();
+        idle_until = idle_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(idle));
+      }
     }
     ImGui::NewFrame();
     if (editor.recording()) record_frame(editor);
@@ -332,7 +356,9 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
                               ms(frame_start, Clock::now()), editor.last_render_ms(),
                               editor.session()->last_update_ms(), editor.last_upload_ms(), ms(app_start, draw_start),
                               ms(draw_start, draw_end), ms(draw_end, Clock::now()), editor.dragging(),
-                              editor.showing_preview(), idling, editor.status_message()});
+                              editor.showing_preview(), idling, editor.playing(), editor.status_message()});
+    stats.played_frames = editor.played_frames();
+    stats.played_seconds = editor.played_seconds();
   }
   // A recording started with --record is written at exit; one started from the menu and not
   // stopped was never given a file: it ends with the editor.
@@ -348,7 +374,8 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
 int main(int argc, char** argv) {
   CLI::App app{"dcshape-editor: reshape diffusion curve images interactively"};
   Options o;
-  app.add_option("FILE", o.file, "CurveSetXML or SceneXML file to open");
+  app.add_option("FILE", o.file,
+                 "CurveSetXML or SceneXML file to open, or an animation file (.json): its document, rig and timeline");
   app.add_option("--rig", o.rig, "Point handles to start with (a rig file)");
   app.add_option("--replay", o.replay, "Play recorded input events (JSON), then exit");
   app.add_option("--screenshot", o.screenshot, "With --replay: write the window as a PNG at the end");
@@ -394,8 +421,10 @@ int main(int argc, char** argv) {
         o.recovery_dir.empty() ? dcshape::RecoveryStore() : dcshape::RecoveryStore(o.recovery_dir), o.autosave_interval);
     editor.set_preview_scale(o.preview_scale);
     if (!o.record.empty()) editor.start_recording(o.width, o.height, o.record);
+    const bool animation = std::filesystem::path(o.file).extension() == ".json";
     if (!o.file.empty())
-      if (dcshape::Status s = editor.open(o.file); !s) status = fail(s.error().message);
+      if (dcshape::Status s = animation ? editor.open_animation(o.file) : editor.open(o.file); !s)
+        status = fail(s.error().message);
     if (status == 0 && !o.rig.empty())
       if (dcshape::Status s = editor.load_rig(o.rig); !s) status = fail(s.error().message);
     if (status == 0) status = run(window, editor, o, replay);
