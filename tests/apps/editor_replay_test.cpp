@@ -16,6 +16,8 @@
 #include <thread>
 
 #include "common/run_cli.h"
+#include "common/video_read.h"
+#include "dcshape/formats/animation_json.h"
 #include "dcshape/edit/recovery.h"
 #include "dcshape/edit/area_select.h"
 #include "dcshape/edit/replay.h"
@@ -542,6 +544,96 @@ TEST_F(EditorReplay, AWheelGestureOnAHandleIsOneUndoStep) {
   Result<LoadedDocument> original = load_document(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml");
   ASSERT_TRUE(saved.ok() && original.ok());
   EXPECT_EQ(saved->document, original->document) << "one Ctrl+Z did not undo the whole wheel gesture";
+}
+
+}  // namespace
+}  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Issue 23 by replay: two handles on poivron, K starts an animation (a key at 0 s), the cursor
+// moves a second on (Right × 24), handle 0 is dragged and keyed, another second, handle 1 dragged
+// and keyed; Space plays and pauses; Ctrl+Alt+S saves the animation and Ctrl+E exports the video
+// (both prompts accepted with Enter at their default paths). The animation file has the three
+// keys and names the untouched p.xml; the video decodes to every frame at the canvas size; its
+// frame 24 (the key at 1 s) matches `dcshape animate`'s PNG of that frame within codec error.
+TEST_F(EditorReplay, TwoKeysPlayAndExportMatchTheCommandLine) {
+  std::vector<ReplayEvent> ev;
+  ev.push_back(key_at(1, "1"));
+  click_at(ev, 2, {150, 150});
+  click_at(ev, 6, {360, 370});
+  ev.push_back(key_at(12, "K"));
+  int f = 14;
+  auto one_second_on = [&] {
+    for (int k = 0; k < 24; ++k, f += 2) ev.push_back(key_at(f, "Right"));
+  };
+  auto drag = [&](Vec2 from, Vec2 to) {
+    ev.push_back(at_canvas(f++, ReplayEvent::Type::kMouseMove, from));
+    ev.push_back(at_canvas(f++, ReplayEvent::Type::kMouseDown, from));
+    for (int k = 1; k <= 4; ++k) ev.push_back(at_canvas(f++, ReplayEvent::Type::kMouseMove, from + (to - from) * (k / 4.0)));
+    ev.push_back(at_canvas(f++, ReplayEvent::Type::kMouseUp, to));
+    f += 2;
+  };
+  one_second_on();
+  drag({150, 150}, {190, 130});
+  ev.push_back(key_at(f, "K"));
+  f += 2;
+  one_second_on();
+  drag({360, 370}, {330, 400});
+  ev.push_back(key_at(f, "K"));
+  f += 2;
+  ev.push_back(key_at(f, "Space"));
+  f += 60;  // a second of the replay's clock
+  ev.push_back(key_at(f, "Space"));
+  f += 4;
+  ReplayEvent save = key_at(f, "S", true);
+  save.alt = true;
+  ev.push_back(save);
+  ev.push_back(key_at(f + 3, "Enter"));
+  f += 6;
+  ev.push_back(key_at(f, "E", true));
+  ev.push_back(key_at(f + 3, "Enter"));
+  const std::string stats = (dir_ / "anim_stats.json").string();
+  const std::string original = slurp((dir_ / "p.xml").string());
+  ASSERT_EQ(std::system(editor_command(write_events(dir_ / "anim.json", ev), (dir_ / "shot.png").string(), "p.xml",
+                                       "--frame-stats '" + stats + "'")
+                            .c_str()),
+            0)
+      << slurp((dir_ / "err.txt").string());
+  const nlohmann::json j = nlohmann::json::parse(slurp(stats));
+  EXPECT_GE(j["played_frames"].get<int>(), 12) << "Space played the timeline";
+  EXPECT_EQ(slurp((dir_ / "p.xml").string()), original);
+
+  // The animation file: three keys, the document as it was opened, the rig inline.
+  Result<Animation> anim = read_animation((dir_ / "p_animation.json").string());
+  ASSERT_TRUE(anim) << anim.error().message << "\n" << slurp((dir_ / "err.txt").string());
+  EXPECT_EQ(anim->document, "p.xml");
+  ASSERT_EQ(anim->keys.size(), 3u);
+  EXPECT_NEAR(anim->keys[1].time, 1.0, 1e-9);
+  EXPECT_NEAR(anim->keys[2].time, 2.0, 1e-9);
+  ASSERT_EQ(anim->rig.handles.size(), 2u);
+  EXPECT_EQ(anim->keys[0].handles[0], HandlePose{});
+  EXPECT_GT(norm(anim->keys[1].handles[0].translate), 30.0);
+  EXPECT_EQ(anim->keys[1].handles[1], HandlePose{});
+  EXPECT_GT(norm(anim->keys[2].handles[1].translate), 30.0);
+  EXPECT_EQ(frame_count(*anim), 73);  // 3 s at 24 fps
+
+  // The video: every frame at the canvas's size; frame 24 is dcshape animate's within codec error.
+  const testing::DecodedVideo v = testing::decode_video((dir_ / "p_animation.mp4").string());
+  ASSERT_TRUE(v.ok) << v.error;
+  EXPECT_EQ(v.width, 512);
+  EXPECT_EQ(v.height, 512);
+  ASSERT_EQ(v.frames.size(), 73u);
+  const testing::CliRun r = testing::run_cli("animate '" + (dir_ / "p.xml").string() + "' --animation '" +
+                                             (dir_ / "p_animation.json").string() + "' --frames 24-24 -o '" +
+                                             (dir_ / "cli").string() + "' --no-cache");
+  ASSERT_EQ(r.status, 0) << r.err;
+  Result<Image8> png = read_png((dir_ / "cli" / "0024.png").string());
+  ASSERT_TRUE(png.ok());
+  const double psnr = testing::psnr_rgb(v.frames[24].data(), v.width, png->data.data(), png->width, 512, 512);
+  std::printf("editor export, frame 24 against dcshape animate's PNG: %.1f dB PSNR\n", psnr);
+  EXPECT_GE(psnr, 35.0);
 }
 
 }  // namespace
