@@ -120,6 +120,10 @@ class EditorApp {
   void set_key_here();
   void delete_key_here();
   void draw_animation_menu();
+  // What Save animation and Export video propose: the animation file opened or saved, else
+  // NAME_animation.json beside the document NAME.xml; the video: the same with .mp4.
+  std::string default_animation_path() const;
+  std::string default_video_path() const;
   void start_video_export(const std::string& path);
   void cancel_video_export();
   void poll_video_export();

@@ -395,7 +395,7 @@ void EditorApp::default_cage() {
 
 void EditorApp::close_draft() {
   if (Status st = session_->set_cage(draft_.polygon()); !st) {
-    say_error(st.error().message + " — keep placing vertices, Backspace removes the last");
+    say_error(st.error().message + "; keep placing vertices, Backspace removes the last");
     draft_.remove_last();  // reopen: the user can fix it
     return;
   }

@@ -34,6 +34,12 @@ void EditorApp::draw_menu() {
       start_prompt(Prompt::kExport,
                    path_.empty() ? "out.png" : std::filesystem::path(path_).replace_extension(".png").string());
     ImGui::Separator();
+    if (ImGui::MenuItem("Open animation...")) start_prompt(Prompt::kLoadAnimation, "animation.json");
+    if (ImGui::MenuItem("Save animation...", "Ctrl+Alt+S", false, session_->timeline() != nullptr))
+      start_prompt(Prompt::kSaveAnimation, default_animation_path());
+    if (ImGui::MenuItem("Export video...", "Ctrl+E", false, session_->timeline() != nullptr && !video_))
+      start_prompt(Prompt::kExportVideo, default_video_path());
+    ImGui::Separator();
     if (ImGui::MenuItem("Load handles (rig)...")) start_prompt(Prompt::kLoadRig, "rig.json");
     if (ImGui::MenuItem("Save handles (rig)...")) start_prompt(Prompt::kSaveRig, "rig.json");
     ImGui::Separator();
@@ -141,10 +147,10 @@ void EditorApp::draw_menu() {
 
 namespace {
 
-// `text` cut to `width` pixels with "…" at the end (the whole text goes in a tooltip).
+// `text` cut to `width` pixels with "..." at the end (the whole text goes in a tooltip).
 std::string fit_text(const std::string& text, float width) {
   if (ImGui::CalcTextSize(text.c_str()).x <= width) return text;
-  const char* ellipsis = "…";
+  const char* ellipsis = "...";  // the default font has Latin-1 only: no U+2026
   const float room = width - ImGui::CalcTextSize(ellipsis).x;
   std::size_t n = text.size();
   while (n > 0 && ImGui::CalcTextSize(text.c_str(), text.c_str() + n).x > room) {
@@ -190,7 +196,7 @@ void EditorApp::draw_status(int window_w, int window_h) {
     const int known = session_->bound_handles(), all = int(session_->handles().size());
     if (known > 0 && known < all) {
       // While the new binding runs, the handles the last one knows stay draggable.
-      ImGui::Text("handles 0–%d move, %s%d wait", known - 1, all - known > 1 ? (std::to_string(known) + "–").c_str() : "",
+      ImGui::Text("handles 0-%d move, %s%d wait", known - 1, all - known > 1 ? (std::to_string(known) + "-").c_str() : "",
                   all - 1);
       ImGui::SameLine();
     }
@@ -295,7 +301,7 @@ void EditorApp::draw_help() {
       {"F1", "this help"}};
   for (const auto& r : rows) {
     ImGui::TextUnformatted(r[0]);
-    ImGui::SameLine(250);
+    ImGui::SameLine(310);
     ImGui::TextUnformatted(r[1]);
   }
   ImGui::End();
@@ -317,7 +323,7 @@ void EditorApp::draw_path_prompt() {
     const bool enter = ImGui::InputText("##path", prompt_text_, sizeof prompt_text_, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere(-1);
     const bool picked = naming ? false : draw_file_list();
-    if (prompt_ == Prompt::kExport) {
+    if (prompt_ == Prompt::kExport || prompt_ == Prompt::kExportVideo) {
       const Document& d = session_->document();
       ImGui::SetNextItemWidth(120);
       ImGui::InputDouble("scale", &export_scale_, 0.5, 1.0, "%.2f");

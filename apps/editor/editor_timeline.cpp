@@ -148,17 +148,13 @@ void EditorApp::timeline_shortcuts() {
     if (session_->timeline()) set_playing(!playing_);
   }
   if (io.KeyCtrl) {
-    if (pressed(GLFW_KEY_E) && session_->timeline()) {
+    if (pressed(GLFW_KEY_E) && session_->timeline() && !video_) {
       prompt_ = Prompt::kExportVideo;
-      const std::string base = !animation_path_.empty() ? animation_path_ : path_.empty() ? std::string("animation") : path_;
-      std::snprintf(prompt_text_, sizeof prompt_text_, "%s", fs::path(base).replace_extension(".mp4").string().c_str());
+      std::snprintf(prompt_text_, sizeof prompt_text_, "%s", default_video_path().c_str());
     }
     if (pressed(GLFW_KEY_S) && io.KeyAlt && session_->timeline()) {
       prompt_ = Prompt::kSaveAnimation;
-      const std::string base = !animation_path_.empty() ? animation_path_
-                               : path_.empty()           ? std::string("animation.json")
-                                                         : fs::path(path_).replace_extension("").string() + "_animation.json";
-      std::snprintf(prompt_text_, sizeof prompt_text_, "%s", base.c_str());
+      std::snprintf(prompt_text_, sizeof prompt_text_, "%s", default_animation_path().c_str());
     }
     if (pressed(GLFW_KEY_C) && session_->timeline()) {
       copied_pose_ = session_->current_key(session_->time());
@@ -353,13 +349,6 @@ void EditorApp::draw_animation_menu() {
     if (Status s = session_->new_animation(24.0, 3.0); !s) say_error(s.error().message);
     else say("new animation with a key at 0 s");
   }
-  if (ImGui::MenuItem("Open animation...")) prompt(Prompt::kLoadAnimation, animation_path_.empty() ? "animation.json" : animation_path_);
-  if (ImGui::MenuItem("Save animation...", "Ctrl+Alt+S", false, tl != nullptr))
-    prompt(Prompt::kSaveAnimation, animation_path_.empty() ? "animation.json" : animation_path_);
-  if (ImGui::MenuItem("Export video...", "Ctrl+E", false, tl != nullptr && !video_))
-    prompt(Prompt::kExportVideo, fs::path(animation_path_.empty() ? (path_.empty() ? "animation" : path_) : animation_path_)
-                                     .replace_extension(".mp4")
-                                     .string());
   ImGui::Separator();
   if (ImGui::MenuItem(tl ? "Set key at the cursor" : "Set a first key (starts an animation)", "K")) set_key_here();
   if (ImGui::MenuItem("Delete the key at the cursor", "Shift+K", false, tl != nullptr)) delete_key_here();
@@ -382,6 +371,16 @@ void EditorApp::draw_animation_menu() {
 }
 
 // --- Files.
+
+std::string EditorApp::default_animation_path() const {
+  if (!animation_path_.empty()) return animation_path_;
+  if (path_.empty()) return "animation.json";
+  return fs::path(path_).replace_extension("").string() + "_animation.json";
+}
+
+std::string EditorApp::default_video_path() const {
+  return fs::path(default_animation_path()).replace_extension(".mp4").string();
+}
 
 Status EditorApp::open_animation(const std::string& path) {
   Result<Animation> anim = read_animation(path);
