@@ -69,9 +69,12 @@ bool EditorApp::animating(double* seconds) const {
   auto soon = [&](double s) { wait = std::min(wait, std::max(0.0, s)); };
   // Binding and exporting report progress; a preview waits for its full-size frame.
   if (session_->bind_state() == BindState::kRunning || export_ || video_ || image_dirty_ || image_preview_) soon(0.1);
-  if (playing_)  // the next animation frame
-    if (const Timeline* tl = session_->timeline())
-      soon((shown_frame_ + 1) / tl->animation.fps - play_time0_ - (clock() - play_clock0_));
+  if (playing_)  // the next animation frame (the play loops: the time within the loop)
+    if (const Timeline* tl = session_->timeline()) {
+      const double fps = tl->animation.fps, loop = frame_count(tl->animation) / fps;
+      const double in_loop = std::fmod(play_time0_ + (clock() - play_clock0_), loop);
+      if (frame_count(tl->animation) > 1) soon((std::floor(in_loop * fps + 1e-9) + 1) / fps - in_loop);
+    }
   if (last_view_change_ >= 0) soon(last_view_change_ + kViewSettleSeconds - clock() + 0.01);  // a view to render
   if (message_visible()) soon(message_.at + (message_.error ? kErrorSeconds : kInfoSeconds) - clock() + 0.01);
   if (wheel_gesture_) soon(wheel_gesture_end_ - clock() + 0.01);
@@ -86,8 +89,12 @@ Status EditorApp::open(const std::string& path) {
   session_ = std::make_unique<EditorSession>(d->document);
   path_ = path;
   playing_ = false;
+  scrubbing_ = false;
   selected_key_ = dragged_key_ = -1;
+  copied_pose_.reset();
   animation_path_.clear();
+  animation_document_.clear();
+  saved_timeline_.reset();
   selected_handle_ = -1;
   selected_cage_vertex_ = -1;
   draft_.clear();
@@ -125,7 +132,7 @@ bool is_animation_file(const std::string& path) {
 void EditorApp::request_open(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".json" && is_animation_file(path)) {  // its document is opened: ask about changes first
-    if (session_->modified()) {
+    if (session_->modified() || animation_modified()) {
       pending_ = Pending::kOpen;
       pending_path_ = path;
       return;
@@ -137,7 +144,7 @@ void EditorApp::request_open(const std::string& path) {
     if (Status s = load_rig(path); !s) say_error(s.error().message);
     return;
   }
-  if (session_->modified()) {
+  if (session_->modified() || animation_modified()) {
     pending_ = Pending::kOpen;
     pending_path_ = path;
     return;
@@ -146,7 +153,7 @@ void EditorApp::request_open(const std::string& path) {
 }
 
 void EditorApp::request_quit() {
-  if (session_->modified()) {
+  if (session_->modified() || animation_modified()) {
     pending_ = Pending::kQuit;
     return;
   }
@@ -312,6 +319,16 @@ void EditorApp::fit() {
 
 bool EditorApp::save(const std::string& path) {
   if (path.empty()) return false;
+  // The animation's document is what its keys pose: a posed frame saved over it would change it.
+  std::error_code ec;
+  if (const Timeline* tl = session_->timeline();
+      tl && !animation_document_.empty() && std::filesystem::absolute(path, ec).string() == animation_document_ &&
+      !(session_->document() == *tl->rest)) {
+    say_error(path + " is the document the animation " + animation_path_ +
+              " poses: saving this pose over it would change what every key poses. Use File > Save as, or go to "
+              "a rest pose first");
+    return false;
+  }
   Status s = save_document(session_->document(), path);
   if (!s) {
     say_error(s.error().message);

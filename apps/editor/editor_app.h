@@ -141,6 +141,11 @@ class EditorApp {
   bool space_tap_ = false;    // Space went down with no click since: its release plays or pauses
   std::optional<Keyframe> copied_pose_;
   std::string animation_path_;  // the animation file last opened or saved
+  std::string animation_document_;  // the document file it names (saving over it is refused)
+  std::shared_ptr<const Timeline> saved_timeline_;  // the timeline as last opened or saved
+  bool animation_modified() const {
+    return session_->timeline() != nullptr && session_->shared_timeline() != saved_timeline_;
+  }
   struct VideoJob;
   std::shared_ptr<VideoJob> video_;
   std::string video_path_;

@@ -424,12 +424,25 @@ void EditorApp::draw_confirm() {
   const char* title = "Unsaved changes";
   ImGui::OpenPopup(title);
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("%s has changes that are not saved.", path_.empty() ? "The document" : path_.c_str());
+    const bool doc_changed = session_->modified(), anim_changed = animation_modified();
+    if (doc_changed) ImGui::Text("%s has changes that are not saved.", path_.empty() ? "The document" : path_.c_str());
+    if (anim_changed)
+      ImGui::Text("The animation%s has changes that are not saved.",
+                  animation_path_.empty() ? "" : (" " + animation_path_).c_str());
     ImGui::Text(pending_ == Pending::kQuit ? "Save them before quitting?" : "Save them before opening another file?");
     bool close = false;
     if (ImGui::Button("Save")) {
       close = true;
-      if (path_.empty()) {
+      if (anim_changed && animation_path_.empty()) {  // the animation has no file yet: ask for one
+        pending_ = Pending::kNone;
+        prompt_ = Prompt::kSaveAnimation;
+        std::snprintf(prompt_text_, sizeof prompt_text_, "%s", default_animation_path().c_str());
+      } else if (Status st = anim_changed ? save_animation(animation_path_) : Status::success(); !st) {
+        say_error(st.error().message);
+        pending_ = Pending::kNone;  // nothing is lost
+      } else if (!doc_changed) {
+        run_pending();
+      } else if (path_.empty()) {
         pending_ = Pending::kNone;
         prompt_ = Prompt::kSaveAs;
       } else if (save(path_)) {

@@ -122,8 +122,9 @@ void EditorApp::set_key_here() {
   Result<int> k = session_->set_key(session_->time());
   if (!k) return say_error(k.error().message);
   selected_key_ = *k;
-  say(session_->undo_label() + " at " + std::to_string(session_->timeline()->animation.keys[std::size_t(*k)].time).substr(0, 5) +
-      " s");
+  char text[64];
+  std::snprintf(text, sizeof text, " at %.2f s", session_->timeline()->animation.keys[std::size_t(*k)].time);
+  say(session_->undo_label() + text);
 }
 
 void EditorApp::delete_key_here() {
@@ -131,9 +132,12 @@ void EditorApp::delete_key_here() {
   if (!tl) return;
   const int k = key_near(tl->animation, session_->time(), key_tolerance(tl->animation));
   if (k < 0) return say_error("delete key: no key at the cursor");
+  const double at = tl->animation.keys[std::size_t(k)].time;
   if (Status s = session_->delete_key(k); !s) return say_error(s.error().message);
   selected_key_ = -1;
-  say("deleted the key at " + std::to_string(tl->animation.keys.empty() ? 0.0 : session_->time()).substr(0, 5) + " s");
+  char text[64];
+  std::snprintf(text, sizeof text, "deleted the key at %.2f s", at);
+  say(text);
 }
 
 void EditorApp::timeline_shortcuts() {
@@ -199,6 +203,13 @@ void EditorApp::timeline_shortcuts() {
 
 void EditorApp::draw_timeline(int window_w, int window_h) {
   const Timeline* tl = session_->timeline();
+  if (!tl) {  // gone (undo, close): nothing of the strip's is held
+    dragged_key_ = selected_key_ = -1;
+    scrubbing_ = false;
+    set_playing(false);
+  } else if (selected_key_ >= int(tl->animation.keys.size()) || dragged_key_ >= int(tl->animation.keys.size())) {
+    selected_key_ = dragged_key_ = -1;
+  }
   if (!tl && !video_) return;
   ImGui::SetNextWindowPos(ImVec2(0, float(window_h) - 26 - kTimelineHeight));
   ImGui::SetNextWindowSize(ImVec2(float(window_w), kTimelineHeight));
@@ -390,6 +401,8 @@ Status EditorApp::open_animation(const std::string& path) {
   if (Status s = open(doc.string()); !s) return Error{path + ": " + s.error().message};
   if (Status s = session_->load_animation(*anim); !s) return Error{path + ": " + s.error().message};
   animation_path_ = path;
+  animation_document_ = fs::absolute(doc).string();
+  saved_timeline_ = session_->shared_timeline();
   selected_key_ = -1;
   tool_ = Tool::kHandles;  // its bind starts at once
   need_fit_ = true;  // with the timeline strip, and the cage where it reaches beyond the canvas
@@ -419,6 +432,8 @@ Status EditorApp::save_animation(const std::string& path) {
   a.rig_file.clear();  // the rig inline: its rest state
   if (Status s = write_file_atomically(path, write_animation(a)); !s) return s;
   animation_path_ = path;
+  animation_document_ = doc_file.string();
+  saved_timeline_ = session_->shared_timeline();
   say("saved the animation " + path + " (" + std::to_string(a.keys.size()) + " keys, document " + a.document + ")");
   return {};
 }

@@ -594,6 +594,7 @@ TEST_F(EditorReplay, TwoKeysPlayAndExportMatchTheCommandLine) {
   f += 6;
   ev.push_back(key_at(f, "E", true));
   ev.push_back(key_at(f + 3, "Enter"));
+  ev.push_back(key_at(f + 8, "S", true));  // Ctrl+S on a posed frame: refused, p.xml is what the keys pose
   const std::string stats = (dir_ / "anim_stats.json").string();
   const std::string original = slurp((dir_ / "p.xml").string());
   ASSERT_EQ(std::system(editor_command(write_events(dir_ / "anim.json", ev), (dir_ / "shot.png").string(), "p.xml",
@@ -604,6 +605,10 @@ TEST_F(EditorReplay, TwoKeysPlayAndExportMatchTheCommandLine) {
   const nlohmann::json j = nlohmann::json::parse(slurp(stats));
   EXPECT_GE(j["played_frames"].get<int>(), 12) << "Space played the timeline";
   EXPECT_EQ(slurp((dir_ / "p.xml").string()), original);
+  bool refused = false;
+  for (const nlohmann::json& fr : j["frames"])
+    refused = refused || fr["status"].get<std::string>().find("is the document the animation") != std::string::npos;
+  EXPECT_TRUE(refused) << "Ctrl+S over the animation's document said nothing";
 
   // The animation file: three keys, the document as it was opened, the rig inline.
   Result<Animation> anim = read_animation((dir_ / "p_animation.json").string());

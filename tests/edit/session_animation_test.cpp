@@ -166,6 +166,76 @@ TEST(SessionAnimation, PosingIsRefusedOnceTheRigOrTheCurvesChanged) {
   EXPECT_FALSE(s->can_pose());
 }
 
+// What the review found: a rebind, a save or a key edit while a pose of set_time is shown, a
+// click that moves nothing, the last key, an identical key.
+TEST(SessionAnimation, PosesFoldIntoRebindsSavesAndKeyEditsConsistently) {
+  auto s = bound_poivron();
+  const Document rest = s->document();
+  ASSERT_TRUE(s->new_animation(24, 2));
+  drag(*s, 0, {200, 150});
+  ASSERT_TRUE(s->set_key(1.0));
+  const Document keyed = s->document();
+  // A rebind while posed: the pose becomes a step first, so undo goes back through it and the
+  // binding state stays true to the handles (a drag that moves nothing changes nothing).
+  ASSERT_TRUE(s->set_time(0.5));
+  const Document half = s->document();
+  s->start_bind();
+  s->wait_for_bind();
+  EXPECT_EQ(s->undo_label(), "pose at 0.50 s");
+  EXPECT_EQ(s->document(), half);
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->document(), keyed);
+  s->start_bind();
+  s->wait_for_bind();
+  ASSERT_EQ(s->bind_state(), BindState::kReady);
+  ASSERT_TRUE(s->begin_handle_drag(0));
+  s->move_handle_drag(s->handle_position(0));
+  EXPECT_FALSE(s->end_handle_drag());  // nothing moved: no step
+  EXPECT_EQ(s->document(), keyed);
+
+  // A save in the middle of a drag from a pose: the drag is cancelled, the pose is the step.
+  auto t = bound_poivron();
+  ASSERT_TRUE(t->new_animation(24, 2));
+  drag(*t, 0, {200, 150});
+  ASSERT_TRUE(t->set_key(1.0));
+  ASSERT_TRUE(t->set_time(0.25));
+  const Document quarter = t->document();
+  ASSERT_TRUE(t->begin_handle_drag(1));
+  t->move_handle_drag({300, 300});
+  t->mark_saved();
+  EXPECT_FALSE(t->dragging_handle());
+  EXPECT_EQ(t->document(), quarter);
+  EXPECT_FALSE(t->modified());
+  ASSERT_TRUE(t->undo());
+  ASSERT_TRUE(t->redo());
+  EXPECT_EQ(t->document(), quarter);
+
+  // The last key cannot go; the same key twice is one step; a failed load keeps the pose.
+  auto u = bound_poivron();
+  ASSERT_TRUE(u->new_animation(24, 2));
+  Status last = u->delete_key(0);
+  ASSERT_FALSE(last);
+  EXPECT_NE(last.error().message.find("the last key cannot go"), std::string::npos);
+  drag(*u, 0, {170, 150});
+  ASSERT_TRUE(u->set_key(1.0));
+  const std::string label = u->undo_label();
+  ASSERT_TRUE(u->set_key(1.0));  // the same pose at the same time
+  ASSERT_TRUE(u->undo());
+  EXPECT_EQ(u->timeline()->animation.keys.size(), 1u) << "the second K made no step of its own (" << label << ")";
+  ASSERT_TRUE(u->redo());
+  ASSERT_TRUE(u->set_time(0.5));
+  const Document posed = u->document();
+  Animation bad = u->timeline()->animation;
+  bad.keys[0].handles.pop_back();
+  EXPECT_FALSE(u->load_animation(bad));
+  EXPECT_EQ(u->document(), posed);
+  EXPECT_TRUE(u->posed());
+  // Timing that would make more than 10^7 frames is refused.
+  EXPECT_FALSE(u->set_animation_timing(1000, 1e5));
+  EXPECT_TRUE(u->set_animation_timing(30, 2));
+  (void)rest;
+}
+
 TEST(SessionAnimation, LoadedAnimationPosesOnceItsRigIsBound) {
   EditorSession s(testing::load_example("poivron.xml"), fast_bind());
   const Document rest = s.document();

@@ -33,6 +33,13 @@ TEST(AnimationJson, RoundTripKeepsUnknownFields) {
   EXPECT_EQ(b->extra["keys"][0]["mood"], "calm");
   EXPECT_EQ(b->extra["keys"][1]["handles"][0]["note"], "x");
   EXPECT_EQ(b->rig.handles[1].rest, Vec2(360, 150));
+  // A key's unknown fields go with it when the keys are reordered (the editor's move).
+  ASSERT_TRUE(move_key(*b, 0, 1.8));
+  Result<Animation> c = parse_animation(write_animation(*b), "c.json", ".");
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->extra["keys"][1]["mood"], "calm");
+  EXPECT_FALSE(c->extra["keys"][0].contains("mood"));
+  EXPECT_EQ(c->extra["keys"][0]["handles"][0]["note"], "x");
 }
 
 TEST(AnimationJson, RigFromAFileBesideIt) {

@@ -371,6 +371,9 @@ void EditorSession::restart_if_running() {
 
 void EditorSession::start_bind() {
   if (dragging_handle() || dragging_local()) return;
+  // A bind rests the handles where they are when it lands: a pose of set_time becomes a step
+  // first, so that undo goes back through it.
+  commit_pose();
   retire_job();
   reap_retired(false);
   if (handles_.empty() && !has_cage()) return;
@@ -520,6 +523,7 @@ bool EditorSession::end_handle_drag() {
   drag_handle_ = drag_cage_ = -1;
   const bool changed =
       !s.paths.empty() || !same(s.handles_before, s.handles_after) || !same(s.cage_before, s.cage_after);
+  if (!changed) return false;  // a click: no step (a pose of set_time stays as it is)
   push(std::move(s));
   local_->document_changed();
   if (changed) restart_if_running();
@@ -671,6 +675,9 @@ namespace {
 Status check_timing(double fps, double duration) {
   if (!(fps > 0 && fps <= 1000)) return Error{"animation: fps must be in (0, 1000]"};
   if (!(duration >= 0 && duration <= 1e6)) return Error{"animation: the duration must be in [0, 10^6] seconds"};
+  if (duration * fps >= double(kMaxAnimationFrames))
+    return Error{"animation: " + std::to_string(fps) + " fps for " + std::to_string(duration) + " s is more than " +
+                 std::to_string(kMaxAnimationFrames) + " frames"};
   return {};
 }
 
@@ -686,6 +693,11 @@ Rig rest_rig(const Rig& r) {
 
 void EditorSession::push_timeline(Timeline next, const char* label) {
   cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  const Animation& now = timeline_ ? timeline_->animation : next.animation;
+  if (timeline_ && next.rest == timeline_->rest && next.animation.keys == now.keys && next.animation.fps == now.fps &&
+      next.animation.duration == now.duration)
+    return;  // nothing changed: no step
   SessionStep s = begin_step(label);
   s.handles_after = handles_;
   s.cage_after = cage_;
@@ -713,7 +725,6 @@ Status EditorSession::new_animation(double fps, double duration) {
 
 Status EditorSession::load_animation(Animation anim) {
   if (anim.keys.empty()) return Error{"animation: it has no keys"};
-  drop_pose();
   for (std::size_t k = 0; k < anim.keys.size(); ++k)
     if (anim.keys[k].handles.size() != anim.rig.handles.size() || anim.keys[k].cage.size() != anim.rig.cage.rest.size())
       return Error{"animation: keys[" + std::to_string(k) + "]: other handle or cage vertex counts than its rig's"};
@@ -722,6 +733,8 @@ Status EditorSession::load_animation(Animation anim) {
   if (!polygon) return polygon.error();
   if (Status ok = check_region(anim.rig.region, doc_, "animation: rig"); !ok) return ok;
   cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  drop_pose();  // the rest document is the one the last step left
   live_ = false;
   SessionStep s = begin_step("load animation");
   handles_ = anim.rig.handles;
@@ -738,6 +751,7 @@ Status EditorSession::load_animation(Animation anim) {
 void EditorSession::close_animation() {
   if (!timeline_) return;
   cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
   SessionStep s = begin_step("close animation");
   s.handles_after = handles_;
   s.cage_after = cage_;
@@ -768,6 +782,8 @@ void EditorSession::drop_pose() {
   handles_ = std::move(posed_->handles);
   cage_ = std::move(posed_->cage);
   posed_.reset();
+  live_ = deformer_is_live();
+  stale_ = !(live_ && std::size_t(deformer_->handle_count()) == cage_.rest.size() + handles_.size());
   local_->document_changed();
   ++poses_;
 }
@@ -852,6 +868,9 @@ Status EditorSession::set_animation_timing(double fps, double duration) {
   if (!timeline_) return Error{"animation: there is none"};
   if (Status ok = check_timing(fps, duration); !ok) return ok;
   if (timeline_->animation.fps == fps && timeline_->animation.duration == duration) return {};
+  if (timeline_->animation.keys.back().time * fps >= double(kMaxAnimationFrames))
+    return Error{"animation: at " + std::to_string(fps) + " fps the last key's time is more than " +
+                 std::to_string(kMaxAnimationFrames) + " frames"};
   Timeline next = *timeline_;
   next.animation.fps = fps;
   next.animation.duration = duration;
@@ -860,6 +879,8 @@ Status EditorSession::set_animation_timing(double fps, double duration) {
 }
 
 void EditorSession::commit_pose() {
+  cancel_handle_drag();  // a drag's half-way state is no step's
+  if (local_->dragging()) local_->cancel_drag();
   if (!posed_) return;
   char label[64];
   std::snprintf(label, sizeof label, "pose at %.2f s", time_);

@@ -213,6 +213,9 @@ class EditorSession {
   // --- Animation (see above). Key edits are steps; errors change nothing.
   /// The animation being keyed, or null.
   const Timeline* timeline() const { return timeline_.get(); }
+  /// The same, shared: every edit makes a new Timeline, so a saved pointer tells whether the
+  /// animation changed since (the editor's "animation modified").
+  std::shared_ptr<const Timeline> shared_timeline() const { return timeline_; }
   /// Starts an animation of the rig as it rests now, with `fps`, a length of `duration` seconds
   /// and a first key at 0 s: the current pose (one step). Errors: the binding is not ready (every
   /// handle bound), a drag runs, fps outside (0, 1000], duration outside [0, 10^6].
@@ -259,7 +262,9 @@ class EditorSession {
 
   // --- Saved state: modified() follows the history: false exactly when the steps applied are
   // those applied at the last mark_saved (undoing back to the saved state is clean again).
-  bool modified() const { return unsaved_ || posed_ || top_step() != saved_step_; }
+  /// (A pose of set_time alone does not count: the keys hold the animation, and the pose is
+  /// what scrubbing shows. Saving commits it first: mark_saved.)
+  bool modified() const { return unsaved_ || top_step() != saved_step_; }
   /// Counts every change of document, handles or cage (steps, undo, redo): the editor autosaves
   /// when it moves.
   std::uint64_t generation() const { return generation_; }

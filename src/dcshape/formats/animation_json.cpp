@@ -99,6 +99,7 @@ Result<Animation> parse_animation(const std::string& text, const std::string& na
     const std::string at = "keys[" + std::to_string(i) + "]";
     if (!k.is_object()) return field_error(name, at, "expected an object");
     Keyframe key;
+    key.extra = k;
     if (!k.contains("time")) return field_error(name, at + ".time", "missing");
     Result<double> t = json_number(k["time"], name, at + ".time");
     if (!t) return t.error();
@@ -157,11 +158,10 @@ std::string write_animation(const Animation& a) {
   }
   root["fps"] = a.fps;
   root["duration"] = a.duration;
-  const json old_keys = root.contains("keys") && root["keys"].is_array() ? root["keys"] : json::array();
   json keys = json::array();
   for (std::size_t i = 0; i < a.keys.size(); ++i) {
     const Keyframe& k = a.keys[i];
-    json o = i < old_keys.size() && old_keys[i].is_object() ? old_keys[i] : json::object();
+    json o = k.extra.is_object() ? k.extra : json::object();  // its unknown fields, wherever it moved
     o["time"] = k.time;
     o["interpolation"] = to_string(k.interpolation);
     const json old_handles = o.contains("handles") && o["handles"].is_array() ? o["handles"] : json::array();

@@ -172,6 +172,9 @@ int sorted_place(const Animation& anim, double t) {
 
 Result<int> put_key(Animation& anim, Keyframe key) {
   if (Status ok = check_key(anim, key); !ok) return ok.error();
+  if (std::max(anim.duration, key.time) * anim.fps >= double(kMaxAnimationFrames))
+    return Error{"key: at " + std::to_string(key.time) + " s the animation would have more than " +
+                 std::to_string(kMaxAnimationFrames) + " frames"};
   const int near = key_near(anim, key.time, key_tolerance(anim));
   if (near >= 0) anim.keys.erase(anim.keys.begin() + near);  // replaced (keys closer than that stay apart)
   const int k = sorted_place(anim, key.time);
@@ -182,6 +185,7 @@ Result<int> put_key(Animation& anim, Keyframe key) {
 Status remove_key(Animation& anim, int k) {
   if (k < 0 || k >= int(anim.keys.size()))
     return Error{"key " + std::to_string(k) + ": there are " + std::to_string(anim.keys.size()) + " keys"};
+  if (anim.keys.size() == 1) return Error{"key " + std::to_string(k) + ": the last key cannot go (an animation has at least one)"};
   anim.keys.erase(anim.keys.begin() + k);
   return {};
 }
@@ -190,6 +194,9 @@ Result<int> move_key(Animation& anim, int k, double t) {
   if (k < 0 || k >= int(anim.keys.size()))
     return Error{"key " + std::to_string(k) + ": there are " + std::to_string(anim.keys.size()) + " keys"};
   if (Status ok = check_time(t, "move key"); !ok) return ok.error();
+  if (std::max(anim.duration, t) * anim.fps >= double(kMaxAnimationFrames))
+    return Error{"move key: at " + std::to_string(t) + " s the animation would have more than " +
+                 std::to_string(kMaxAnimationFrames) + " frames"};
   for (std::size_t j = 0; j < anim.keys.size(); ++j)
     if (int(j) != k && std::fabs(anim.keys[j].time - t) < key_tolerance(anim))
       return Error{"move key: key " + std::to_string(j) + " is already at " + std::to_string(anim.keys[j].time) + " s"};

@@ -43,7 +43,13 @@ struct Keyframe {
   Interpolation interpolation = Interpolation::kSmooth;  ///< of the span that starts here
   std::vector<HandlePose> handles;  ///< #point handles of the rig
   std::vector<Vec2> cage;           ///< #cage vertices: each one's translate, pixels
-  bool operator==(const Keyframe&) const = default;
+  /// The key's object as read, so that its unknown fields stay with it when keys are moved,
+  /// added or removed (formats/animation_json.h); null for a key made in code.
+  nlohmann::json extra;
+  /// The same key: time, interpolation and pose (the kept fields are not compared).
+  bool operator==(const Keyframe& o) const {
+    return time == o.time && interpolation == o.interpolation && handles == o.handles && cage == o.cage;
+  }
 };
 
 struct Animation {
@@ -91,9 +97,10 @@ inline double key_tolerance(const Animation& anim) { return 0.5 / anim.fps; }
 /// Puts `key` into the animation: it replaces the key within key_tolerance of key.time, else
 /// goes in time order. Returns its index. Errors (nothing changes): a time that is negative or
 /// not finite; handle or cage vertex counts other than the rig's; a scale outside
-/// [10^-6, 10^6] or a non-finite value (named: "handles[2].scale").
+/// [10^-6, 10^6] or a non-finite value (named: "handles[2].scale"); more than
+/// kMaxAnimationFrames frames.
 Result<int> put_key(Animation& anim, Keyframe key);
-/// Removes key k. Errors: k out of range.
+/// Removes key k. Errors: k out of range, the last key (an animation keeps at least one).
 Status remove_key(Animation& anim, int k);
 /// Moves key k to time `t` (the keys stay sorted: it may pass others). Returns its new index.
 /// Errors (nothing changes): k out of range, a bad time, another key within key_tolerance of t.
