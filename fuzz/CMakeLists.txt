@@ -1,5 +1,5 @@
 # libFuzzer targets for the readers of untrusted files: CurveSetXML, SceneXML, rig JSON, replay JSON,
-# animation JSON.
+# animation JSON, authoring ops JSON.
 #
 # Configured on its own (the top-level CMakeLists returns after this file when DCSHAPE_FUZZ is
 # ON): `cmake --preset fuzz`, or scripts/fuzz.sh, which also runs them. Only the sources the
@@ -31,6 +31,8 @@ add_library(dcshape_fuzz_core STATIC
   "${_src}/model/groups.cpp"
   "${_src}/model/selection.cpp"
   "${_src}/model/animation.cpp"
+  "${_src}/model/path_ops.cpp"
+  "${_src}/model/segment_split.cpp"
   "${_src}/util/text.cpp"
   "${_src}/formats/atomic_file.cpp"
   "${_src}/formats/curveset_xml.cpp"
@@ -41,13 +43,14 @@ add_library(dcshape_fuzz_core STATIC
   "${_src}/formats/rig_json.cpp"
   "${_src}/formats/json_values.cpp"
   "${_src}/formats/animation_json.cpp"
+  "${_src}/formats/ops_json.cpp"
   "${_src}/edit/replay.cpp")
 target_include_directories(dcshape_fuzz_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(dcshape_fuzz_core PUBLIC pugixml::pugixml nlohmann_json::nlohmann_json
                                                Threads::Threads)
 target_compile_options(dcshape_fuzz_core PRIVATE ${DCSHAPE_FUZZ_FLAGS} -Wall -Wextra)
 
-foreach(target curveset_xml scene_xml rig replay animation)
+foreach(target curveset_xml scene_xml rig replay animation ops)
   add_executable(fuzz_${target} "${target}_fuzz.cpp")
   target_link_libraries(fuzz_${target} PRIVATE dcshape_fuzz_core)
   target_include_directories(fuzz_${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -28,6 +28,8 @@ Runner add_rig_command(CLI::App& app);
 Runner add_deform_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_assemble_command(CLI::App& app);
+Runner add_new_command(CLI::App& app);
+Runner add_apply_command(CLI::App& app);
 Runner add_group_command(CLI::App& app);
 Runner add_animate_command(CLI::App& app);
 

@@ -63,6 +63,8 @@ int main(int argc, char** argv) {
   runners["assemble"] = add_assemble_command(app);
   runners["group"] = add_group_command(app);
   runners["animate"] = add_animate_command(app);
+  runners["new"] = add_new_command(app);
+  runners["apply"] = add_apply_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

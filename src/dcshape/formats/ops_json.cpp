@@ -1,5 +1,7 @@
 #include "dcshape/formats/ops_json.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -12,6 +14,8 @@ namespace dcshape {
 namespace {
 
 using json = nlohmann::json;
+
+constexpr double kMaxCoordinate = 1e6;  // pixels: points and offsets of a batch
 
 Result<int> integer_field(const json& o, const char* key, const std::string& name, const std::string& at) {
   if (!o.contains(key)) return field_error(name, at + "." + key, "missing");
@@ -93,6 +97,15 @@ Status read_op(const json& o, const std::string& name, const std::string& at, Au
   auto var = (expr);                       \
   if (!var) return var.error();
   const std::string& kind = op.op;
+  static const char* const kKnown[] = {"add_path",          "delete_path",     "reverse",         "duplicate",
+                                       "split",             "merge_joint",     "join",            "add_color_stop",
+                                       "set_color_stop",    "move_color_stop", "delete_color_stop", "add_blur_stop",
+                                       "set_blur_stop",     "move_blur_stop",  "delete_blur_stop"};
+  if (std::none_of(std::begin(kKnown), std::end(kKnown), [&](const char* k) { return kind == k; }))
+    return field_error(name, at + ".op",
+                       "unknown op '" + kind +
+                           "' (add_path, delete_path, reverse, duplicate, split, merge_joint, join, "
+                           "add/set/move/delete_color_stop, add/set/move/delete_blur_stop)");
   const bool uses_path = kind != "add_path" && kind != "join";
   if (uses_path) {
     DC_TRY(p, integer_field(o, "path", name, at));
@@ -102,6 +115,9 @@ Status read_op(const json& o, const std::string& name, const std::string& at, Au
     if (!o.contains("points")) return field_error(name, at + ".points", "missing (3m + 1 control points [x, y])");
     DC_TRY(pts, json_point_list(o["points"], name, at + ".points"));
     op.points = *pts;
+    for (std::size_t i = 0; i < op.points.size(); ++i)
+      if (std::fabs(op.points[i].x) > kMaxCoordinate || std::fabs(op.points[i].y) > kMaxCoordinate)
+        return field_error(name, at + ".points[" + std::to_string(i) + "]", "outside ±10^6 pixels");
     DC_TRY(closed, bool_field(o, "closed", false, name, at));
     DC_TRY(smooth, bool_field(o, "smooth_close", false, name, at));
     DC_TRY(left, color_field(o, "left", name, at));
@@ -115,6 +131,8 @@ Status read_op(const json& o, const std::string& name, const std::string& at, Au
     if (o.contains("offset")) {
       DC_TRY(off, json_point(o["offset"], name, at + ".offset"));
       op.offset = *off;
+      if (std::fabs(op.offset.x) > kMaxCoordinate || std::fabs(op.offset.y) > kMaxCoordinate)
+        return field_error(name, at + ".offset", "outside ±10^6 pixels");
     }
   } else if (kind == "split") {
     DC_TRY(s, integer_field(o, "segment", name, at));
@@ -160,11 +178,6 @@ Status read_op(const json& o, const std::string& name, const std::string& at, Au
       DC_TRY(s, number_field(o, "sigma", name, at));
       op.sigma = *s;
     }
-  } else {
-    return field_error(name, at + ".op",
-                       "unknown op '" + kind +
-                           "' (add_path, delete_path, reverse, duplicate, split, merge_joint, join, "
-                           "add/set/move/delete_color_stop, add/set/move/delete_blur_stop)");
   }
 #undef DC_TRY
   return {};

@@ -270,6 +270,7 @@ Result<double> merge_joint(Document& doc, int path, int joint) {
     }
   }
   const Vec2 p1 = fit.p[1], p2 = fit.p[2];
+  if (!is_finite(p1) || !is_finite(p2)) return Error{"merge joint: the fit is not finite (degenerate segments)"};
   double worst = 0;
   for (std::size_t k = 0; k < q.size(); ++k) worst = std::max(worst, distance(fit.eval(t[k]), q[k]));
   const double at_joint_fit = t[std::size_t(kPerSegment)];
