@@ -90,6 +90,11 @@ Status EditorApp::open(const std::string& path) {
   path_ = path;
   playing_ = false;
   scrubbing_ = false;
+  selected_stop_ = {};
+  dragging_stop_ = eyedropper_ = pen_dragging_ = false;
+  pen_anchor_.clear();
+  pen_in_.clear();
+  pen_out_.clear();
   selected_key_ = dragged_key_ = -1;
   copied_pose_.reset();
   animation_path_.clear();
@@ -400,6 +405,7 @@ void EditorApp::frame(int window_w, int window_h) {
                    iv(view_.to_window(weights_box_.first)), iv(view_.to_window(weights_box_.second)));
   }
   draw_overlays();
+  draw_path_panel(window_w);
   draw_timeline(window_w, window_h);
   draw_status(window_w, window_h);
   if (show_help_) draw_help();

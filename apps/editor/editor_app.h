@@ -22,7 +22,7 @@ struct ImVec2;
 
 namespace dcshape::editor {
 
-enum class Tool { kLocal, kHandles, kCage, kSelect };
+enum class Tool { kLocal, kHandles, kCage, kSelect, kPen };
 
 class EditorApp {
  public:
@@ -109,6 +109,30 @@ class EditorApp {
   int selected_function() const;
   void draw_status(int window_w, int window_h);
   void draw_help();
+  // Authoring (editor_author.cpp): the pen tool, the selected path's stop markers (dragged along
+  // the curve), the eyedropper, the Path panel.
+  struct StopRef {
+    enum Kind { kLeft, kRight, kBlur };
+    int path = -1;
+    Kind kind = kLeft;
+    int index = 0;
+  };
+  int single_selected_path() const;  // the one selected path with segments, or −1
+  std::optional<Rgb> image_colour_at(Vec2 canvas) const;  // the image on screen there, 0–255
+  Vec2 stop_marker(const Path& p, double u, bool left) const;  // canvas pixels
+  bool stop_marker_input(Vec2 cm);  // true: the mouse went to a stop marker
+  void set_selected_stop_colour(Rgb c, const std::string& label, const std::string& key = "");
+  void eyedropper_input(Vec2 cm);
+  std::vector<Vec2> pen_points(bool closed) const;
+  void finish_pen(bool closed);
+  void pen_tool_input(Vec2 cm);
+  void draw_author_overlay(ImDrawList* dl);
+  void draw_path_panel(int window_w);
+  StopRef selected_stop_;
+  bool dragging_stop_ = false, eyedropper_ = false;
+  int stop_gesture_ = 0, panel_gesture_ = 0;
+  std::vector<Vec2> pen_anchor_, pen_in_, pen_out_;  // canvas pixels
+  bool pen_dragging_ = false;
   // The timeline strip (editor_timeline.cpp): time cursor, key markers, play/pause, the video
   // export's progress; its shortcuts; playback, one animation frame at a time at real speed.
   static constexpr float kTimelineHeight = 58.0f;

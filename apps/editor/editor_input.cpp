@@ -14,6 +14,7 @@
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/mesh/scalar_raster.h"
+#include "dcshape/model/path_ops.h"
 #include "editor_app.h"
 #include "editor_common.h"
 
@@ -59,6 +60,11 @@ void EditorApp::handle_shortcuts() {
   }
   if (pressed(GLFW_KEY_L)) tool_ = Tool::kLocal;
   if (pressed(GLFW_KEY_S)) tool_ = Tool::kSelect;
+  if (pressed(GLFW_KEY_D)) tool_ = Tool::kPen;
+  if (pressed(GLFW_KEY_I)) {
+    eyedropper_ = !eyedropper_;
+    if (eyedropper_) say("eyedropper: click the image to give its colour to the selected stop");
+  }
   if (pressed(GLFW_KEY_H)) tool_ = Tool::kHandles;
   if (pressed(GLFW_KEY_G)) tool_ = Tool::kCage;
   if (pressed(GLFW_KEY_A)) default_cage();
@@ -117,7 +123,23 @@ void EditorApp::handle_shortcuts() {
     image_dirty_ = true;
   }
   if ((pressed(GLFW_KEY_DELETE) || pressed(GLFW_KEY_BACKSPACE))) {
-    if (tool_ == Tool::kCage && session_->has_cage()) {
+    if (tool_ == Tool::kPen) {
+      // Backspace removes the pen's last point (pen_tool_input); nothing else goes.
+    } else if (tool_ == Tool::kSelect && !session_->selection().empty()) {
+      // The selected paths go, in one step (from the last, so the indices hold).
+      Selection sel = session_->selection();
+      const Status s = session_->author(
+          [&](Document& d) -> Status {
+            for (auto it = sel.rbegin(); it != sel.rend(); ++it)
+              if (Status ok = delete_path(d, *it); !ok) return ok;
+            return {};
+          },
+          sel.size() == 1 ? "delete path" : "delete paths");
+      if (!s) say_error(s.error().message);
+      else say("deleted " + std::to_string(sel.size()) + (sel.size() == 1 ? " path" : " paths"));
+      selected_stop_ = {};
+      image_dirty_ = true;
+    } else if (tool_ == Tool::kCage && session_->has_cage()) {
       session_->remove_cage();
       selected_cage_vertex_ = -1;
       say("cage removed");
@@ -148,12 +170,29 @@ void EditorApp::handle_canvas_input() {
     area_ = Area::kNone;  // a box or lasso ends with its tool
     lasso_.clear();
   }
+  if (eyedropper_) {
+    hover_ = Pick{};
+    eyedropper_input(cm);
+    return;
+  }
+  if (tool_ != Tool::kPen && !pen_anchor_.empty()) {  // a path being drawn ends with its tool
+    pen_anchor_.clear();
+    pen_in_.clear();
+    pen_out_.clear();
+    pen_dragging_ = false;
+  }
+  if (tool_ == Tool::kPen) {
+    hover_ = Pick{};
+    pen_tool_input(cm);
+    return;
+  }
   if (tool_ == Tool::kCage) {
     cage_tool_input(cm, kCageVertex * 2.0 / view_.zoom);
     return;
   }
   if (tool_ == Tool::kSelect) {
     hover_ = Pick{};
+    if (stop_marker_input(cm)) return;
     select_tool_input(cm);
     return;
   }

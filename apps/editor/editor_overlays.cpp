@@ -171,6 +171,7 @@ void EditorApp::draw_overlays() {
     }
   }
   draw_selection(dl);
+  draw_author_overlay(dl);
   if (show_handles_) draw_handles(dl);
   if (show_handles_ || tool_ == Tool::kCage) draw_cage_overlay(dl);
   draw_hover(dl);

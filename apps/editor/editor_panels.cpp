@@ -69,6 +69,8 @@ void EditorApp::draw_menu() {
     if (ImGui::MenuItem("Cage", "G", tool_ == Tool::kCage)) tool_ = Tool::kCage;
     if (ImGui::MenuItem("Local edit", "L", tool_ == Tool::kLocal)) tool_ = Tool::kLocal;
     if (ImGui::MenuItem("Select paths", "S", tool_ == Tool::kSelect)) tool_ = Tool::kSelect;
+    if (ImGui::MenuItem("Pen: draw a path", "D", tool_ == Tool::kPen)) tool_ = Tool::kPen;
+    if (ImGui::MenuItem("Eyedropper: the image's colour to the selected stop", "I", eyedropper_)) eyedropper_ = !eyedropper_;
     if (ImGui::BeginMenu("Local edit mode")) {
       const bool paper = session_->local_mode() == EditMode::kPaper;
       if (ImGui::MenuItem("Follow: the curve point under the cursor follows it", "M", !paper))
@@ -171,7 +173,7 @@ void EditorApp::draw_status(int window_w, int window_h) {
   const ImGuiIO& io = ImGui::GetIO();
   const Vec2 cm = view_.to_canvas({io.MousePos.x, io.MousePos.y});
   const BindState bs = session_->bind_state();
-  static const char* tools[] = {"local edit", "handles", "cage", "select"};
+  static const char* tools[] = {"local edit", "handles", "cage", "select", "pen"};
   const bool paper_mode = tool_ == Tool::kLocal && session_->local_mode() == EditMode::kPaper;
   int pins = 0;
   for (const PointHandle& h : session_->handles()) pins += h.pin;
@@ -280,6 +282,11 @@ void EditorApp::draw_help() {
       {"M", "local edits: follow mode (default) / paper mode (simulation points t = 1/3, 2/3)"},
       {"S", "select tool: click a path (Shift: add or remove it), drag a box (Alt: a lasso) around paths"},
       {"Ctrl+A / Ctrl+Shift+A / Ctrl+I / Ctrl+L", "select all / none / invert / connected through junctions"},
+      {"Delete (select tool)", "delete the selected paths"},
+      {"D", "pen: click = a corner, drag = a smooth tangent; click the first point to close; Enter or double-click ends"},
+      {"Backspace / Escape (pen)", "remove the last point / cancel the path"},
+      {"stop markers (one path selected)", "colour stops beside the curve, blur stops on it: click to select, drag along"},
+      {"I", "eyedropper: the next click on the image gives its colour to the selected colour stop"},
       {"Shift+B", "bind the selection only: the other paths stay exactly where they are (Select menu: groups, every path)"},
       {"B", "bind now (the handle and cage tools bind by themselves when needed)"},
       {"wheel, + / -", "zoom about the cursor (+ and - by 2×); the image is rendered at the zoom, 1/16× to 64×"},

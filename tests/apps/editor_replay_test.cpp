@@ -643,3 +643,72 @@ TEST_F(EditorReplay, TwoKeysPlayAndExportMatchTheCommandLine) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Issue 24 by replay: on draw.json's picture, the pen (D) draws a closed square clockwise (four
+// clicks and a click on the first point); I and a click on the first drop give its yellow to the
+// selected (left, outside) stop; in the select tool a click on the right stop's marker selects
+// it, I and a click on the disc give it the disc's orange; Ctrl+S saves. Read back, the new path
+// is closed with those colours, and the render has the inside colour inside, within 2/255.
+TEST_F(EditorReplay, PenDrawsAClosedPathAndTheEyedropperColoursBothSides) {
+  const std::string draw = std::string(DCSHAPE_DATA_DIR) + "/examples/ops/draw.json";
+  ASSERT_EQ(testing::run_cli("new -o '" + (dir_ / "new.xml").string() + "'").status, 0);
+  testing::CliRun r = testing::run_cli("apply '" + (dir_ / "new.xml").string() + "' --ops '" + draw + "' -o '" +
+                                       (dir_ / "d.xml").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<ReplayEvent> ev;
+  ev.push_back(key_at(1, "1"));
+  ev.push_back(key_at(3, "D"));
+  int f = 5;
+  for (Vec2 p : {Vec2{30, 30}, Vec2{90, 30}, Vec2{90, 90}, Vec2{30, 90}, Vec2{30, 30}}) {
+    click_at(ev, f, p);
+    f += 4;
+  }
+  ev.push_back(key_at(f, "I"));
+  click_at(ev, f + 2, {395, 160});  // the first drop: yellow, to the left (outside) stop
+  f += 8;
+  ev.push_back(key_at(f, "S"));
+  click_at(ev, f + 2, {30, 40});  // the right stop's marker: 10 px to the right of the path's start
+  f += 8;
+  ev.push_back(key_at(f, "I"));
+  click_at(ev, f + 2, {190, 210});  // the disc: orange, to the right (inside) stop
+  f += 8;
+  ev.push_back(key_at(f, "S", true));
+  const std::string stats = (dir_ / "pen_stats.json").string();
+  ASSERT_EQ(std::system(editor_command(write_events(dir_ / "pen.json", ev), "", "d.xml", "--frame-stats '" + stats + "'").c_str()),
+            0)
+      << slurp((dir_ / "err.txt").string());
+  Result<LoadedDocument> saved = load_document((dir_ / "d.xml").string());
+  ASSERT_TRUE(saved.ok()) << saved.error().message;
+  ASSERT_EQ(saved->document.paths.size(), 5u) << slurp(stats).substr(0, 2000);
+  const Path& p = saved->document.paths[4];
+  EXPECT_EQ(p.segment_count(), 4);
+  EXPECT_TRUE(p.is_closed(1e-9));
+  EXPECT_EQ(p.points.front(), Vec2(30, 30));
+  EXPECT_EQ(p.points[3], Vec2(90, 30));
+  ASSERT_EQ(p.left.size(), 1u);
+  ASSERT_EQ(p.right.size(), 1u);
+  auto near = [](Rgb c, int r, int g, int b) {
+    return std::abs(c.r - r) <= 1 && std::abs(c.g - g) <= 1 && std::abs(c.b - b) <= 1;
+  };
+  EXPECT_TRUE(near(p.left[0].color, 0xff, 0xd2, 0x3c)) << p.left[0].color.r << " " << p.left[0].color.g << " " << p.left[0].color.b;
+  EXPECT_TRUE(near(p.right[0].color, 0xf0, 0x4a, 0x1c)) << p.right[0].color.r << " " << p.right[0].color.g << " " << p.right[0].color.b;
+  r = testing::run_cli("render '" + (dir_ / "d.xml").string() + "' -o '" + (dir_ / "d.png").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  Result<Image8> png = read_png((dir_ / "d.png").string());
+  ASSERT_TRUE(png.ok());
+  for (Vec2 inside : {Vec2{60, 60}, Vec2{40, 40}, Vec2{85, 85}}) {
+    const std::uint8_t* px = &png->data[(std::size_t(inside.y) * png->width + std::size_t(inside.x)) * png->channels];
+    EXPECT_NEAR(px[0], p.right[0].color.r, 2) << inside.x << "," << inside.y;
+    EXPECT_NEAR(px[1], p.right[0].color.g, 2);
+    EXPECT_NEAR(px[2], p.right[0].color.b, 2);
+  }
+  // Just outside its left edge: nearer the outside colour (yellow) than the inside (orange).
+  const std::uint8_t* out = &png->data[(std::size_t(60) * png->width + 28) * png->channels];
+  EXPECT_GT(out[1], 0xd2 - 40) << "green of a pixel 2 px outside";
+}
+
+}  // namespace
+}  // namespace dcshape

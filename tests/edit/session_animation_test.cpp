@@ -262,3 +262,55 @@ TEST(SessionAnimation, LoadedAnimationPosesOnceItsRigIsBound) {
 
 }  // namespace
 }  // namespace dcshape
+
+#include "dcshape/model/path_ops.h"
+
+namespace dcshape {
+namespace {
+
+// author(): path edits as steps — added paths undone bit for bit, merged colour drags one step,
+// the binding made again on the new shape, the region cleared when paths come or go.
+TEST(SessionAuthoring, EditsOfThePathsAreStepsAndMergeByKey) {
+  EditorSession s(testing::load_example("poivron.xml"), fast_bind());
+  const Document original = s.document();
+  const std::size_t n = original.paths.size();
+  ASSERT_TRUE(s.author(
+      [](Document& d) -> Status {
+        Result<int> p = add_path(d, {{10, 10}, {60, 10}, {60, 60}, {10, 60}}, {255, 0, 0}, {0, 0, 255});
+        if (!p) return p.error();
+        return {};
+      },
+      "draw path"));
+  ASSERT_EQ(s.document().paths.size(), n + 1);
+  EXPECT_EQ(s.undo_label(), "draw path");
+  // Three colour changes with one key: one step, whose undo is the colour before the first.
+  for (double r : {10.0, 20.0, 30.0})
+    ASSERT_TRUE(s.author([&](Document& d) { return set_color_stop(d, int(n), Side::kLeft, 0, {r, 0, 0}); }, "colour",
+                         "colour path " + std::to_string(n)));
+  EXPECT_EQ(s.document().paths[n].left[0].color, (Rgb{30, 0, 0}));
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document().paths[n].left[0].color, (Rgb{255, 0, 0}));
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.document().paths[n].left[0].color, (Rgb{30, 0, 0}));
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), original);
+  // An op that fails changes nothing and makes no step.
+  EXPECT_FALSE(s.author([](Document& d) { return delete_path(d, 9999); }, "delete path"));
+  EXPECT_FALSE(s.can_undo());
+  // With handles: an edit of the paths makes the binding stale; a deletion clears the region.
+  s.add_handle({150, 150});
+  ASSERT_TRUE(s.set_region({0, 1, 2}));
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady);
+  ASSERT_TRUE(s.author([](Document& d) { return delete_path(d, 5); }, "delete path"));
+  EXPECT_TRUE(s.region().empty());
+  EXPECT_NE(s.bind_state(), BindState::kReady);
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.region(), (Selection{0, 1, 2}));
+  EXPECT_EQ(s.document(), original);
+}
+
+}  // namespace
+}  // namespace dcshape

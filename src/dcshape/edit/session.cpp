@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <cmath>
 #include <limits>
 
@@ -128,8 +129,9 @@ void EditorSession::push(SessionStep step) {
     posed_.reset();
   }
   if (!step.timeline_before && !step.timeline_after) step.timeline_before = step.timeline_after = timeline_;
-  if (step.paths.empty() && same(step.handles_before, step.handles_after) && same(step.cage_before, step.cage_after) &&
-      step.region_before == step.region_after && step.timeline_before == step.timeline_after)
+  if (step.paths.empty() && !step.whole_before && same(step.handles_before, step.handles_after) &&
+      same(step.cage_before, step.cage_after) && step.region_before == step.region_after &&
+      step.timeline_before == step.timeline_after)
     return;
   step.id = next_step_id_++;
   undo_.push_back(std::move(step));
@@ -629,6 +631,10 @@ Status EditorSession::set_group(const Selection& paths, const std::string& name,
 }
 
 void EditorSession::apply_step(const SessionStep& s, bool forward) {
+  if (s.whole_before) {
+    doc_ = forward ? *s.whole_after : *s.whole_before;
+    if (!forward || s.whole_before->paths.size() != s.whole_after->paths.size()) selection_.clear();
+  }
   for (const PathChange& c : s.paths.changes) doc_.paths[std::size_t(c.path)] = forward ? c.after : c.before;
   if (!same(s.handles_before, s.handles_after)) handles_ = forward ? s.handles_after : s.handles_before;
   if (!same(s.cage_before, s.cage_after)) cage_ = forward ? s.cage_after : s.cage_before;
@@ -667,6 +673,58 @@ bool EditorSession::redo() {
 }
 
 Rig EditorSession::rig() const { return rig_of(handles_, cage_, region_); }
+
+// --- Authoring.
+
+Status EditorSession::author(const std::function<Status(Document&)>& op, const std::string& label,
+                             const std::string& merge_key) {
+  cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  Document next = doc_;
+  if (Status ok = op(next); !ok) return ok;
+  if (next == doc_) return {};
+  const bool merge = !merge_key.empty() && !undo_.empty() && undo_.back().merge_key == merge_key && redo_.empty() &&
+                     !posed_;
+  const bool resized = next.paths.size() != doc_.paths.size();
+  SessionStep s;
+  if (merge) {
+    s = std::move(undo_.back());
+    undo_.pop_back();
+  } else {
+    s = begin_step(label.c_str());
+    s.merge_key = merge_key;
+  }
+  // What the step restores: the state before (the merged step's first "before").
+  Document before = merge && s.whole_before ? *s.whole_before : doc_;
+  if (merge && !s.whole_before)
+    for (const PathChange& c : s.paths.changes) before.paths[std::size_t(c.path)] = c.before;
+  const bool whole = resized || (merge && s.whole_before) || before.paths.size() != next.paths.size();
+  if (whole) {
+    s.paths = {};
+    s.whole_before = std::make_shared<const Document>(before);
+    s.whole_after = std::make_shared<const Document>(next);
+  } else {
+    s.paths = make_step(before, next, label);
+  }
+  if (resized && !region_.empty()) region_.clear();  // its indices no longer name the same paths
+  if (resized) selection_.clear();
+  doc_ = std::move(next);
+  local_->document_changed();
+  live_ = false;  // the shape changed in a way no binding made
+  if (merge) {
+    s.handles_after = handles_;
+    s.cage_after = cage_;
+    s.region_after = region_;
+    s.id = next_step_id_++;
+    undo_.push_back(std::move(s));
+    ++generation_;
+    stale_ = true;
+    restart_if_running();
+  } else {
+    commit_step(std::move(s));
+  }
+  return {};
+}
 
 // --- Animation.
 

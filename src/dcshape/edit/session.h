@@ -80,6 +80,12 @@ struct SessionStep {
   Cage cage_before, cage_after;
   Selection region_before, region_after;  ///< the rig's region of interest (equal: unchanged)
   std::shared_ptr<const Timeline> timeline_before, timeline_after;  ///< the same pointer: unchanged
+  /// The whole document before and after, for an edit that adds or removes paths (`paths`
+  /// cannot say that); null otherwise.
+  std::shared_ptr<const Document> whole_before, whole_after;
+  /// Consecutive author() calls with the same non-empty key are one step (a colour dragged in
+  /// a picker, a stop dragged along its curve).
+  std::string merge_key;
   std::string label;
   std::uint64_t id = 0;  ///< unique in the session, increasing (the saved state is a step id)
 };
@@ -251,6 +257,15 @@ class EditorSession {
   void commit_pose();
   /// True while the document shows a pose of set_time that no step holds.
   bool posed() const { return posed_ != nullptr; }
+
+  // --- Authoring (model/path_ops.h): any change of the paths themselves.
+  /// Runs `op` on a copy of the document and, when it succeeds and changes something, makes the
+  /// copy the document as one step labelled `label` (the binding becomes stale, as after a
+  /// local edit: it is made again on the new shape). With a non-empty `merge_key` equal to the
+  /// last step's, that step grows instead (and nothing can be redone in between). When the
+  /// number of paths changes the region and the selection are cleared (their indices no longer
+  /// name the same paths). Errors: op's (nothing changes).
+  Status author(const std::function<Status(Document&)>& op, const std::string& label, const std::string& merge_key = "");
 
   // --- History.
   bool can_undo() const { return !undo_.empty(); }
