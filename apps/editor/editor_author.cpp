@@ -332,30 +332,36 @@ void EditorApp::draw_path_panel(int window_w) {
   }
   ImGui::Text("%d segments%s; stops: %zu left, %zu right, %zu blur", m, p.is_closed() ? ", closed" : "", p.left.size(),
               p.right.size(), p.blur.size());
-  auto run = [&](const std::function<Status(Document&)>& op, const std::string& label, const std::string& key = "") {
-    if (Status s = session_->author(op, label, key); !s) say_error(s.error().message);
-    image_dirty_ = true;
+  // What a widget asks for runs after the panel is drawn: an edit replaces the document, and
+  // `p` (and every reference into it) with it.
+  std::function<void()> action;
+  auto run = [&](std::function<Status(Document&)> op, std::string label, std::string key = "") {
+    action = [this, op = std::move(op), label = std::move(label), key = std::move(key)] {
+      if (Status s = session_->author(op, label, key); !s) say_error(s.error().message);
+      image_dirty_ = true;
+    };
   };
-  if (ImGui::SmallButton("Reverse")) run([&](Document& d) { return reverse_path(d, path); }, "reverse path");
+  if (ImGui::SmallButton("Reverse")) run([path](Document& d) { return reverse_path(d, path); }, "reverse path");
   ImGui::SameLine();
-  if (ImGui::SmallButton("Duplicate")) {
-    int made = -1;
-    run(
-        [&](Document& d) -> Status {
-          Result<int> c = duplicate_path(d, path, {10, 10});
-          if (!c) return c.error();
-          made = *c;
-          return {};
-        },
-        "duplicate path");
-    if (made >= 0) session_->set_selection({made});
-  }
+  if (ImGui::SmallButton("Duplicate"))
+    action = [this, path] {
+      int made = -1;
+      const Status st = session_->author(
+          [&](Document& d) -> Status {
+            Result<int> c = duplicate_path(d, path, {10, 10});
+            if (!c) return c.error();
+            made = *c;
+            return {};
+          },
+          "duplicate path");
+      if (!st) say_error(st.error().message);
+      if (made >= 0) session_->set_selection({made});
+      image_dirty_ = true;
+    };
   ImGui::SameLine();
   if (ImGui::SmallButton("Delete path")) {
-    run([&](Document& d) { return delete_path(d, path); }, "delete path");
+    run([path](Document& d) { return delete_path(d, path); }, "delete path");
     selected_stop_ = StopRef{};
-    ImGui::End();
-    return;
   }
   ImGui::SameLine();
   if (ImGui::SmallButton(eyedropper_ ? "Pick: click the image" : "Eyedropper (I)")) eyedropper_ = !eyedropper_;
@@ -378,18 +384,18 @@ void EditorApp::draw_path_panel(int window_w) {
       ImGui::SameLine();
       if (ImGui::ColorEdit3("##c", c, ImGuiColorEditFlags_NoInputs)) {
         const Rgb to{std::round(c[0] * 255.0), std::round(c[1] * 255.0), std::round(c[2] * 255.0)};
-        run([&](Document& d) { return set_color_stop(d, path, sd, k, to); }, "stop colour", "colour " + gesture);
+        run([=](Document& d) { return set_color_stop(d, path, sd, k, to); }, "stop colour", "colour " + gesture);
       }
       ImGui::SameLine();
       ImGui::SetNextItemWidth(140);
       float u = float(s.u);
       if (ImGui::DragFloat("u##u", &u, 0.005f, 0.0f, float(m), "%.3f")) {
         const double to = std::clamp(double(u), 0.0, double(m));
-        run([&](Document& d) { return status_of(move_color_stop(d, path, sd, k, to)); }, "move stop", "u " + gesture);
+        run([=](Document& d) { return status_of(move_color_stop(d, path, sd, k, to)); }, "move stop", "u " + gesture);
       }
       ImGui::SameLine();
       if (ImGui::SmallButton("x")) {
-        run([&](Document& d) { return delete_color_stop(d, path, sd, k); }, "delete stop");
+        run([=](Document& d) { return delete_color_stop(d, path, sd, k); }, "delete stop");
         selected_stop_ = StopRef{};
       }
       ImGui::PopID();
@@ -399,16 +405,21 @@ void EditorApp::draw_path_panel(int window_w) {
       // At the middle of the path, the colour there (the picture does not change until edited).
       const double u = m / 2.0;
       const Rgb c = left ? p.left_color(u) : p.right_color(u);
-      int made = -1;
-      run(
-          [&](Document& d) -> Status {
-            Result<int> r = add_color_stop(d, path, sd, u, c);
-            if (!r) return r.error();
-            made = *r;
-            return {};
-          },
-          "add stop");
-      if (made >= 0) selected_stop_ = StopRef{path, left ? StopRef::kLeft : StopRef::kRight, made};
+      const StopRef::Kind kind = left ? StopRef::kLeft : StopRef::kRight;
+      action = [this, path, sd, u, c, kind] {
+        int made = -1;
+        const Status st = session_->author(
+            [&](Document& d) -> Status {
+              Result<int> r = add_color_stop(d, path, sd, u, c);
+              if (!r) return r.error();
+              made = *r;
+              return {};
+            },
+            "add stop");
+        if (!st) say_error(st.error().message);
+        if (made >= 0) selected_stop_ = StopRef{path, kind, made};
+        image_dirty_ = true;
+      };
     }
     ImGui::PopID();
   }
@@ -421,21 +432,24 @@ void EditorApp::draw_path_panel(int window_w) {
     ImGui::SetNextItemWidth(110);
     if (ImGui::DragFloat("sigma", &sigma, 0.05f, 0.0f, 200.0f, "%.2f")) {
       const double to = std::max(0.0, double(sigma));
-      run([&](Document& d) { return set_blur_stop(d, path, k, to); }, "blur", "sigma " + gesture);
+      run([=](Document& d) { return set_blur_stop(d, path, k, to); }, "blur", "sigma " + gesture);
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
     if (ImGui::DragFloat("u", &u, 0.005f, 0.0f, float(m), "%.3f")) {
       const double to = std::clamp(double(u), 0.0, double(m));
-      run([&](Document& d) { return status_of(move_blur_stop(d, path, k, to)); }, "move blur stop", "bu " + gesture);
+      run([=](Document& d) { return status_of(move_blur_stop(d, path, k, to)); }, "move blur stop", "bu " + gesture);
     }
     ImGui::SameLine();
-    if (ImGui::SmallButton("x")) run([&](Document& d) { return delete_blur_stop(d, path, k); }, "delete blur stop");
+    if (ImGui::SmallButton("x")) run([=](Document& d) { return delete_blur_stop(d, path, k); }, "delete blur stop");
     ImGui::PopID();
   }
-  if (ImGui::SmallButton("Add a blur stop"))
-    run([&](Document& d) { return status_of(add_blur_stop(d, path, m / 2.0, p.blur_at(m / 2.0))); }, "add blur stop");
+  if (ImGui::SmallButton("Add a blur stop")) {
+    const double sigma = p.blur_at(m / 2.0);
+    run([=](Document& d) { return status_of(add_blur_stop(d, path, m / 2.0, sigma)); }, "add blur stop");
+  }
   ImGui::End();
+  if (action) action();
 }
 
 }  // namespace dcshape::editor

@@ -423,7 +423,8 @@ TEST_F(EditorReplay, TenThousandRandomEventsLeaveAReadableDocument) {
   auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   auto pick = [&](int n) { return int(rng() % unsigned(n)); };
   static const char* keys[] = {"H", "G", "L", "A", "B", "F", "1", "P", "C", "J", "T", "W", "O", "N", "M",
-                               "Escape", "Delete", "Backspace", "Enter", "Space", "F1", "R", "D", "X"};
+                               "Escape", "Delete", "Backspace", "Enter", "Space", "F1", "R", "D", "X",
+                               "S", "I", "K", "Right", "Left"};
   static const char* ctrl_keys[] = {"Z", "Y", "S", "O", "Z"};
   std::vector<ReplayEvent> ev;
   int frame = 2;
