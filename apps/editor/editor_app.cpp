@@ -91,6 +91,7 @@ Status EditorApp::open(const std::string& path) {
   playing_ = false;
   scrubbing_ = false;
   selected_stop_ = {};
+  join_from_.reset();
   dragging_stop_ = eyedropper_ = pen_dragging_ = false;
   pen_anchor_.clear();
   pen_in_.clear();
@@ -406,6 +407,7 @@ void EditorApp::frame(int window_w, int window_h) {
   }
   draw_overlays();
   draw_path_panel(window_w);
+  draw_path_context_menu();
   draw_timeline(window_w, window_h);
   draw_status(window_w, window_h);
   if (show_help_) draw_help();

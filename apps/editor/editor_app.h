@@ -128,6 +128,12 @@ class EditorApp {
   void pen_tool_input(Vec2 cm);
   void draw_author_overlay(ImDrawList* dl);
   void draw_path_panel(int window_w);
+  // Right-click on a curve in the select tool: split the segment there, delete the joint there,
+  // join this end to another (the next click on an end), reverse, duplicate, delete.
+  bool path_context_input(Vec2 cm);  // true: the click was the menu's or the join's
+  void draw_path_context_menu();
+  Pick context_pick_;
+  std::optional<PathEnd> join_from_;  // an end waiting for the end to join it to
   StopRef selected_stop_;
   bool dragging_stop_ = false, eyedropper_ = false;
   int stop_gesture_ = 0, panel_gesture_ = 0;

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "dcshape/model/path_ops.h"
+#include "dcshape/model/segment_split.h"
 #include "editor_app.h"
 #include "editor_common.h"
 
@@ -312,6 +313,110 @@ void EditorApp::draw_author_overlay(ImDrawList* dl) {
     dl->AddRectFilled(ImVec2(at.x - 3.5f, at.y - 3.5f), ImVec2(at.x + 3.5f, at.y + 3.5f), IM_COL32(240, 240, 240, 255));
     dl->AddRect(ImVec2(at.x - 3.5f, at.y - 3.5f), ImVec2(at.x + 3.5f, at.y + 3.5f),
                 sel ? IM_COL32(255, 210, 70, 255) : IM_COL32(20, 20, 20, 255));
+  }
+}
+
+// --- The path menu (right-click in the select tool) and joining ends.
+
+bool EditorApp::path_context_input(Vec2 cm) {
+  if (join_from_ && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+    join_from_.reset();
+    say("join cancelled");
+    return true;
+  }
+  if (!canvas_mouse_) return false;
+  if (join_from_ && ImGui::IsMouseClicked(0)) {
+    const Pick p = session_->pick(cm);
+    const PathEnd from = *join_from_;
+    join_from_.reset();
+    const Document& d = session_->document();
+    if (!p.found() || !p.is_endpoint() || p.path < 0 ||
+        (p.point != 0 && p.point != int(d.paths[std::size_t(p.path)].points.size()) - 1)) {
+      say_error("join: click a path's end (a square), not the middle of a curve; the join was cancelled");
+      return true;
+    }
+    const PathEnd to{p.path, p.point != 0};
+    const Status st = session_->author([&](Document& doc) { return join_ends(doc, from, to); }, "join ends");
+    if (!st) say_error(st.error().message);
+    else say("joined path " + std::to_string(to.path) + "'s " + (to.at_end ? "end" : "start") + " to path " +
+             std::to_string(from.path) + "'s " + (from.at_end ? "end" : "start"));
+    image_dirty_ = true;
+    return true;
+  }
+  if (ImGui::IsMouseClicked(1)) {
+    context_pick_ = session_->pick(cm);
+    if (!context_pick_.found()) return false;
+    session_->set_selection({context_pick_.path});
+    ImGui::OpenPopup("path menu");
+    return true;
+  }
+  return false;
+}
+
+void EditorApp::draw_path_context_menu() {
+  if (!ImGui::BeginPopup("path menu")) return;
+  const Pick pk = context_pick_;
+  const Document& d = session_->document();
+  if (pk.path < 0 || pk.path >= int(d.paths.size())) {
+    ImGui::EndPopup();
+    return;
+  }
+  const int last = int(d.paths[std::size_t(pk.path)].points.size()) - 1;
+  const bool end = pk.is_endpoint() && (pk.point == 0 || pk.point == last);
+  const bool joint = pk.kind == PickKind::kJoint && pk.point > 0 && pk.point < last;
+  const bool inside = !pk.is_endpoint() && pk.t > 1e-3 && pk.t < 1 - 1e-3;
+  ImGui::Text("path %d, %s", pk.path, std::string(to_string(pk.kind)).c_str());
+  ImGui::Separator();
+  std::function<void()> action;
+  if (ImGui::MenuItem("Split the segment here", nullptr, false, inside))
+    action = [this, pk] {
+      const Status st = session_->author([&](Document& doc) { return split_segment(doc, pk.path, pk.segment, pk.t); },
+                                         "split segment");
+      if (!st) say_error(st.error().message);
+    };
+  if (ImGui::MenuItem("Delete this joint (merge its two segments)", nullptr, false, joint))
+    action = [this, pk] {
+      double err = 0;
+      const Status st = session_->author(
+          [&](Document& doc) -> Status {
+            Result<double> e = merge_joint(doc, pk.path, pk.point / 3);
+            if (!e) return e.error();
+            err = *e;
+            return {};
+          },
+          "delete joint");
+      if (!st) return say_error(st.error().message);
+      char text[96];
+      std::snprintf(text, sizeof text, "merged the joint: the least-squares fit is within %.2f px of the two segments", err);
+      say(text);
+    };
+  if (ImGui::MenuItem("Join this end to another end...", nullptr, false, end)) {
+    join_from_ = PathEnd{pk.path, pk.point != 0};
+    say("join: click the end to join to this one (it moves here); Escape cancels");
+  }
+  ImGui::Separator();
+  if (ImGui::MenuItem("Reverse the path"))
+    action = [this, pk] {
+      if (Status st = session_->author([&](Document& doc) { return reverse_path(doc, pk.path); }, "reverse path"); !st)
+        say_error(st.error().message);
+    };
+  if (ImGui::MenuItem("Duplicate the path"))
+    action = [this, pk] {
+      if (Status st = session_->author([&](Document& doc) { return status_of(duplicate_path(doc, pk.path, {10, 10})); },
+                                       "duplicate path");
+          !st)
+        say_error(st.error().message);
+    };
+  if (ImGui::MenuItem("Delete the path"))
+    action = [this, pk] {
+      if (Status st = session_->author([&](Document& doc) { return delete_path(doc, pk.path); }, "delete path"); !st)
+        say_error(st.error().message);
+      selected_stop_ = {};
+    };
+  ImGui::EndPopup();
+  if (action) {
+    action();
+    image_dirty_ = true;
   }
 }
 

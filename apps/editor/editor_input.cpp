@@ -192,7 +192,7 @@ void EditorApp::handle_canvas_input() {
   }
   if (tool_ == Tool::kSelect) {
     hover_ = Pick{};
-    if (stop_marker_input(cm)) return;
+    if (path_context_input(cm) || stop_marker_input(cm)) return;
     select_tool_input(cm);
     return;
   }

@@ -287,6 +287,7 @@ void EditorApp::draw_help() {
       {"Backspace / Escape (pen)", "remove the last point / cancel the path"},
       {"stop markers (one path selected)", "colour stops beside the curve, blur stops on it: click to select, drag along"},
       {"I", "eyedropper: the next click on the image gives its colour to the selected colour stop"},
+      {"right-click a curve (select tool)", "split here, delete the joint, join this end to another, reverse, duplicate, delete"},
       {"Shift+B", "bind the selection only: the other paths stay exactly where they are (Select menu: groups, every path)"},
       {"B", "bind now (the handle and cage tools bind by themselves when needed)"},
       {"wheel, + / -", "zoom about the cursor (+ and - by 2×); the image is rendered at the zoom, 1/16× to 64×"},

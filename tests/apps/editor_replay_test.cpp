@@ -713,3 +713,80 @@ TEST_F(EditorReplay, PenDrawsAClosedPathAndTheEyedropperColoursBothSides) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// The path menu by replay (right-click in the select tool): split the disc's top-right segment
+// at the click, undo and redo it, then delete the joint the split made (a least-squares merge
+// of two halves of one cubic: the curve comes back) and save. Menu items are clicked where the
+// menu draws them: below the click, 17 px apart (the default font).
+TEST_F(EditorReplay, PathMenuSplitsAndMergesWithUndo) {
+  const std::string draw = std::string(DCSHAPE_DATA_DIR) + "/examples/ops/draw.json";
+  ASSERT_EQ(testing::run_cli("new -o '" + (dir_ / "new.xml").string() + "'").status, 0);
+  ASSERT_EQ(testing::run_cli("apply '" + (dir_ / "new.xml").string() + "' --ops '" + draw + "' -o '" +
+                             (dir_ / "d.xml").string() + "'")
+                .status,
+            0);
+  Result<LoadedDocument> before = load_document((dir_ / "d.xml").string());
+  ASSERT_TRUE(before.ok());
+  // At 100 % in a 1000 × 700 window the 512² canvas starts at window (244, 94).
+  const Vec2 origin{244, 94};
+  const Vec2 at = Vec2{190, 210} + Vec2{110 * std::cos(-M_PI / 4), 110 * std::sin(-M_PI / 4)};  // on the disc
+  auto window = [&](Vec2 c) { return origin + c; };
+  auto item = [&](Vec2 c, int i) { return window(c) + Vec2{50, 36 + 17.0 * i}; };
+  std::vector<ReplayEvent> ev;
+  auto pos = [](int frame, ReplayEvent::Type type, Vec2 p, int button = 0) {
+    ReplayEvent e;
+    e.frame = frame;
+    e.type = type;
+    e.has_pos = true;
+    e.pos = p;
+    e.button = button;
+    return e;
+  };
+  ev.push_back(key_at(1, "1"));
+  ev.push_back(key_at(3, "S"));
+  int f = 5;
+  auto right_click_then_item = [&](Vec2 c, int i) {
+    ev.push_back(pos(f, ReplayEvent::Type::kMouseMove, window(c)));
+    ev.push_back(pos(f + 1, ReplayEvent::Type::kMouseDown, window(c), 1));
+    ev.push_back(pos(f + 2, ReplayEvent::Type::kMouseUp, window(c), 1));
+    ev.push_back(pos(f + 5, ReplayEvent::Type::kMouseMove, item(c, i)));
+    ev.push_back(pos(f + 6, ReplayEvent::Type::kMouseDown, item(c, i)));
+    ev.push_back(pos(f + 7, ReplayEvent::Type::kMouseUp, item(c, i)));
+    f += 10;
+  };
+  right_click_then_item(at, 0);  // Split the segment here
+  ev.push_back(key_at(f, "Z", true));
+  ReplayEvent redo = key_at(f + 2, "Z", true);
+  redo.shift = true;
+  ev.push_back(redo);
+  f += 4;
+  ev.push_back(key_at(f, "S", true));  // saved with the split
+  f += 2;
+  const std::string replay1 = write_events(dir_ / "split.json", ev);
+  ASSERT_EQ(run_editor(replay1, "", "d.xml"), 0) << slurp((dir_ / "err.txt").string());
+  Result<LoadedDocument> split = load_document((dir_ / "d.xml").string());
+  ASSERT_TRUE(split.ok());
+  ASSERT_EQ(split->document.paths[0].segment_count(), 5) << "the split (redone after its undo) was saved";
+  // The joint the split made: the point nearest the click, now a joint of path 0.
+  const Vec2 joint = split->document.paths[0].points[12];
+  EXPECT_LT(distance(joint, at), 1.0);
+  ev.clear();
+  ev.push_back(key_at(1, "1"));
+  ev.push_back(key_at(3, "S"));
+  f = 5;
+  right_click_then_item(joint, 1);  // Delete this joint
+  ev.push_back(key_at(f, "S", true));
+  ASSERT_EQ(run_editor(write_events(dir_ / "merge.json", ev), "", "d.xml"), 0) << slurp((dir_ / "err.txt").string());
+  Result<LoadedDocument> merged = load_document((dir_ / "d.xml").string());
+  ASSERT_TRUE(merged.ok());
+  const Path& a = merged->document.paths[0];
+  const Path& b = before->document.paths[0];
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_LT(distance(a.points[i], b.points[i]), 1e-4) << i;
+}
+
+}  // namespace
+}  // namespace dcshape
