@@ -189,6 +189,12 @@ TEST(PathOps, DuplicateCopiesStopsAndJointsMeetingNothing) {
   EXPECT_EQ(b.left, a.left);
   EXPECT_EQ(b.blur, a.blur);
   EXPECT_EQ(d.junctions->junctions.size(), 2u);
+  // The closed triangle's copy is closed too: its own ends meet.
+  Result<int> t = duplicate_path(d, 2, {100, 0});
+  ASSERT_TRUE(t);
+  expect_valid(d);
+  ASSERT_EQ(d.junctions->junctions.size(), 3u);
+  EXPECT_EQ(d.junctions->junctions.back().ends, (std::vector<PathEnd>{{*t, false}, {*t, true}}));
 }
 
 TEST(PathOps, StopsStaySortedAndBadOnesAreRefused) {

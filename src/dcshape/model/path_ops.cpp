@@ -210,6 +210,15 @@ Result<int> duplicate_path(Document& doc, int path, Vec2 offset) {
     for (const Joint& j : doc.junctions->joints)
       if (j.path == path) added.push_back(Joint{index, j.index, j.smooth});
     doc.junctions->joints.insert(doc.junctions->joints.end(), added.begin(), added.end());
+    // A closed path (its two ends meeting each other only) stays closed in the copy.
+    std::vector<JunctionStructure::Meeting> closed;
+    for (const JunctionStructure::Meeting& m : doc.junctions->junctions)
+      if (m.ends.size() == 2 && m.ends[0] == PathEnd{path, false} && m.ends[1] == PathEnd{path, true}) {
+        JunctionStructure::Meeting c = m;
+        c.ends = {PathEnd{index, false}, PathEnd{index, true}};
+        closed.push_back(c);
+      }
+    doc.junctions->junctions.insert(doc.junctions->junctions.end(), closed.begin(), closed.end());
   }
   doc.paths.push_back(std::move(copy));
   return index;

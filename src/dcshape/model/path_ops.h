@@ -45,7 +45,8 @@ Status delete_path(Document& doc, int path);
 Status reverse_path(Document& doc, int path);
 
 /// Appends a copy of path `path` moved by `offset` (pixels), with its stops, groups and joints'
-/// smoothness; the copy meets nothing. Returns its index.
+/// smoothness; the copy meets no other path (a closed path's copy is closed: its ends meet each
+/// other as the original's do). Returns its index.
 Result<int> duplicate_path(Document& doc, int path, Vec2 offset = {});
 
 /// Removes the joint between segments `joint` − 1 and `joint` of path `path` (1 ≤ joint < m):
