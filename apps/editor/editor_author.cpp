@@ -390,6 +390,36 @@ void EditorApp::draw_path_context_menu() {
       std::snprintf(text, sizeof text, "merged the joint: the least-squares fit is within %.2f px of the two segments", err);
       say(text);
     };
+  // Stops at the click: the colour (or σ) there, so the picture does not change until edited.
+  const double u_here = pk.segment + pk.t;
+  const bool on_curve = pk.segment >= 0;
+  if (ImGui::MenuItem("Add colour stops here (left and right)", nullptr, false, on_curve))
+    action = [this, pk, u_here] {
+      int made = -1;
+      const Status st = session_->author(
+          [&](Document& doc) -> Status {
+            const Path& p = doc.paths[std::size_t(pk.path)];
+            const Rgb l = p.left_color(u_here), r = p.right_color(u_here);
+            Result<int> a = add_color_stop(doc, pk.path, Side::kLeft, u_here, l);
+            if (!a) return a.error();
+            made = *a;
+            return status_of(add_color_stop(doc, pk.path, Side::kRight, u_here, r));
+          },
+          "add stops");
+      if (!st) return say_error(st.error().message);
+      selected_stop_ = StopRef{pk.path, StopRef::kLeft, made};
+      say("added a stop on each side at u = " + std::to_string(u_here).substr(0, 5) + "; I picks a colour for the left one");
+    };
+  if (ImGui::MenuItem("Add a blur stop here", nullptr, false, on_curve))
+    action = [this, pk, u_here] {
+      const Status st = session_->author(
+          [&](Document& doc) {
+            const double sigma = doc.paths[std::size_t(pk.path)].blur_at(u_here);
+            return status_of(add_blur_stop(doc, pk.path, u_here, sigma));
+          },
+          "add blur stop");
+      if (!st) say_error(st.error().message);
+    };
   if (ImGui::MenuItem("Join this end to another end...", nullptr, false, end)) {
     join_from_ = PathEnd{pk.path, pk.point != 0};
     say("join: click the end to join to this one (it moves here); Escape cancels");

@@ -58,6 +58,11 @@ TEST_F(CliAuthor, DrawOnANewDocumentRendersEachSidesColour) {
   ASSERT_TRUE(dcshape::apply_ops(doc, *ops, "draw.json").ok());
   ASSERT_TRUE(dcshape::save_document(doc, at("library.xml")));
   EXPECT_EQ(file_bytes(at("drawn.xml")), file_bytes(at("library.xml")));
+  // Read back, the file is the document the ops made: paths, stops, junctions.
+  dcshape::Result<dcshape::LoadedDocument> back = dcshape::load_document(at("drawn.xml"));
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back->document.paths, doc.paths);
+  EXPECT_EQ(back->document.junctions, doc.junctions);
 
   // Rendered: inside the disc its inside colour (#f04a1c), outside it the pale blue (#bcd8ee),
   // inside the recoloured drop its purple (#9b3cff), each within 2/255.
