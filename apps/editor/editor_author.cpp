@@ -457,8 +457,8 @@ void EditorApp::draw_path_panel(int window_w) {
   if (path < 0) return;
   const Path& p = session_->document().paths[std::size_t(path)];
   const int m = p.segment_count();
-  ImGui::SetNextWindowPos(ImVec2(float(window_w) - 330, 30), ImGuiCond_Appearing);
-  ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_Appearing);
+  ImGui::SetNextWindowPos(ImVec2(float(window_w) - 380, 30), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(370, 0), ImGuiCond_Appearing);
   char title[64];
   std::snprintf(title, sizeof title, "Path %d###path panel", path);
   if (!ImGui::Begin(title, nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing)) {

@@ -668,7 +668,7 @@ TEST_F(EditorReplay, PenDrawsAClosedPathAndTheEyedropperColoursBothSides) {
     f += 4;
   }
   ev.push_back(key_at(f, "I"));
-  click_at(ev, f + 2, {395, 160});  // the first drop: yellow, to the left (outside) stop
+  click_at(ev, f + 2, {370, 190});  // the first drop (below the Path panel): yellow, to the left (outside) stop
   f += 8;
   ev.push_back(key_at(f, "S"));
   click_at(ev, f + 2, {30, 40});  // the right stop's marker: 10 px to the right of the path's start
