@@ -134,6 +134,7 @@ class EditorApp {
   void draw_path_context_menu();
   Pick context_pick_;
   std::optional<PathEnd> join_from_;  // an end waiting for the end to join it to
+  std::uint64_t join_generation_ = 0;  // the session's generation when it began
   StopRef selected_stop_;
   bool dragging_stop_ = false, eyedropper_ = false;
   int stop_gesture_ = 0, panel_gesture_ = 0;

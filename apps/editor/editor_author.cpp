@@ -236,14 +236,16 @@ void EditorApp::pen_tool_input(Vec2 cm) {
     pen_out_.pop_back();
     return;
   }
-  if (canvas_mouse_ && ImGui::IsMouseDoubleClicked(0) && pen_anchor_.size() >= 2) {
-    // The double click's first click put a point; its second ends the path there.
-    if (distance(pen_anchor_.back(), pen_anchor_[pen_anchor_.size() - 2]) * view_.zoom <= 4.0) {
+  if (canvas_mouse_ && ImGui::IsMouseDoubleClicked(0)) {
+    // The double click's first click put a point (or closed the path); its second ends the path
+    // there, and adds no point of its own.
+    if (pen_anchor_.size() >= 2 && distance(pen_anchor_.back(), pen_anchor_[pen_anchor_.size() - 2]) * view_.zoom <= 4.0) {
       pen_anchor_.pop_back();
       pen_in_.pop_back();
       pen_out_.pop_back();
     }
-    return finish_pen(false);
+    if (pen_anchor_.size() >= 2) return finish_pen(false);
+    return;
   }
   if (canvas_mouse_ && ImGui::IsMouseClicked(0)) {
     if (pen_anchor_.size() >= 2 && distance(cm, pen_anchor_[0]) * view_.zoom <= 8.0) return finish_pen(true);
@@ -319,6 +321,8 @@ void EditorApp::draw_author_overlay(ImDrawList* dl) {
 // --- The path menu (right-click in the select tool) and joining ends.
 
 bool EditorApp::path_context_input(Vec2 cm) {
+  // An end waiting to be joined is forgotten when anything changed since (an undo renumbers).
+  if (join_from_ && session_->generation() != join_generation_) join_from_.reset();
   if (join_from_ && ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
     join_from_.reset();
     say("join cancelled");
@@ -422,6 +426,7 @@ void EditorApp::draw_path_context_menu() {
     };
   if (ImGui::MenuItem("Join this end to another end...", nullptr, false, end)) {
     join_from_ = PathEnd{pk.path, pk.point != 0};
+    join_generation_ = session_->generation();
     say("join: click the end to join to this one (it moves here); Escape cancels");
   }
   ImGui::Separator();
@@ -525,7 +530,11 @@ void EditorApp::draw_path_panel(int window_w) {
       ImGui::SetNextItemWidth(140);
       float u = float(s.u);
       if (ImGui::DragFloat("u##u", &u, 0.005f, 0.0f, float(m), "%.3f")) {
-        const double to = std::clamp(double(u), 0.0, double(m));
+        // Between its neighbours: the list's order (and so which stop this slider moves) holds;
+        // the canvas drag takes a stop past others.
+        const double lo = k > 0 ? stops[std::size_t(k - 1)].u : 0.0;
+        const double hi = k + 1 < int(stops.size()) ? stops[std::size_t(k + 1)].u : double(m);
+        const double to = std::clamp(double(u), lo, hi);
         run([=](Document& d) { return status_of(move_color_stop(d, path, sd, k, to)); }, "move stop", "u " + gesture);
       }
       ImGui::SameLine();
@@ -572,7 +581,9 @@ void EditorApp::draw_path_panel(int window_w) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
     if (ImGui::DragFloat("u", &u, 0.005f, 0.0f, float(m), "%.3f")) {
-      const double to = std::clamp(double(u), 0.0, double(m));
+      const double lo = k > 0 ? p.blur[std::size_t(k - 1)].u : 0.0;
+      const double hi = k + 1 < int(p.blur.size()) ? p.blur[std::size_t(k + 1)].u : double(m);
+      const double to = std::clamp(double(u), lo, hi);
       run([=](Document& d) { return status_of(move_blur_stop(d, path, k, to)); }, "move blur stop", "bu " + gesture);
     }
     ImGui::SameLine();

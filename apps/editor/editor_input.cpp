@@ -175,6 +175,7 @@ void EditorApp::handle_canvas_input() {
     eyedropper_input(cm);
     return;
   }
+  if (tool_ != Tool::kSelect) join_from_.reset();     // a join waiting for its end ends with its tool
   if (tool_ != Tool::kPen && !pen_anchor_.empty()) {  // a path being drawn ends with its tool
     pen_anchor_.clear();
     pen_in_.clear();

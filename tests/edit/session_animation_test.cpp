@@ -263,10 +263,19 @@ TEST(SessionAnimation, LoadedAnimationPosesOnceItsRigIsBound) {
 }  // namespace
 }  // namespace dcshape
 
+#include "dcshape/model/junctions.h"
 #include "dcshape/model/path_ops.h"
+#include "dcshape/model/segment_split.h"
 
 namespace dcshape {
 namespace {
+
+// Merges joint 1 of the path split just before (path 0, now two segments at least).
+Status status_of_merge(Document& d) {
+  Result<double> e = merge_joint(d, 0, 1);
+  if (!e) return e.error();
+  return {};
+}
 
 // author(): path edits as steps — added paths undone bit for bit, merged colour drags one step,
 // the binding made again on the new shape, the region cleared when paths come or go.
@@ -310,6 +319,36 @@ TEST(SessionAuthoring, EditsOfThePathsAreStepsAndMergeByKey) {
   ASSERT_TRUE(s.undo());
   EXPECT_EQ(s.region(), (Selection{0, 1, 2}));
   EXPECT_EQ(s.document(), original);
+  // Ops that change the junctions (split, merge, reverse) are undone with them: the structure
+  // fits the paths again, and the document is the original's, junctions included.
+  ASSERT_TRUE(s.author([](Document& d) { return split_segment(d, 0, 0, 0.5); }, "split"));
+  ASSERT_TRUE(s.author([](Document& d) { return reverse_path(d, 3); }, "reverse"));
+  ASSERT_TRUE(s.author([](Document& d) { return status_of_merge(d); }, "merge"));
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.document(), original);
+  ASSERT_TRUE(check_structure(s.document(), *s.document().junctions, 0.51));  // poivron: ends within 0.5 px
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(s.redo());
+  ASSERT_TRUE(check_structure(s.document(), *s.document().junctions, 0.51));  // poivron: ends within 0.5 px
+  // A colour edit keeps the binding (nothing of the shape changed).
+  s.start_bind();
+  s.wait_for_bind();
+  ASSERT_EQ(s.bind_state(), BindState::kReady);
+  ASSERT_TRUE(s.author([](Document& d) { return set_color_stop(d, 0, Side::kLeft, 0, {1, 2, 3}); }, "colour"));
+  EXPECT_EQ(s.bind_state(), BindState::kReady);
+}
+
+TEST(SessionAuthoring, AnEditWhileScrubbedStartsFromTheCommittedPose) {
+  auto s = bound_poivron();
+  ASSERT_TRUE(s->new_animation(24, 2));
+  drag(*s, 0, {200, 150});
+  ASSERT_TRUE(s->set_key(1.0));
+  ASSERT_TRUE(s->set_time(0.5));
+  const Document half = s->document();
+  ASSERT_TRUE(s->author([](Document& d) { return delete_path(d, 2); }, "delete path"));
+  ASSERT_TRUE(s->undo());
+  EXPECT_EQ(s->document(), half);  // the pose was a step of its own
+  ASSERT_TRUE(s->redo());
+  EXPECT_EQ(s->document().paths.size(), half.paths.size() - 1);
 }
 
 }  // namespace

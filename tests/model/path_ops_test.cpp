@@ -131,6 +131,32 @@ TEST(PathOps, SplitThenMergeGivesTheCurveBack) {
   EXPECT_FALSE(merge_joint(d, 0, 2));
 }
 
+TEST(PathOps, MergeKeepsTheTangentsAtTheSpansEnds) {
+  // A smooth closed 4-segment circle: merging joint 2 leaves joint 1 and joint 3 (now 2) smooth
+  // (their handles opposite), and the tangents there point where they pointed.
+  const double k = 0.5523, r = 100;
+  Document d;
+  d.width = d.height = 300;
+  Path c;
+  c.points = {{250, 150}, {250, 150 + k * r}, {150 + k * r, 250}, {150, 250}, {150 - k * r, 250}, {50, 150 + k * r},
+              {50, 150},  {50, 150 - k * r},  {150 - k * r, 50},  {150, 50},  {150 + k * r, 50}, {250, 150 - k * r},
+              {250, 150}};
+  c.left = c.right = {{0.0, {1, 2, 3}}};
+  d.paths = {c};
+  d.junctions = structure_of(find_topology(d));
+  const Vec2 before1 = c.points[4] - c.points[3], before3 = c.points[8] - c.points[9];
+  Result<double> err = merge_joint(d, 0, 2);
+  ASSERT_TRUE(err);
+  expect_valid(d);
+  const Path& m = d.paths[0];
+  ASSERT_EQ(m.segment_count(), 3);
+  auto angle = [](Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)), dot(a, b)); };
+  EXPECT_LT(angle(m.points[4] - m.points[3], before1), 1e-9);  // the handle after joint 1
+  EXPECT_LT(angle(m.points[5] - m.points[6], before3), 1e-9);  // the handle before the old joint 3
+  EXPECT_LT(*err, 10.0);  // a half circle as one cubic: a few pixels off
+  EXPECT_GT(*err, 0.1);
+}
+
 TEST(PathOps, JoinMakesAMeetingAndAddPathIsA3mPlus1Path) {
   Document d = scene();
   Result<int> p = add_path(d, {{100, 100}, {110, 90}, {130, 90}, {140, 100}, {150, 110}, {160, 130}, {150, 150}},

@@ -678,14 +678,15 @@ Rig EditorSession::rig() const { return rig_of(handles_, cage_, region_); }
 
 Status EditorSession::author(const std::function<Status(Document&)>& op, const std::string& label,
                              const std::string& merge_key) {
-  cancel_handle_drag();
-  if (local_->dragging()) local_->cancel_drag();
+  // A pose of set_time becomes a step of its own first: the edit starts from a state a step holds.
+  commit_pose();
   Document next = doc_;
   if (Status ok = op(next); !ok) return ok;
   if (next == doc_) return {};
-  const bool merge = !merge_key.empty() && !undo_.empty() && undo_.back().merge_key == merge_key && redo_.empty() &&
-                     !posed_;
-  const bool resized = next.paths.size() != doc_.paths.size();
+  const bool merge = !merge_key.empty() && !undo_.empty() && undo_.back().merge_key == merge_key && redo_.empty();
+  const bool grown = next.paths.size() > doc_.paths.size(), shrunk = next.paths.size() < doc_.paths.size();
+  // The binding still fits when only colours, blur or groups changed: same points, same junctions.
+  const bool same_shape = same_geometry(doc_, next) && doc_.junctions == next.junctions;
   SessionStep s;
   if (merge) {
     s = std::move(undo_.back());
@@ -694,11 +695,14 @@ Status EditorSession::author(const std::function<Status(Document&)>& op, const s
     s = begin_step(label.c_str());
     s.merge_key = merge_key;
   }
-  // What the step restores: the state before (the merged step's first "before").
+  // What the step restores: the state before (a merged step's first "before").
   Document before = merge && s.whole_before ? *s.whole_before : doc_;
   if (merge && !s.whole_before)
     for (const PathChange& c : s.paths.changes) before.paths[std::size_t(c.path)] = c.before;
-  const bool whole = resized || (merge && s.whole_before) || before.paths.size() != next.paths.size();
+  // Per-path changes cannot say that paths came or went, or that the junctions changed (a split,
+  // a merge, a reversal, a join): those steps hold the whole document.
+  const bool whole = (merge && s.whole_before) || before.paths.size() != next.paths.size() ||
+                     before.junctions != next.junctions;
   if (whole) {
     s.paths = {};
     s.whole_before = std::make_shared<const Document>(before);
@@ -706,22 +710,24 @@ Status EditorSession::author(const std::function<Status(Document&)>& op, const s
   } else {
     s.paths = make_step(before, next, label);
   }
-  if (resized && !region_.empty()) region_.clear();  // its indices no longer name the same paths
-  if (resized) selection_.clear();
+  // Appended paths leave the region's and the selection's indices as they were; after a
+  // deletion they no longer name the same paths.
+  if (shrunk) {
+    region_.clear();
+    selection_.clear();
+  }
+  (void)grown;
   doc_ = std::move(next);
   local_->document_changed();
-  live_ = false;  // the shape changed in a way no binding made
-  if (merge) {
-    s.handles_after = handles_;
-    s.cage_after = cage_;
-    s.region_after = region_;
-    s.id = next_step_id_++;
-    undo_.push_back(std::move(s));
-    ++generation_;
+  if (!same_shape) live_ = false;  // the shape changed in a way no binding made
+  s.handles_after = handles_;
+  s.cage_after = cage_;
+  s.region_after = region_;
+  push(std::move(s));
+  if (!same_shape) {
     stale_ = true;
+    bind_error_.clear();
     restart_if_running();
-  } else {
-    commit_step(std::move(s));
   }
   return {};
 }

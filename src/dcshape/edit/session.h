@@ -260,11 +260,13 @@ class EditorSession {
 
   // --- Authoring (model/path_ops.h): any change of the paths themselves.
   /// Runs `op` on a copy of the document and, when it succeeds and changes something, makes the
-  /// copy the document as one step labelled `label` (the binding becomes stale, as after a
-  /// local edit: it is made again on the new shape). With a non-empty `merge_key` equal to the
-  /// last step's, that step grows instead (and nothing can be redone in between). When the
-  /// number of paths changes the region and the selection are cleared (their indices no longer
-  /// name the same paths). Errors: op's (nothing changes).
+  /// copy the document as one step labelled `label`. When points or junctions changed the
+  /// binding becomes stale, as after a local edit (it is made again on the new shape); a change
+  /// of colours or blur alone keeps it. With a non-empty `merge_key` equal to the last step's,
+  /// that step grows instead (and nothing can be redone in between). A step that adds or
+  /// removes paths or changes the junctions holds the whole document. When paths are deleted the
+  /// region and the selection are cleared (their indices no longer name the same paths); added
+  /// paths leave them. A pose of set_time is committed first. Errors: op's (nothing changes).
   Status author(const std::function<Status(Document&)>& op, const std::string& label, const std::string& merge_key = "");
 
   // --- History.

@@ -251,31 +251,72 @@ Result<double> merge_joint(Document& doc, int path, int joint) {
     t[std::size_t(k)] = tau * k / kPerSegment;
     t[std::size_t(kPerSegment + k)] = tau + (1 - tau) * k / kPerSegment;
   }
-  // Least squares for the inner control points with the ends fixed (the 2 × 2 normal
-  // equations), then each sample's parameter moved to its nearest point on the fit (a Newton
-  // step) and fitted again, 12 times (Schneider's reparameterization).
+  // Least squares for the inner control points with the ends fixed and their tangents kept:
+  // p1 = p0 + α1·d0, p2 = p3 + α2·d1 with d0, d1 the directions of the span's outer handles
+  // (so a smooth joint or junction at either end stays smooth), the 2 × 2 normal equations in
+  // α1, α2 (Schneider's fit; where a handle has no length, that point is free), then each
+  // sample's parameter moved to its nearest point on the fit (a Newton step) and fitted again,
+  // 12 times.
   const Vec2 p0 = q.front(), p3 = q.back();
+  const Vec2 h_start = s0.p[1] - s0.p[0], h_end = s1.p[2] - s1.p[3];
+  const bool keep0 = norm(h_start) > 1e-9, keep1 = norm(h_end) > 1e-9;
+  const Vec2 d0 = keep0 ? h_start / norm(h_start) : Vec2{}, d1 = keep1 ? h_end / norm(h_end) : Vec2{};
   Cubic fit{{p0, p0, p3, p3}};
   for (int round = 0; round < 12; ++round) {
-    double a11 = 0, a12 = 0, a22 = 0;
-    Vec2 r1, r2;
+    // Unknowns: α1 (or p1's x, y) and α2 (or p2's x, y); solved as a small dense system.
+    const int n0 = keep0 ? 1 : 2, n1 = keep1 ? 1 : 2, n = n0 + n1;
+    double A[4][4] = {}, r[4] = {};
     for (std::size_t k = 0; k < q.size(); ++k) {
       const double s = t[k], w = 1 - s;
       const double b0 = w * w * w, b1 = 3 * s * w * w, b2 = 3 * s * s * w, b3 = s * s * s;
-      const Vec2 rest = q[k] - p0 * b0 - p3 * b3;
-      a11 += b1 * b1;
-      a12 += b1 * b2;
-      a22 += b2 * b2;
-      r1 += rest * b1;
-      r2 += rest * b2;
+      Vec2 rest = q[k] - p0 * b0 - p3 * b3;
+      if (keep0) rest -= p0 * b1;
+      if (keep1) rest -= p3 * b2;
+      // Columns: each unknown's contribution to the point (a Vec2).
+      Vec2 col[4];
+      int c = 0;
+      if (keep0) col[c++] = d0 * b1;
+      else {
+        col[c++] = {b1, 0};
+        col[c++] = {0, b1};
+      }
+      if (keep1) col[c++] = d1 * b2;
+      else {
+        col[c++] = {b2, 0};
+        col[c++] = {0, b2};
+      }
+      for (int i = 0; i < n; ++i) {
+        r[i] += dot(col[i], rest);
+        for (int j = 0; j < n; ++j) A[i][j] += dot(col[i], col[j]);
+      }
     }
-    const double det = a11 * a22 - a12 * a12;
-    if (!(std::fabs(det) > 1e-12)) return Error{"merge joint: the two segments are degenerate (no fit)"};
-    fit = Cubic{{p0, (r1 * a22 - r2 * a12) / det, (r2 * a11 - r1 * a12) / det, p3}};
+    // Gaussian elimination with partial pivoting (n ≤ 4).
+    double x[4] = {};
+    for (int i = 0; i < n; ++i) {
+      int piv = i;
+      for (int j = i + 1; j < n; ++j)
+        if (std::fabs(A[j][i]) > std::fabs(A[piv][i])) piv = j;
+      if (!(std::fabs(A[piv][i]) > 1e-12)) return Error{"merge joint: the two segments are degenerate (no fit)"};
+      std::swap(A[i], A[piv]);
+      std::swap(r[i], r[piv]);
+      for (int j = i + 1; j < n; ++j) {
+        const double f = A[j][i] / A[i][i];
+        for (int k2 = i; k2 < n; ++k2) A[j][k2] -= f * A[i][k2];
+        r[j] -= f * r[i];
+      }
+    }
+    for (int i = n - 1; i >= 0; --i) {
+      double v = r[i];
+      for (int j = i + 1; j < n; ++j) v -= A[i][j] * x[j];
+      x[i] = v / A[i][i];
+    }
+    const Vec2 p1 = keep0 ? p0 + d0 * x[0] : Vec2{x[0], x[1]};
+    const Vec2 p2 = keep1 ? p3 + d1 * x[n0] : Vec2{x[n0], x[n0 + 1]};
+    fit = Cubic{{p0, p1, p2, p3}};
     for (std::size_t k = 1; k + 1 < q.size(); ++k) {
-      const Vec2 d = fit.eval(t[k]) - q[k], d1 = fit.derivative(t[k]), d2 = fit.second_derivative(t[k]);
-      const double den = dot(d1, d1) + dot(d, d2);
-      if (den > 1e-12) t[k] = std::clamp(t[k] - dot(d, d1) / den, 0.0, 1.0);
+      const Vec2 d = fit.eval(t[k]) - q[k], e1 = fit.derivative(t[k]), e2 = fit.second_derivative(t[k]);
+      const double den = dot(e1, e1) + dot(d, e2);
+      if (den > 1e-12) t[k] = std::clamp(t[k] - dot(d, e1) / den, 0.0, 1.0);
     }
   }
   const Vec2 p1 = fit.p[1], p2 = fit.p[2];

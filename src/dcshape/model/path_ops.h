@@ -50,10 +50,12 @@ Status reverse_path(Document& doc, int path);
 Result<int> duplicate_path(Document& doc, int path, Vec2 offset = {});
 
 /// Removes the joint between segments `joint` − 1 and `joint` of path `path` (1 ≤ joint < m):
-/// the two segments become one cubic with the same end points whose inner control points are
-/// the least-squares fit (chord-length parameters) of 32 samples of each; positions along the
-/// path are remapped so that the joint's stops land where the fit's parameter puts it. Returns
-/// the fit's largest distance from the samples, pixels (what the merge changed of the curve).
+/// the two segments become one cubic with the same end points and the same tangent directions
+/// there (the span's outer handles: a smooth joint or junction at either end stays smooth),
+/// whose handle lengths are the least-squares fit of 32 samples of each segment (parameters
+/// refined by Newton steps; exact for two halves of one cubic); positions along the path are
+/// remapped so that the joint's stops land where the fit's parameter puts it. Returns the fit's
+/// largest distance from the samples, pixels (what the merge changed of the curve).
 Result<double> merge_joint(Document& doc, int path, int joint);
 
 /// Joins end `b` to end `a`: b's end point moves onto a's (its neighbouring handle with it),
