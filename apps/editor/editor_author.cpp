@@ -414,6 +414,25 @@ void EditorApp::draw_path_context_menu() {
       selected_stop_ = StopRef{pk.path, StopRef::kLeft, made};
       say("added a stop on each side at u = " + std::to_string(u_here).substr(0, 5) + "; I picks a colour for the left one");
     };
+  for (const StopRef::Kind kind : {StopRef::kLeft, StopRef::kRight})
+    if (ImGui::MenuItem(kind == StopRef::kLeft ? "Add a left colour stop here" : "Add a right colour stop here", nullptr,
+                        false, on_curve))
+      action = [this, pk, u_here, kind] {
+        const Side side = kind == StopRef::kLeft ? Side::kLeft : Side::kRight;
+        int made = -1;
+        const Status st = session_->author(
+            [&](Document& doc) -> Status {
+              const Path& p = doc.paths[std::size_t(pk.path)];
+              Result<int> a = add_color_stop(doc, pk.path, side, u_here,
+                                             side == Side::kLeft ? p.left_color(u_here) : p.right_color(u_here));
+              if (!a) return a.error();
+              made = *a;
+              return {};
+            },
+            "add stop");
+        if (!st) return say_error(st.error().message);
+        selected_stop_ = StopRef{pk.path, kind, made};
+      };
   if (ImGui::MenuItem("Add a blur stop here", nullptr, false, on_curve))
     action = [this, pk, u_here] {
       const Status st = session_->author(
