@@ -45,7 +45,7 @@ TEST(OpsJson, BadFieldsAreRefusedNamingTheOp) {
     Result<std::vector<AuthoringOp>> r = parse_ops(text, "x.json");
     return r.ok() ? std::string("(accepted)") : r.error().message;
   };
-  EXPECT_EQ(error(R"({"version": 2, "ops": []})"), "x.json: version: expected 1");
+  EXPECT_EQ(error(R"({"version": 2, "ops": []})"), "x.json: version: expected 1, found 2");
   EXPECT_EQ(error(R"({"version": 1})"), "x.json: ops: expected a list of ops");
   EXPECT_EQ(error(R"({"version": 1, "ops": [{"op": "split", "path": 0}]})"), "x.json: ops[0] (split).segment: missing");
   EXPECT_NE(error(R"({"version": 1, "ops": [{"op": "split", "path": 0.5, "segment": 0}]})").find("ops[0] (split).path: expected a whole number"),

@@ -48,19 +48,9 @@ Result<HandlePose> handle_pose(const json& h, const std::string& name, const std
 }  // namespace
 
 Result<Animation> parse_animation(const std::string& text, const std::string& name, const std::string& folder) {
-  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos)
-    return Error{name + ": arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (at byte " +
-                 std::to_string(at) + ")"};
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    return Error{name + ": not valid JSON (" + e.what() + ")"};
-  }
-  if (!root.is_object()) return Error{name + ": expected a JSON object"};
-  if (!root.contains("version")) return Error{name + ": version: missing (expected 1)"};
-  if (!root["version"].is_number_integer() || root["version"].get<long long>() != kAnimationVersion)
-    return Error{name + ": version: expected 1, found " + root["version"].dump()};
+  Result<json> parsed = parse_json_object(text, name, kAnimationVersion);
+  if (!parsed) return parsed.error();
+  json& root = *parsed;
   Animation a;
   if (!root.contains("document") || !root["document"].is_string() || root["document"].get<std::string>().empty())
     return field_error(name, "document", "expected the document's file name");

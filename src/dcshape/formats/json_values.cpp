@@ -2,7 +2,27 @@
 
 #include <cmath>
 
+#include "dcshape/formats/json_depth.h"
+
 namespace dcshape {
+
+Result<nlohmann::json> parse_json_object(const std::string& text, const std::string& name, int version) {
+  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos)
+    return Error{name + ": arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (at byte " +
+                 std::to_string(at) + ")"};
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    return Error{name + ": not valid JSON (" + e.what() + ")"};
+  }
+  if (!root.is_object()) return Error{name + ": expected a JSON object at the top level"};
+  const std::string v = std::to_string(version);
+  if (!root.contains("version")) return Error{name + ": version: missing (expected " + v + ")"};
+  if (!root["version"].is_number_integer() || root["version"].get<long long>() != version)
+    return Error{name + ": version: expected " + v + ", found " + root["version"].dump()};
+  return root;
+}
 
 Error field_error(const std::string& name, const std::string& where, const std::string& what) {
   return Error{name + ": " + where + ": " + what};

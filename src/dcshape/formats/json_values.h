@@ -1,7 +1,7 @@
 // The typed values of dcshape's JSON files (rigs, animations), read with messages that name the
 // file and the JSON path ("rig.json: handles[2].rest: expected [x, y] numbers").
 //
-// Index: field_error · json_number · json_point · json_point_list · json_pair.
+// Index: parse_json_object · field_error · json_number · json_point · json_point_list · json_pair.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -12,6 +12,11 @@
 #include "dcshape/util/result.h"
 
 namespace dcshape {
+
+/// The text of a versioned JSON file as an object: refused (messages name `name`) when it
+/// nests deeper than kMaxJsonDepth (formats/json_depth.h), is not valid JSON, is not an object,
+/// or has no "version" equal to `version` ("rig.json: version: expected 1, found 2").
+Result<nlohmann::json> parse_json_object(const std::string& text, const std::string& name, int version);
 
 /// Error "NAME: WHERE: WHAT".
 Error field_error(const std::string& name, const std::string& where, const std::string& what);

@@ -186,18 +186,9 @@ Status read_op(const json& o, const std::string& name, const std::string& at, Au
 }  // namespace
 
 Result<std::vector<AuthoringOp>> parse_ops(const std::string& text, const std::string& name) {
-  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos)
-    return Error{name + ": arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (at byte " +
-                 std::to_string(at) + ")"};
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    return Error{name + ": not valid JSON (" + e.what() + ")"};
-  }
-  if (!root.is_object()) return Error{name + ": expected a JSON object {\"version\": 1, \"ops\": [...]}"};
-  if (!root.contains("version") || !root["version"].is_number_integer() || root["version"].get<long long>() != kOpsVersion)
-    return field_error(name, "version", "expected 1");
+  Result<json> parsed = parse_json_object(text, name, kOpsVersion);
+  if (!parsed) return parsed.error();
+  json& root = *parsed;
   if (!root.contains("ops") || !root["ops"].is_array()) return field_error(name, "ops", "expected a list of ops");
   std::vector<AuthoringOp> ops;
   for (std::size_t k = 0; k < root["ops"].size(); ++k) {

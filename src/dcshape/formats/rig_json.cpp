@@ -12,20 +12,9 @@ namespace dcshape {
 using nlohmann::json;
 
 Result<Rig> parse_rig(const std::string& text, const std::string& name) {
-  if (const std::size_t at = json_too_deep_at(text); at != std::string::npos) {
-    return Error{name + ": arrays and objects nested deeper than " + std::to_string(kMaxJsonDepth) +
-                 " levels (at byte " + std::to_string(at) + "); a rig needs 4"};
-  }
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& e) {
-    return Error{name + ": not valid JSON (" + e.what() + ")"};
-  }
-  if (!root.is_object()) return Error{name + ": expected a JSON object at the top level"};
-  if (!root.contains("version")) return Error{name + ": version: missing (expected 1)"};
-  if (!root["version"].is_number_integer() || root["version"].get<long long>() != kRigVersion)
-    return Error{name + ": version: expected 1, found " + root["version"].dump()};
+  Result<json> parsed = parse_json_object(text, name, kRigVersion);
+  if (!parsed) return parsed.error();
+  json& root = *parsed;
   Rig rig;
   if (root.contains("handles") && !root["handles"].is_null()) {
     const json& hs = root["handles"];
