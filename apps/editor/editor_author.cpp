@@ -30,20 +30,17 @@ Vec2 left_normal(const Path& p, double u) {
   return {d.y, -d.x};
 }
 
-// The position u on `p` nearest `q` (sampled, 64 per segment), and its distance.
-std::pair<double, double> nearest_u(const Path& p, Vec2 q) {
+// The position u on `p` nearest `q` (model/cubic.h closest_point, segment by segment).
+double nearest_u(const Path& p, Vec2 q) {
   double best_u = 0, best_d = 1e300;
-  const int m = p.segment_count();
-  for (int s = 0; s < m; ++s)
-    for (int k = 0; k <= 64; ++k) {
-      const double u = s + k / 64.0;
-      const double d = distance(p.eval(u), q);
-      if (d < best_d) {
-        best_d = d;
-        best_u = u;
-      }
+  for (int s = 0; s < p.segment_count(); ++s) {
+    const ClosestPoint c = closest_point(p.segment(s), q);
+    if (c.distance < best_d) {
+      best_d = c.distance;
+      best_u = s + c.t;
     }
-  return {best_u, best_d};
+  }
+  return best_u;
 }
 
 template <class T>
@@ -115,7 +112,7 @@ bool EditorApp::stop_marker_input(Vec2 cm) {
   if (io.MouseDelta.x == 0 && io.MouseDelta.y == 0) return true;
   // Along the curve: the position nearest the mouse (a colour marker sits off the curve: the
   // mouse is taken back onto it first).
-  const double u = nearest_u(p, cm).first;
+  const double u = nearest_u(p, cm);
   const StopRef s = selected_stop_;
   Result<int> moved = Error{""};
   const std::string key = "move stop " + std::to_string(stop_gesture_);

@@ -15,6 +15,7 @@ Result<AnimationFrames> AnimationFrames::make(const Document& rest, const Animat
   AnimationFrames f;
   f.rest_ = rest;
   f.anim_ = anim;
+  f.posed_ = anim.rig;
   f.deformer_ = std::make_unique<Deformer>(std::move(*d));
   f.threads_ = threads;
   f.frames_ = dcshape::frame_count(anim);
@@ -25,7 +26,8 @@ Status AnimationFrames::document(int frame, Document& out) const {
   if (frame < 0 || frame >= frames_)
     return Error{"animate: frame " + std::to_string(frame) + " is not in 0.." + std::to_string(frames_ - 1)};
   std::vector<Vec2>& points = points_;
-  if (Status s = deformer_->update(handle_transforms(pose_at(anim_, frame_time(anim_, frame))), points); !s) return s;
+  pose_rig(anim_, frame_time(anim_, frame), posed_);
+  if (Status s = deformer_->update(handle_transforms(posed_), points); !s) return s;
   for (Vec2 p : points)
     if (!is_finite(p)) return Error{"animate: frame " + std::to_string(frame) + ": the deformed shape is not finite"};
   out = rest_;

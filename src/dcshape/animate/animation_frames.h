@@ -58,6 +58,7 @@ class AnimationFrames {
   std::shared_ptr<ThreadPool> pool_;
   Document frame_doc_;                   // the frame being rendered
   mutable std::vector<Vec2> points_;     // document()'s control points
+  mutable Rig posed_;                    // anim_.rig with the frame's pose (pose_rig)
   int threads_ = 0;
   int frames_ = 0;
   int last_ = -1;  // the frame the renderer holds, −1: none

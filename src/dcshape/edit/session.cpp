@@ -684,7 +684,7 @@ Status EditorSession::author(const std::function<Status(Document&)>& op, const s
   if (Status ok = op(next); !ok) return ok;
   if (next == doc_) return {};
   const bool merge = !merge_key.empty() && !undo_.empty() && undo_.back().merge_key == merge_key && redo_.empty();
-  const bool grown = next.paths.size() > doc_.paths.size(), shrunk = next.paths.size() < doc_.paths.size();
+  const bool shrunk = next.paths.size() < doc_.paths.size();
   // The binding still fits when only colours, blur or groups changed: same points, same junctions.
   const bool same_shape = same_geometry(doc_, next) && doc_.junctions == next.junctions;
   SessionStep s;
@@ -716,7 +716,6 @@ Status EditorSession::author(const std::function<Status(Document&)>& op, const s
     region_.clear();
     selection_.clear();
   }
-  (void)grown;
   doc_ = std::move(next);
   local_->document_changed();
   if (!same_shape) live_ = false;  // the shape changed in a way no binding made

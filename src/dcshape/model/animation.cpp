@@ -85,7 +85,12 @@ Keyframe pose_key_at(const Animation& anim, double t) {
 
 Rig pose_at(const Animation& anim, double t) {
   Rig rig = anim.rig;
-  if (anim.keys.empty()) return rig;
+  pose_rig(anim, t, rig);
+  return rig;
+}
+
+void pose_rig(const Animation& anim, double t, Rig& rig) {
+  if (anim.keys.empty()) return;
   const Keyframe pose = pose_key_at(anim, t);
   for (std::size_t i = 0; i < rig.handles.size(); ++i) {
     PointHandle& h = rig.handles[i];
@@ -97,7 +102,6 @@ Rig pose_at(const Animation& anim, double t) {
     rig.cage.target.resize(rig.cage.rest.size());
     for (std::size_t v = 0; v < rig.cage.rest.size(); ++v) rig.cage.target[v] = rig.cage.rest[v] + pose.cage[v];
   }
-  return rig;
 }
 
 int frame_count(const Animation& anim) {

@@ -72,6 +72,9 @@ struct Animation {
 /// (see above). `anim` must have at least one key, and every key the rig's handle and cage
 /// vertex counts (parse_animation checks both).
 Rig pose_at(const Animation& anim, double t);
+/// The same pose written into `rig`, which has anim.rig's handles and cage (a copy made once):
+/// its transforms and cage target change, nothing is copied (a frame loop's way).
+void pose_rig(const Animation& anim, double t, Rig& rig);
 /// The same pose as a key at time t (its interpolation: the span's): #rig point handles'
 /// transforms (pins: the identity) and #cage vertices' translates. No rig copy: what the
 /// editor calls every played frame.
