@@ -107,7 +107,7 @@ Status EditorApp::open(const std::string& path) {
   mesh_dirty_ = weights_dirty_ = true;
   need_fit_ = true;
   image_dirty_ = true;
-  renderer_.reset_warm_start();
+  renderer_ = std::make_unique<Renderer>(render_pool_);
   // Thousands of curves cover the picture: their outlines and junction markers start hidden
   // (P and J show them).
   show_paths_ = show_junctions_ = d->document.segment_count() <= 1000;

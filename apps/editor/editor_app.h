@@ -218,7 +218,12 @@ class EditorApp {
 
   std::string path_;
   std::unique_ptr<EditorSession> session_;
-  Renderer renderer_{2};
+  // The view's renderer (warm from frame to frame) on two threads. When a drag or a play ends
+  // it is replaced by a fresh one and the view rendered again, as `dcshape render` renders
+  // (a warm start converges to within 1/255 of that, not onto it).
+  std::shared_ptr<ThreadPool> render_pool_ = std::make_shared<ThreadPool>(2);
+  std::unique_ptr<Renderer> renderer_ = std::make_unique<Renderer>(render_pool_);
+  bool was_dragging_ = false;  // a drag or a play was running at the last update_image
   Image image_;
   Topology topology_;  // of the document as last rendered (junction overlay)
   std::size_t topology_paths_ = 0;  // paths of the document topology_ was found for

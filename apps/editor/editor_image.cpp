@@ -39,6 +39,13 @@ void EditorApp::update_image() {
   upload_ms_ = 0;
   // Playback shows its frames like a drag (the junction markers follow, a preview when needed).
   const bool dragging = session_->dragging_handle() || session_->dragging_local() || playing_;
+  // The end of a drag or a play: the image it left was warm-started; the view is rendered again
+  // from scratch (a preview's end does so anyway: its size changes).
+  if (was_dragging_ && !dragging && !image_preview_) {
+    renderer_ = std::make_unique<Renderer>(render_pool_);
+    image_dirty_ = true;
+  }
+  was_dragging_ = dragging;
   const Document& d = session_->document();
   if (d.width <= 0 || d.height <= 0 || d.paths.empty()) {
     image_dirty_ = false;
@@ -110,7 +117,7 @@ void EditorApp::update_image() {
   // Only the view moved: the coarsest level of the window's render still holds.
   ro.window_reuse_base = !image_dirty_ && rendered_generation_ == session_->generation();
   const double t0 = now_s();
-  Status s = renderer_.render_into(d, ro, image_);
+  Status s = renderer_->render_into(d, ro, image_);
   render_ms_ = (now_s() - t0) * 1000.0;
   if (!s) {
     say_error(s.error().message);
@@ -137,7 +144,7 @@ void EditorApp::update_image() {
 // the size stays; a new size allocates the texture again.
 void EditorApp::upload_texture() {
   const double t0 = now_s();
-  to_rgb8_into(image_, upload_rgb_, &renderer_.pool());
+  to_rgb8_into(image_, upload_rgb_, &renderer_->pool());
   const bool fresh = !texture_;
   if (fresh) glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
