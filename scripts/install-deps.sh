@@ -8,7 +8,8 @@ set -euo pipefail
 # llvm-symbolizer (llvm) for readable crash stacks; the editor: Dear ImGui (with its GLFW and
 # OpenGL 3 backends), GLFW, OpenGL, and Xvfb with Mesa's software OpenGL for headless replays;
 # xdotool types real X key events at the editor in one test (fast key taps); FFmpeg's libraries
-# (libavcodec with libx264 and libvpx, libavformat, libswscale) write the animations' videos.
+# (libavcodec with libx264 and libvpx, libavformat, libswscale) write the animations' videos;
+# chromium (headless) screenshots the SVG export in a test, a real browser's view of it.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
@@ -17,6 +18,7 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev
   clang libclang-rt-dev llvm
   libimgui-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
+  chromium
 )
 
 missing=()

@@ -1,4 +1,5 @@
 // dcshape render FILE -o OUT.png: diffuse the curves' colours and write a PNG.
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -6,6 +7,8 @@
 #include <iostream>
 
 #include "dcshape/command.h"
+#include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/svg_export.h"
 #include "dcshape/render/renderer.h"
 #include "dcshape/render/tiled_render.h"
 
@@ -34,6 +37,14 @@ Result<PixelRect> window_pixels(const Document& doc, const RenderOptions& ro, co
   const int y1 = std::min(size->second, int(std::lround((v[1] + v[3]) * sy)));
   if (x1 <= x0 || y1 <= y0) return Error{"the window covers no whole pixel at this scale"};
   return PixelRect{x0, y0, x1 - x0, y1 - y0};
+}
+
+// OUT.svg (any case) is an SVG export; anything else a PNG.
+bool is_svg_path(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".svg";
 }
 
 // Renders the image in tiles, band by band into a streamed PNG: the whole image, or share
@@ -78,9 +89,10 @@ int render_tiled(const Args& args, const Document& doc, RenderOptions ro, int W,
 }  // namespace
 
 Runner add_render_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "Render a document to PNG (converged Laplace solve, blur)");
+  auto* cmd = app.add_subcommand(
+      "render", "Render a document to PNG (converged Laplace solve, blur), or to SVG: the picture under its curves");
   struct Args {
-    std::string file, out, window, tiles;
+    std::string file, out, window, tiles, svg_curves = "hidden", svg_stroke = "#1a73e8";
     int width = 0, height = 0, threads = 0, tile = 1536;
     double scale = 1.0;
     long long max_pixels = 1LL << 30, tile_above = 1LL << 22;
@@ -88,7 +100,14 @@ Runner add_render_command(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("FILE", args->file, "CurveSetXML or SceneXML file")->required();
-  cmd->add_option("-o,--output", args->out, "output PNG (written atomically)")->required();
+  cmd->add_option("-o,--output", args->out,
+                  "output PNG, or SVG when it ends in .svg (the PNG embedded under the curves); written atomically")
+      ->required();
+  cmd->add_option("--svg-curves", args->svg_curves,
+                  "SVG only: the curve layer shown over the picture, hidden (Inkscape's Layers panel shows it), "
+                  "or none")
+      ->capture_default_str()->check(CLI::IsMember({"shown", "hidden", "none"}));
+  cmd->add_option("--svg-stroke", args->svg_stroke, "SVG only: the curves' stroke colour")->capture_default_str();
   auto* w = cmd->add_option("--width", args->width, "output width in pixels (height follows the aspect unless given)");
   auto* h = cmd->add_option("--height", args->height, "output height in pixels");
   auto* s = cmd->add_option("--scale", args->scale, "output size as a multiple of the canvas")->capture_default_str();
@@ -128,6 +147,12 @@ Runner add_render_command(CLI::App& app) {
       if (!win) return fail(args->file + ": --window " + args->window + ": " + win.error().message);
       ro.window = *win;
     }
+    const bool svg = is_svg_path(args->out);
+    if (svg && (!args->window.empty() || !args->tiles.empty()))
+      return fail(args->file + ": an SVG export is of the whole canvas: --window and --tiles write PNGs only");
+    if (svg && (args->svg_stroke.empty() || args->svg_stroke.find_first_of("\"<>&;") != std::string::npos))
+      return fail(args->file + ": --svg-stroke '" + args->svg_stroke +
+                  "': expected an SVG colour such as #1a73e8 or black");
     int share = 0, shares = 0;
     if (!args->tiles.empty()) {
       char tail = 0;
@@ -139,7 +164,12 @@ Runner add_render_command(CLI::App& app) {
     if (args->window.empty()) {
       Result<std::pair<int, int>> size = output_size(loaded->document, ro);
       if (!size) return fail(args->file + ": " + size.error().message);
-      if (shares > 0 || double(size->first) * size->second > double(args->tile_above))
+      const double pixels = double(size->first) * size->second;
+      if (svg && pixels > double(args->tile_above))
+        return fail(args->file + ": an SVG embeds its picture, encoded in memory: at most --tile-above " +
+                    std::to_string(args->tile_above) + " pixels, and " + std::to_string(size->first) + " × " +
+                    std::to_string(size->second) + " is more (lower --scale, or raise --tile-above)");
+      if (shares > 0 || pixels > double(args->tile_above))
         return render_tiled(*args, loaded->document, ro, size->first, size->second, share, shares);
     }
     // A progress line on stderr once a render has taken more than a second.
@@ -157,7 +187,19 @@ Runner add_render_command(CLI::App& app) {
     Result<Image> img = renderer.render(loaded->document, ro);
     if (progress_shown) std::fprintf(stderr, "\n");
     if (!img) return fail(args->file + ": " + img.error().message);
-    if (Status st = write_png(to_rgb8(*img, &renderer.pool()), args->out, &renderer.pool()); !st) return fail(st.error());
+    if (svg) {
+      Result<std::string> png = encode_png(to_rgb8(*img, &renderer.pool()), &renderer.pool());
+      if (!png) return fail(args->file + ": " + png.error().message);
+      SvgOptions so;
+      so.curves = args->svg_curves == "shown"  ? SvgCurves::kShown
+                  : args->svg_curves == "none" ? SvgCurves::kNone
+                                               : SvgCurves::kHidden;
+      so.stroke = args->svg_stroke;
+      if (Status st = write_file_atomically(args->out, svg_document(loaded->document, *png, so)); !st)
+        return fail(st.error());
+    } else if (Status st = write_png(to_rgb8(*img, &renderer.pool()), args->out, &renderer.pool()); !st) {
+      return fail(st.error());
+    }
     const RenderStats& rs = renderer.stats();
     if (args->json) {
       print_json({{"file", args->file},
