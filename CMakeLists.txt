@@ -28,6 +28,8 @@ if(DCSHAPE_FUZZ)
   return()
 endif()
 
+include(GNUInstallDirs)
+
 # Dependencies: Debian 12 packages only (scripts/install-deps.sh installs them).
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -74,7 +76,8 @@ file(GLOB_RECURSE DCSHAPE_CORE_SOURCES CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/src/dcshape/*.cpp")
 add_library(dcshape_core STATIC ${DCSHAPE_CORE_SOURCES})
 add_library(dcshape::core ALIAS dcshape_core)
-target_include_directories(dcshape_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_include_directories(dcshape_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
+                                              "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_include_directories(dcshape_core SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
 target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE pugixml::pugixml PNG::PNG ZLIB::ZLIB ${CHOLMOD_LIBRARY} CGAL::CGAL nlohmann_json::nlohmann_json
@@ -115,6 +118,10 @@ if(IMGUI_FOUND AND GLFW_FOUND AND OpenGL_FOUND)
 else()
   message(STATUS "dcshape-editor not built: libimgui-dev, libglfw3-dev or OpenGL missing")
 endif()
+
+# cmake --install and cpack -G DEB: the headers, the library with a CMake package config
+# (find_package(dcshape) → dcshape::core), dcshape and dcshape-editor (cmake/install.cmake).
+include(cmake/install.cmake)
 
 if(DCSHAPE_BUILD_TESTS)
   enable_testing()

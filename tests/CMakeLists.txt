@@ -56,3 +56,11 @@ endforeach()
 add_test(NAME SourceLayering
          COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}/src/dcshape" -P
                  "${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake")
+
+# The installed package as another project uses it (cmake --install, find_package(dcshape),
+# cpack -G DEB). Not under the sanitizers: an installed library carries no -fsanitize link flags.
+if(NOT DCSHAPE_SANITIZE)
+  add_test(NAME PackageInstall
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(PackageInstall PROPERTIES TIMEOUT 900)
+endif()
