@@ -7,9 +7,12 @@ set -euo pipefail
 # fuzzers (scripts/fuzz.sh): clang, its libFuzzer and sanitizer runtimes (libclang-rt-dev), and
 # llvm-symbolizer (llvm) for readable crash stacks; the editor: Dear ImGui (with its GLFW and
 # OpenGL 3 backends), GLFW, OpenGL, and Xvfb with Mesa's software OpenGL for headless replays;
-# xdotool types real X key events at the editor in one test (fast key taps); FFmpeg's libraries
+# xdotool types real X key events at the editor in one test (fast key taps); DejaVu Sans gives
+# the editor's font the library's typographic characters (×, σ, ≤, …); FFmpeg's libraries
 # (libavcodec with libx264 and libvpx, libavformat, libswscale) write the animations' videos;
-# chromium (headless) screenshots the SVG export in a test, a real browser's view of it.
+# chromium (headless) screenshots the SVG export in a test, a real browser's view of it; the
+# Python module (python/, docs/python.md): pybind11, Python's headers, numpy and pytest, all for
+# Debian's python3.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
@@ -17,8 +20,9 @@ packages=(
   libgtest-dev libbenchmark-dev
   libavcodec-dev libavformat-dev libswscale-dev
   clang libclang-rt-dev llvm
-  libimgui-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
+  libimgui-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool fonts-dejavu-core
   chromium
+  pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -236,6 +236,35 @@ dcshape::Status write_screenshot(const std::string& path, int fw, int fh) {
   return dcshape::write_png(shot, path);
 }
 
+// ImGui's default font (ProggyClean, 13 px) has ASCII only, and the library's messages use
+// typographic characters (×, σ, ≤, …, →, Greek letters): those glyphs are merged into it from
+// DejaVu Sans (Debian's fonts-dejavu-core) when it is installed, so that no text shows "?".
+// ASCII keeps ProggyClean's glyphs, so layouts do not move.
+void add_fonts(ImGuiIO& io) {
+  io.Fonts->AddFontDefault();
+  static const char* const kCandidates[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                                            "/usr/share/fonts/TTF/DejaVuSans.ttf"};
+  static const ImWchar kRanges[] = {
+      0x00A0, 0x00FF,  // Latin-1: ·, ×, ², °, ±, é, ½
+      0x0370, 0x03FF,  // Greek: σ, Σ, α, τ, δ, π, λ, μ
+      0x1D40, 0x1D40,  // ᵀ
+      0x2010, 0x205E,  // punctuation: – — … ‖
+      0x2070, 0x209F,  // superscripts and subscripts: ⁻ ¹
+      0x2190, 0x21FF,  // arrows: →
+      0x2200, 0x22FF,  // mathematical operators: − ≤ ≥ ≈ ≠ ∈ √ ∇
+      0x27C2, 0x27C2,  // ⟂
+      0,
+  };
+  for (const char* file : kCandidates) {
+    if (!std::filesystem::exists(file)) continue;
+    ImFontConfig merge;
+    merge.MergeMode = true;
+    merge.PixelSnapH = true;
+    io.Fonts->AddFontFromFileTTF(file, 13.0f, &merge, kRanges);
+    break;
+  }
+}
+
 GLFWwindow* open_window(int width, int height, bool replaying) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -248,6 +277,7 @@ GLFWwindow* open_window(int width, int height, bool replaying) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+  add_fonts(ImGui::GetIO());
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   g_latch.imgui_callback = glfwSetKeyCallback(window, on_key);  // after ImGui's, calling it
