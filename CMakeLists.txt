@@ -119,6 +119,16 @@ else()
   message(STATUS "dcshape-editor not built: libimgui-dev, libglfw3-dev or OpenGL missing")
 endif()
 
+# The Python module (python/, docs/python.md): on when Debian's python3-dev and pybind11-dev are
+# installed; off under the sanitizers (an ASan module loads into python only with ASan preloaded).
+if(NOT DCSHAPE_SANITIZE)
+  include(python/find_python.cmake)
+endif()
+option(DCSHAPE_PYTHON "Build the Python module (python/)" ${DCSHAPE_PYTHON_AVAILABLE})
+if(DCSHAPE_PYTHON AND DCSHAPE_SANITIZE)
+  message(FATAL_ERROR "DCSHAPE_PYTHON cannot be combined with DCSHAPE_SANITIZE (see docs/python.md)")
+endif()
+
 # cmake --install and cpack -G DEB: the headers, the library with a CMake package config
 # (find_package(dcshape) → dcshape::core), dcshape and dcshape-editor (cmake/install.cmake).
 include(cmake/install.cmake)
@@ -126,6 +136,9 @@ include(cmake/install.cmake)
 if(DCSHAPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DCSHAPE_PYTHON)
+  add_subdirectory(python)
 endif()
 if(DCSHAPE_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,5 +1,5 @@
 # libFuzzer targets for the readers of untrusted files: CurveSetXML, SceneXML, rig JSON, replay JSON,
-# animation JSON, authoring ops JSON.
+# animation JSON, authoring ops JSON, harry75369's .dvg, Vitelotte's .mvg.
 #
 # Configured on its own (the top-level CMakeLists returns after this file when DCSHAPE_FUZZ is
 # ON): `cmake --preset fuzz`, or scripts/fuzz.sh, which also runs them. Only the sources the
@@ -37,6 +37,9 @@ add_library(dcshape_fuzz_core STATIC
   "${_src}/formats/atomic_file.cpp"
   "${_src}/formats/curveset_xml.cpp"
   "${_src}/formats/document_io.cpp"
+  "${_src}/formats/dvg.cpp"
+  "${_src}/formats/foreign_text.cpp"
+  "${_src}/formats/mvg.cpp"
   "${_src}/formats/junction_attributes.cpp"
   "${_src}/formats/scene_xml.cpp"
   "${_src}/formats/json_depth.cpp"
@@ -50,7 +53,7 @@ target_link_libraries(dcshape_fuzz_core PUBLIC pugixml::pugixml nlohmann_json::n
                                                Threads::Threads)
 target_compile_options(dcshape_fuzz_core PRIVATE ${DCSHAPE_FUZZ_FLAGS} -Wall -Wextra)
 
-foreach(target curveset_xml scene_xml rig replay animation ops)
+foreach(target curveset_xml scene_xml rig replay animation ops dvg mvg)
   add_executable(fuzz_${target} "${target}_fuzz.cpp")
   target_link_libraries(fuzz_${target} PRIVATE dcshape_fuzz_core)
   target_include_directories(fuzz_${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -12,7 +12,7 @@ set -euo pipefail
 # (libavcodec with libx264 and libvpx, libavformat, libswscale) write the animations' videos;
 # chromium (headless) screenshots the SVG export in a test, a real browser's view of it; the
 # Python module (python/, docs/python.md): pybind11, Python's headers, numpy and pytest, all for
-# Debian's python3.
+# Debian's python3, and pip, venv and setuptools for its `pip install` test.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
@@ -23,6 +23,7 @@ packages=(
   libimgui-dev libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool fonts-dejavu-core
   chromium
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest
+  python3-pip python3-venv python3-setuptools python3-wheel
 )
 
 missing=()

@@ -35,5 +35,5 @@ run_tests asan
 
 # A short libFuzzer run of each reader (CurveSetXML, SceneXML, rig JSON, replay JSON) from its committed seeds;
 # about 4 minutes with the build. Longer runs: bash scripts/fuzz.sh 600.
-echo "== fuzzing (35 s per target)"
-bash scripts/fuzz.sh 35
+echo "== fuzzing (26 s per target)"
+bash scripts/fuzz.sh 26

@@ -27,7 +27,7 @@ Runner add_apply_command(CLI::App& app) {
     if (!ops) return fail(ops.error());
     Result<nlohmann::json> report = apply_ops(doc, *ops, args->ops);
     if (!report) return fail(report.error());
-    if (Status s = save_document(doc, args->output); !s) return fail(s.error());
+    if (Status s = save_and_warn(doc, args->output); !s) return fail(s.error());
     if (args->json) {
       print_json({{"file", args->file}, {"ops", args->ops}, {"output", args->output}, {"applied", ops->size()},
                   {"paths", doc.paths.size()}, {"segments", doc.segment_count()}, {"results", *report}});

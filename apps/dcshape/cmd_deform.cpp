@@ -107,7 +107,7 @@ Runner add_deform_command(CLI::App& app) {
       std::fprintf(stderr, "dcshape: note: %s: the refit error bound %.3g px was not met: %.3f px after %d rounds\n",
                    args->output.c_str(), args->max_refit_error, accuracy.max_refit_error_px, refined.rounds);
 
-    if (Status s = save_document(*out, args->output); !s) return fail(s.error());
+    if (Status s = save_and_warn(*out, args->output); !s) return fail(s.error());
     double render_ms = 0;
     if (!args->png.empty()) {
       Renderer renderer(args->options.solver.threads);

@@ -131,7 +131,7 @@ Runner add_edit_command(CLI::App& app) {
       if (!args->json) std::printf("drag %zu: %s\n", i + 1, describe(p).c_str());
     }
 
-    if (Status st = save_document(doc, args->out); !st) return fail(st.error());
+    if (Status st = save_and_warn(doc, args->out); !st) return fail(st.error());
     if (!args->png.empty()) {
       Renderer renderer;
       RenderOptions ro;

@@ -38,7 +38,7 @@ Runner add_group_command(CLI::App& app) {
     } else {
       remove_from_group(doc, *paths, name);
     }
-    if (Status s = save_document(doc, args->output); !s) return fail(s.error());
+    if (Status s = save_and_warn(doc, args->output); !s) return fail(s.error());
     const Selection now = group_paths(doc, name);
     if (args->json) {
       print_json({{"file", args->file}, {"output", args->output}, {"group", name}, {"paths", now},

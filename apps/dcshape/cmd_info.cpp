@@ -45,7 +45,7 @@ Runner add_info_command(CLI::App& app) {
     }
     const Box2 box = doc.control_bounds();
     const int closed = doc.closed_path_count(jo.distance_tolerance);
-    const char* format = loaded->format == FileFormat::kSceneXml ? "SceneXML" : "CurveSetXML";
+    const char* format = format_name(loaded->format);
     if (args->json) {
       nlohmann::json j;
       j["file"] = args->file;

@@ -23,7 +23,7 @@ Runner add_new_command(CLI::App& app) {
     doc.width = args->width;
     doc.height = args->height;
     doc.junctions = JunctionStructure{};  // the paths drawn on it meet where the ops join them
-    if (Status s = save_document(doc, args->output); !s) return fail(s.error());
+    if (Status s = save_and_warn(doc, args->output); !s) return fail(s.error());
     if (args->json)
       print_json({{"output", args->output}, {"width", doc.width}, {"height", doc.height}});
     else

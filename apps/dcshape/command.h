@@ -53,6 +53,10 @@ ReadLimits& read_limits();
 /// Loads a document with read_limits() and prints its warnings to stderr.
 Result<LoadedDocument> load_and_warn(const std::string& path);
 
+/// save_document, and for a .dvg or .mvg output each thing that format could not hold printed
+/// on stderr as a warning ("dcshape: warning: out.mvg: ..."), so that nothing is lost unsaid.
+Status save_and_warn(const Document& doc, const std::string& path);
+
 /// Prints one JSON object on stdout (what --json promises scripts).
 void print_json(const nlohmann::json& object);
 

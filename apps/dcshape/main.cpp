@@ -26,6 +26,15 @@ Result<LoadedDocument> load_and_warn(const std::string& path) {
   return doc;
 }
 
+Status save_and_warn(const Document& doc, const std::string& path) {
+  Result<FileFormat> named = format_for_extension(path);
+  if (!named || *named == FileFormat::kCurveSetXml) return save_document(doc, path);
+  Result<SavedDocument> saved = save_document_as(doc, path);
+  if (!saved) return saved.error();
+  for (const std::string& l : saved->lost) std::cerr << "dcshape: warning: " << path << ": " << l << "\n";
+  return {};
+}
+
 void print_json(const nlohmann::json& object) { std::cout << object.dump(2) << "\n"; }
 
 }  // namespace dcshape::cli

@@ -335,8 +335,17 @@ bool EditorApp::save(const std::string& path) {
               "a rest pose first");
     return false;
   }
-  Status s = save_document(session_->document(), path);
-  if (!s) {
+  // A .dvg or .mvg is saved in its own format (what a user who opened one expects), saying
+  // what it could not hold; any other name is CurveSetXML, which holds everything.
+  std::vector<std::string> lost;
+  if (Result<FileFormat> named = format_for_extension(path); named && *named != FileFormat::kCurveSetXml) {
+    Result<SavedDocument> saved = save_document_as(session_->document(), path);
+    if (!saved) {
+      say_error(saved.error().message);
+      return false;
+    }
+    lost = saved->lost;
+  } else if (Status s = save_document(session_->document(), path); !s) {
     say_error(s.error().message);
     return false;
   }
@@ -344,7 +353,13 @@ bool EditorApp::save(const std::string& path) {
   recovery_.discard(path_);  // the file has it all now
   recovery_.discard(path);
   path_ = path;
-  say("saved " + path);
+  if (lost.empty()) {
+    say("saved " + path);
+  } else {
+    std::string text = "saved " + path + ", which could not hold: ";
+    for (std::size_t i = 0; i < lost.size(); ++i) text += (i ? "; " : "") + lost[i];
+    say(text + " (File > Save as .xml keeps everything)");
+  }
   return true;
 }
 

@@ -60,8 +60,9 @@ TEST(LoadDocument, UnknownFormatNamesTheFile) {
                {dir.file("drawing.svg"), "not a diffusion-curve file", "<svg>", "CurveSetXML"});
   spit(dir.file("other.xml"), "<!DOCTYPE html>\n<html/>");
   expect_error(load_document(dir.file("other.xml")), {"other.xml", "DOCTYPE is 'html'"});
+  // An MVG file is read (formats/mvg.h); one with nothing to draw is refused by its reader.
   spit(dir.file("mesh.mvg"), "mvg 1.0\ndim 2\n");
-  expect_error(load_document(dir.file("mesh.mvg")), {"mesh.mvg", "not a diffusion-curve file"});
+  expect_error(load_document(dir.file("mesh.mvg")), {"mesh.mvg", "nothing to read"});
 }
 
 TEST(LoadDocument, EmptyFile) {

@@ -1,17 +1,19 @@
 // Loading and saving documents by file name: format detection, warnings, atomic saving.
 //
-// Index: format sniffing · load_document / parse_document · check_writable · save_document.
+// Index: format sniffing · load_document / parse_document · check_writable · save_document ·
+// save_document_as.
 #include "dcshape/formats/document_io.h"
-
-#include "dcshape/formats/junction_attributes.h"
-#include "dcshape/model/junctions.h"
 
 #include <cmath>
 #include <string>
 #include <string_view>
 
 #include "dcshape/formats/atomic_file.h"
+#include "dcshape/formats/dvg.h"
+#include "dcshape/formats/junction_attributes.h"
+#include "dcshape/formats/mvg.h"
 #include "dcshape/formats/scene_xml.h"
+#include "dcshape/model/junctions.h"
 
 namespace dcshape {
 
@@ -65,6 +67,19 @@ Declared sniff(std::string_view text) {
   }
 }
 
+// The foreign text formats, told by their first bytes (after a byte order mark and, for .dvg,
+// white space): "mvg" then a blank (Vitelotte), '[' (harry75369's .dvg).
+bool looks_like_mvg(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  return text.substr(0, 3) == "mvg" && (text.size() == 3 || is_space(text[3]));
+}
+bool looks_like_dvg(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  std::size_t i = 0;
+  while (i < text.size() && is_space(text[i])) ++i;
+  return i < text.size() && text[i] == '[';
+}
+
 std::string describe(const Declared& d) {
   if (!d.doctype.empty()) return "its DOCTYPE is '" + d.doctype + "'";
   if (!d.root.empty()) return "its root element is <" + d.root + ">";
@@ -83,7 +98,8 @@ Result<LoadedDocument> parse_document(std::string_view bytes, const std::string&
                                       const ReadLimits& limits) {
   const Declared declared = sniff(bytes);
   if (declared.blank) {
-    return Error{path + ": the file is empty (expected a CurveSetXML or SceneXML document)"};
+    return Error{path +
+                 ": the file is empty (expected a CurveSetXML, SceneXML, .dvg or .mvg document)"};
   }
   const bool curve_set = declared.doctype == "CurveSetXML" ||
                          (declared.doctype.empty() && declared.root == "curve_set");
@@ -107,6 +123,17 @@ Result<LoadedDocument> parse_document(std::string_view bytes, const std::string&
     }
     out.document.junctions = structure_of(find_topology(out.document));
   };
+  if (looks_like_mvg(bytes) || looks_like_dvg(bytes)) {
+    const bool mvg = looks_like_mvg(bytes);
+    Result<ForeignDocument> file =
+        mvg ? parse_mvg(bytes, path, limits) : parse_dvg(bytes, path, limits);
+    if (!file) return file.error();
+    out.document = std::move(file->document);
+    out.format = mvg ? FileFormat::kMvg : FileFormat::kDvg;
+    out.warnings = std::move(file->warnings);
+    settle_junctions(std::nullopt, "");
+    return out;
+  }
   if (curve_set) {
     Result<detail::CurveFile> file =
         detail::parse_curve_file(bytes, path, limits, detail::CurveFileLayout{});
@@ -129,9 +156,10 @@ Result<LoadedDocument> parse_document(std::string_view bytes, const std::string&
     settle_junctions(std::nullopt, "");
     return out;
   }
-  return Error{path + ": not a diffusion-curve file: " + describe(declared) +
-               " (expected <!DOCTYPE CurveSetXML> with <curve_set>, or <!DOCTYPE SceneXML> "
-               "with <scene>)"};
+  return Error{
+      path + ": not a diffusion-curve file: " + describe(declared) +
+      " (expected <!DOCTYPE CurveSetXML> with <curve_set>, <!DOCTYPE SceneXML> "
+      "with <scene>, a .dvg list starting with '[' or an MVG file starting with 'mvg 1.0')"};
 }
 
 namespace {
@@ -179,8 +207,63 @@ Status check_writable(const Document& doc, const std::string& path) {
 }  // namespace
 
 Status save_document(const Document& doc, const std::string& path) {
+  if (Result<FileFormat> named = format_for_extension(path); named && *named != FileFormat::kCurveSetXml) {
+    Result<SavedDocument> saved = save_document_as(doc, path);
+    if (!saved) return saved.error();
+    return {};
+  }
   if (Status s = check_writable(doc, path); !s) return s;
   return write_file_atomically(path, write_curveset_xml(doc));
+}
+
+const char* format_name(FileFormat format) {
+  switch (format) {
+    case FileFormat::kCurveSetXml:
+      return "CurveSetXML";
+    case FileFormat::kSceneXml:
+      return "SceneXML";
+    case FileFormat::kDvg:
+      return "dvg";
+    case FileFormat::kMvg:
+      return "mvg";
+  }
+  return "unknown";
+}
+
+Result<FileFormat> format_for_extension(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  std::string ext;
+  if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) {
+    ext = path.substr(dot);
+    for (char& c : ext)
+      if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  if (ext == ".xml") return FileFormat::kCurveSetXml;
+  if (ext == ".dvg") return FileFormat::kDvg;
+  if (ext == ".mvg") return FileFormat::kMvg;
+  return Error{
+      "cannot save '" + path + "': " +
+      (ext.empty() ? std::string("it has no extension") : "unknown extension '" + ext + "'") +
+      " (expected .xml for CurveSetXML, .dvg or .mvg)"};
+}
+
+Result<SavedDocument> save_document_as(const Document& doc, const std::string& path) {
+  Result<FileFormat> format = format_for_extension(path);
+  if (!format) return format.error();
+  if (Status s = check_writable(doc, path); !s) return s.error();
+  SavedDocument out;
+  out.format = *format;
+  std::string text;
+  if (*format == FileFormat::kCurveSetXml) {
+    text = write_curveset_xml(doc);
+  } else {
+    ForeignText written = *format == FileFormat::kDvg ? write_dvg(doc) : write_mvg(doc);
+    text = std::move(written.text);
+    out.lost = std::move(written.lost);
+  }
+  if (Status s = write_file_atomically(path, text); !s) return s.error();
+  return out;
 }
 
 }  // namespace dcshape

@@ -11,7 +11,12 @@
 
 namespace dcshape {
 
-enum class FileFormat { kCurveSetXml, kSceneXml };
+/// The formats dcshape reads. CurveSetXML, .dvg and .mvg are also written (save_document_as);
+/// SceneXML is read only.
+enum class FileFormat { kCurveSetXml, kSceneXml, kDvg, kMvg };
+
+/// "CurveSetXML", "SceneXML", "dvg", "mvg": for messages and --json output.
+const char* format_name(FileFormat format);
 
 struct LoadedDocument {
   Document document;  ///< with its junction structure (Document::junctions) always set
@@ -22,10 +27,12 @@ struct LoadedDocument {
   bool junctions_stored = false;
 };
 
-/// Reads a file, detecting the format from its DOCTYPE (<!DOCTYPE CurveSetXML>,
-/// <!DOCTYPE SceneXML>) or, without one, its root element (<curve_set>, <scene>). Messages name
-/// `path` as given. Parts of the file that were not read become warnings ("pepper.xml: skipped
-/// 3 Poisson curves (not supported)"); the document is still returned.
+/// Reads a file, detecting the format from its content, not its name: a first line "mvg 1.0" is
+/// Vitelotte's MVG (formats/mvg.h), a first character '[' harry75369's .dvg (formats/dvg.h), and
+/// XML is told by its DOCTYPE (<!DOCTYPE CurveSetXML>, <!DOCTYPE SceneXML>) or, without one, its
+/// root element (<curve_set>, <scene>). Messages name `path` as given. Parts of the file that were
+/// not read become warnings ("pepper.xml: skipped 3 Poisson curves (not supported)", "neko.mvg:
+/// skipped 12376 mesh faces and 6197 vertices ..."); the document is still returned.
 Result<LoadedDocument> load_document(const std::string& path, const ReadLimits& limits = {});
 
 /// load_document on bytes already in memory (format detection, warnings and messages alike);
@@ -33,10 +40,29 @@ Result<LoadedDocument> load_document(const std::string& path, const ReadLimits& 
 Result<LoadedDocument> parse_document(std::string_view bytes, const std::string& name,
                                       const ReadLimits& limits = {});
 
-/// Writes CurveSetXML atomically (the only format written so far): on failure the file at
+/// Writes `doc` atomically in the format its extension names: .dvg and .mvg (case ignored) those
+/// formats, any other name CurveSetXML (the format that holds everything). On failure the file at
 /// `path` is left as it was. Fails without writing if the document could not be read back
 /// (canvas not positive, a path without 3m+1 ≥ 4 points, a non-finite number, a colour outside
-/// 0..255, a negative blur).
+/// 0..255, a negative blur). What a .dvg or .mvg cannot hold is dropped silently here:
+/// save_document_as says what it was.
 Status save_document(const Document& doc, const std::string& path);
+
+/// The format save_document_as writes to `path`, from its extension (case ignored): .xml
+/// CurveSetXML, .dvg, .mvg. An Error naming the path and the extensions otherwise.
+Result<FileFormat> format_for_extension(const std::string& path);
+
+/// What save_document_as wrote.
+struct SavedDocument {
+  FileFormat format = FileFormat::kCurveSetXml;
+  /// What the format could not hold, one sentence each ("mvg has no blur: ..."); empty for
+  /// CurveSetXML, which holds everything.
+  std::vector<std::string> lost;
+};
+
+/// Writes `doc` atomically in the format its extension names (format_for_extension), after the
+/// checks of save_document: an unknown extension or a document that could not be read back fail
+/// without writing, and on any failure the file at `path` is left as it was.
+Result<SavedDocument> save_document_as(const Document& doc, const std::string& path);
 
 }  // namespace dcshape
