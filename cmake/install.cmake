@@ -1,8 +1,8 @@
 # Installing dcshape: `cmake --install build/release [--prefix DIR]` and `cpack -G DEB`.
 #
 # Puts in place the library's headers (include/dcshape/...), libdcshape_core.a, the CMake
-# package (lib/cmake/dcshape: find_package(dcshape) gives dcshape::core), and the dcshape and
-# dcshape-editor programs. The package config finds the Debian packages the library links with
+# package (lib/cmake/dcshape: find_package(dcshape) gives dcshape::core), the dcshape and
+# dcshape-editor programs, and the Python package (lib/python3/dist-packages/dcshape, when built). The package config finds the Debian packages the library links with
 # (cmake/dcshapeConfig.cmake.in), so a consumer needs their -dev packages, which the .deb
 # depends on. tests/package/install_test.sh builds examples/ against an installed copy.
 include(CMakePackageConfigHelpers)
@@ -49,6 +49,12 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "libeigen3-dev (>= 3.4), libsuitesparse-dev, libcgal-dev, libgmp-dev, libmpfr-dev, libboost-dev, libpugixml-dev, libpng-dev, zlib1g-dev, nlohmann-json3-dev, libavcodec-dev, libavformat-dev, libswscale-dev, pkg-config")
+# The Python module (python/CMakeLists.txt installs it) is for the python3 it was built with.
+if(DCSHAPE_PYTHON)
+  math(EXPR _dcshape_py_next "${Python3_VERSION_MINOR} + 1")
+  string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+         ", python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_dcshape_py_next}), python3-numpy")
+endif()
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "dcshape reads, renders and reshapes diffusion curve images (Orzan et al. 2008) by bounded\n biharmonic weights, with local edits, keyframe animation and authoring. The package holds the\n C++ library (headers, static library, CMake package dcshape::core), the dcshape command-line\n tool and the dcshape-editor interactive editor.")
 include(CPack)

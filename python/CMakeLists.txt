@@ -40,3 +40,11 @@ if(DCSHAPE_BUILD_TESTS)
   set_tests_properties(PythonTests PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};DCSHAPE_BUILD_DIR=${PROJECT_BINARY_DIR};DCSHAPE_CLI=$<TARGET_FILE:dcshape>;DCSHAPE_DATA_DIR=${DCSHAPE_DATA_DIR};PYTHONDONTWRITEBYTECODE=1;OMP_WAIT_POLICY=passive")
 endif()
+
+# Installed where Debian's python3 looks (/usr/lib/python3/dist-packages with the .deb's /usr
+# prefix; PYTHONPATH=<prefix>/lib/python3/dist-packages for another prefix).
+set(DCSHAPE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where cmake --install puts the dcshape Python package, relative to the prefix")
+install(TARGETS _dcshape LIBRARY DESTINATION "${DCSHAPE_PYTHON_INSTALL_DIR}/dcshape")
+install(FILES dcshape/__init__.py dcshape/__init__.pyi dcshape/py.typed
+        DESTINATION "${DCSHAPE_PYTHON_INSTALL_DIR}/dcshape")

@@ -24,6 +24,16 @@ if grep -rqF -e "$src/src" -e "$build" "$work/prefix/lib/cmake/dcshape"; then
   exit 1
 fi
 
+if [ -d "$build/python/dcshape" ]; then
+  echo "== the installed Python package"
+  site="$work/prefix/lib/python3/dist-packages"
+  (cd "$work" && PYTHONPATH="$site" /usr/bin/python3 -c "
+import dcshape, sys
+assert dcshape.__file__.startswith('$site'), dcshape.__file__
+doc = dcshape.load('$src/data/examples/poivron.xml')
+print('python:', doc, dcshape.render(doc, 64, 64).shape)")
+fi
+
 echo "== examples/ against the installed package"
 cmake -S "$src/examples" -B "$work/examples" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$work/prefix" >"$work/configure.log" || { cat "$work/configure.log"; exit 1; }
@@ -43,7 +53,12 @@ for p in libeigen3-dev libcgal-dev libsuitesparse-dev libc6; do
   echo "$depends" | grep -q "$p" || { echo "install_test: the package does not depend on $p"; exit 1; }
 done
 contents=$(dpkg-deb -c "$deb")
-for f in ./usr/bin/dcshape ./usr/lib/cmake/dcshape/dcshapeConfig.cmake ./usr/include/dcshape/model/document.h; do
+expected=(./usr/bin/dcshape ./usr/lib/cmake/dcshape/dcshapeConfig.cmake ./usr/include/dcshape/model/document.h)
+if [ -d "$build/python/dcshape" ]; then
+  expected+=(./usr/lib/python3/dist-packages/dcshape/__init__.py ./usr/lib/python3/dist-packages/dcshape/_dcshape)
+  echo "$depends" | grep -q "python3-numpy" || { echo "install_test: the package does not depend on python3-numpy"; exit 1; }
+fi
+for f in "${expected[@]}"; do
   echo "$contents" | grep -qF " $f" || { echo "install_test: the package lacks $f"; exit 1; }
 done
 echo "install_test: ok"
