@@ -393,18 +393,21 @@ bool EditorApp::draw_file_list() {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) folder = folder.parent_path();
   if (folder.empty()) folder = ".";
-  const char* want = prompt_ == Prompt::kExport        ? ".png"
-                     : prompt_ == Prompt::kExportVideo ? ".mp4"
-                     : prompt_ == Prompt::kLoadRig || prompt_ == Prompt::kSaveRig || prompt_ == Prompt::kSaveRecording ||
-                             prompt_ == Prompt::kLoadAnimation || prompt_ == Prompt::kSaveAnimation
-                         ? ".json"
-                         : ".xml";
+  // Documents: every format dcshape reads (CurveSetXML and SceneXML as .xml, .dvg, .mvg).
+  const std::vector<std::string> want =
+      prompt_ == Prompt::kExport        ? std::vector<std::string>{".png"}
+      : prompt_ == Prompt::kExportVideo ? std::vector<std::string>{".mp4"}
+      : prompt_ == Prompt::kLoadRig || prompt_ == Prompt::kSaveRig || prompt_ == Prompt::kSaveRecording ||
+              prompt_ == Prompt::kLoadAnimation || prompt_ == Prompt::kSaveAnimation
+          ? std::vector<std::string>{".json"}
+          : std::vector<std::string>{".xml", ".mvg", ".dvg"};
   std::vector<std::pair<std::string, bool>> entries;  // name, is folder
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end && entries.size() < 2000; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     if (name.empty() || name[0] == '.') continue;
     const bool dir = it->is_directory(ec);
-    if (dir || it->path().extension() == want) entries.emplace_back(name, dir);
+    if (dir || std::find(want.begin(), want.end(), it->path().extension().string()) != want.end())
+      entries.emplace_back(name, dir);
   }
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
     return a.second != b.second ? a.second : a.first < b.first;
