@@ -79,8 +79,9 @@ add_library(dcshape::core ALIAS dcshape_core)
 target_include_directories(dcshape_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
                                               "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_include_directories(dcshape_core SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
-target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE pugixml::pugixml PNG::PNG ZLIB::ZLIB ${CHOLMOD_LIBRARY} CGAL::CGAL nlohmann_json::nlohmann_json
+# nlohmann_json is public: model/rig.h keeps a rig file's unknown keys as JSON.
+target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
+  PRIVATE pugixml::pugixml PNG::PNG ZLIB::ZLIB ${CHOLMOD_LIBRARY} CGAL::CGAL
           PkgConfig::LIBAV)
 target_compile_options(dcshape_core PRIVATE -Wall -Wextra -Wpedantic)
 if(NOT DCSHAPE_SANITIZE)

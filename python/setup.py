@@ -20,7 +20,15 @@ SOURCE = HERE.parent
 
 class CMakeBuild(build_ext):
     def build_extension(self, ext):
-        build = pathlib.Path(os.environ.get("DCSHAPE_PIP_BUILD_DIR", SOURCE / "build" / "pip"))
+        named = os.environ.get("DCSHAPE_PIP_BUILD_DIR")
+        build = pathlib.Path(named) if named else SOURCE / "build" / "pip"
+        if named and not build.is_absolute():
+            # pip runs this file from python/, not from where the user typed the command.
+            raise SystemExit(f"DCSHAPE_PIP_BUILD_DIR={named}: give an absolute path (pip runs setup.py "
+                             f"from {HERE}, so a relative one would name a folder there)")
+        if named and not (build / "CMakeCache.txt").exists():
+            raise SystemExit(f"DCSHAPE_PIP_BUILD_DIR={named} is not a configured CMake build of dcshape "
+                             "(no CMakeCache.txt): configure it first, or unset it to build in build/pip")
         if not (build / "CMakeCache.txt").exists():
             subprocess.run(
                 ["cmake", "-S", str(SOURCE), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",

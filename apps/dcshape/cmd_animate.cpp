@@ -132,7 +132,9 @@ Runner add_animate_command(CLI::App& app) {
       encode_ms.push_back(t.encode_ms);
       if (!xml_pattern.empty()) {
         Status s = frames->document(t.frame, frame_doc);
-        if (s) s = save_document(frame_doc, frame_path(xml_pattern, t.frame));
+        // The first frame says what a .dvg or .mvg pattern cannot hold; the others are alike.
+        if (s) s = t.frame == first ? save_and_warn(frame_doc, frame_path(xml_pattern, t.frame))
+                                    : save_document(frame_doc, frame_path(xml_pattern, t.frame));
         if (!s) {
           xml_error = s.error().message;
           return false;

@@ -1,7 +1,6 @@
 // dcshape convert IN -o OUT: between the formats dcshape reads and writes. The input's format is
 // told by its content (load_document), the output's by its extension (save_document_as): .xml
 // CurveSetXML, .dvg, .mvg.
-#include <cctype>
 #include <filesystem>
 #include <iostream>
 
@@ -32,11 +31,10 @@ Runner add_convert_command(CLI::App& app) {
   return [args]() -> int {
     // .dvg and .mvg name those formats; any other name is CurveSetXML, as convert always wrote,
     // but an image's name is refused before the input is read (render makes images).
-    std::string ext = std::filesystem::path(args->out).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".svg" || ext == ".png")
-      return fail("cannot convert to '" + args->out + "': " + ext +
-                  " is an image; dcshape render FILE -o OUT" + ext + " makes one (convert writes .xml, .dvg or .mvg)");
+    if (is_image_name(args->out))
+      return fail("cannot convert to '" + args->out + "': that is an image's name; dcshape render FILE -o OUT" +
+                  std::filesystem::path(args->out).extension().string() +
+                  " makes images (convert writes .xml, .dvg or .mvg)");
     Result<LoadedDocument> loaded = load_and_warn(args->in);
     if (!loaded) return fail(loaded.error());
     const bool named = format_for_extension(args->out).ok();

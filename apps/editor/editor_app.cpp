@@ -349,16 +349,18 @@ bool EditorApp::save(const std::string& path) {
     say_error(s.error().message);
     return false;
   }
-  session_->mark_saved();
-  recovery_.discard(path_);  // the file has it all now
-  recovery_.discard(path);
   path_ = path;
   if (lost.empty()) {
+    session_->mark_saved();
+    recovery_.discard(path_);  // the file has it all now
+    recovery_.discard(path);
     say("saved " + path);
   } else {
+    // As Inkscape does for a format that loses data: the document stays unsaved (quitting
+    // asks, the autosave keeps everything) until it is saved where it all fits.
     std::string text = "saved " + path + ", which could not hold: ";
     for (std::size_t i = 0; i < lost.size(); ++i) text += (i ? "; " : "") + lost[i];
-    say(text + " (File > Save as .xml keeps everything)");
+    say(text + ". The document stays unsaved until File > Save as .xml, which keeps everything");
   }
   return true;
 }

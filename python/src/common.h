@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -47,6 +48,13 @@ struct DocumentBox {
   std::vector<std::string> warnings;
   std::string format = "CurveSetXML";
   bool junctions_stored = false;
+  /// numpy views of this document's points and stops now alive (counted with the GIL held).
+  /// While any is, nothing may free their storage: a length change or a path's deletion raises
+  /// BufferError (as a bytearray with exported buffers does).
+  int live_views = 0;
+  /// Bumped by every change of which paths exist or how many points one has, so that a
+  /// LocalEditor knows its picker and its history's indices are stale.
+  std::uint64_t structure = 0;
 };
 using DocPtr = std::shared_ptr<DocumentBox>;
 

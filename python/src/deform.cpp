@@ -178,8 +178,9 @@ void register_deform(pyb::module_& m) {
       m, "Binding",
       "A rig bound to a document: the mesh, every vertex's and sample's bounded biharmonic\n"
       "weights (Jacobson et al. 2011). Arrays are read-only views kept alive by the binding.")
-      .def_property_readonly("handle_count",
-                             [](const PyBinding& b) { return b.binding->handle_count(); })
+      .def_property_readonly(
+          "handle_count", [](const PyBinding& b) { return b.binding->handle_count(); },
+          "The rig's weight functions (cage vertices + point handles): the weights' columns.")
       .def_property_readonly(
           "vertices",
           [](const PyBinding& b) {
@@ -204,9 +205,12 @@ void register_deform(pyb::module_& m) {
       .def_property_readonly(
           "handle_vertices", [](const PyBinding& b) { return b.binding->mesh.handle_vertex; },
           "The vertex at each handle (rig order: cage first).")
-      .def_property_readonly("sample_count",
-                             [](const PyBinding& b) { return b.binding->samples.size(); })
-      .def_property_readonly("region", [](const PyBinding& b) { return b.binding->region; })
+      .def_property_readonly(
+          "sample_count", [](const PyBinding& b) { return b.binding->samples.size(); },
+          "The curve samples bound (constrained vertices of the mesh, or points located in it).")
+      .def_property_readonly(
+          "region", [](const PyBinding& b) { return b.binding->region; },
+          "The path indices bound (the rig's region); empty: every path.")
       .def_property_readonly(
           "from_cache", [](const PyBinding& b) { return b.from_cache; },
           "True when load_or_bind read it from its cache file.")
@@ -313,8 +317,9 @@ void register_deform(pyb::module_& m) {
            "(--snap).\n"
            "threads: the update's and precomputation's threads (`dcshape deform` uses 2).\n"
            "Raises dcshape.Error (a binding for another document, a singular refit).")
-      .def_property_readonly("handle_count",
-                             [](const PyDeformer& d) { return d.deformer->handle_count(); })
+      .def_property_readonly(
+          "handle_count", [](const PyDeformer& d) { return d.deformer->handle_count(); },
+          "H: the transforms update takes, (H, 2, 3) or (H, 3, 3).")
       .def_property_readonly(
           "point_count", [](const PyDeformer& d) { return d.deformer->point_count(); },
           "P, the control points of every path (the rows update returns).")

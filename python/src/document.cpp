@@ -11,6 +11,7 @@
 
 #include "common.h"
 #include "dcshape/model/junctions.h"
+#include "dcshape/model/path_ops.h"
 
 namespace dcshape::py {
 
@@ -42,20 +43,55 @@ pyb::array_t<double, pyb::array::c_style> as_rows(const pyb::handle& obj, std::s
   return a;
 }
 
+// What a view of a path's storage holds: the document, counted in its live_views while the view
+// lives (created and destroyed with the GIL held, which guards the count).
+struct CountedView {
+  explicit CountedView(DocPtr b) : box(std::move(b)) { ++box->live_views; }
+  ~CountedView() { --box->live_views; }
+  CountedView(const CountedView&) = delete;
+  CountedView& operator=(const CountedView&) = delete;
+  DocPtr box;
+};
+
 // Elements of `v` (each `cols` doubles) as a view owned by `box`; an empty vector: an empty array.
 template <class T>
 pyb::array_t<double> vector_view(std::vector<T>& v, std::size_t cols, const DocPtr& box) {
   if (v.empty()) return pyb::array_t<double>(std::vector<pyb::ssize_t>{0, pyb::ssize_t(cols)});
-  return rows_view(reinterpret_cast<double*>(v.data()), v.size(), cols, box);
+  return rows_view(reinterpret_cast<double*>(v.data()), v.size(), cols, std::make_shared<CountedView>(box));
 }
 
-// Assigns rows to `v`: in place (existing views see it) when the length is the same.
+// BufferError when a change would free storage that live numpy views point into.
+void refuse_with_live_views(const DocumentBox& box, const std::string& change) {
+  if (box.live_views > 0)
+    throw pyb::buffer_error("cannot " + change + ": " + std::to_string(box.live_views) +
+                            " numpy view(s) of this document's points or stops are alive and would point into "
+                            "freed memory; delete them (or copy them with np.array(view)) first, or assign an "
+                            "array of the same length, which writes in place");
+}
+
+// After a path came, or a path's point count changed, from Python: the junction structure
+// (which names paths, joints and ends by index) is found again from the geometry, and
+// LocalEditors learn that their picker and history are stale.
+void structure_changed(DocumentBox& box) {
+  if (box.doc.junctions) box.doc.junctions = structure_of(find_topology(box.doc));
+  ++box.structure;
+}
+
+// Assigns rows to `v`: in place (existing views see it) when the length is the same; a new
+// length only while no view of the document is alive.
 template <class T>
-void assign_rows(std::vector<T>& v, const pyb::handle& obj, std::size_t cols, const char* what) {
+void assign_rows(DocumentBox& box, std::vector<T>& v, const pyb::handle& obj, std::size_t cols, const char* what,
+                 bool structural) {
   auto a = as_rows(obj, cols, what);
   const std::size_t n = std::size_t(a.shape(0));
-  if (n != v.size()) v.resize(n);
-  if (n) std::memcpy(static_cast<void*>(v.data()), a.data(), n * cols * sizeof(double));
+  if (n != v.size()) {
+    refuse_with_live_views(box, std::string("change the length of ") + what);
+    v.resize(n);
+    if (structural) structure_changed(box);
+  }
+  // memmove: the source may be a view of this very storage (p.points = p.points[::-1] is a copy,
+  // but p.points = p.points is not).
+  if (n) std::memmove(static_cast<void*>(v.data()), a.data(), n * cols * sizeof(double));
 }
 
 PathRef new_path() { return PathRef{std::make_shared<DocumentBox>(), 0}; }
@@ -119,7 +155,7 @@ void register_document(pyb::module_& m) {
            "A free path with these control points ((3m+1, 2) float64, pixels), no stops.")
       .def_property(
           "points", [](const PathRef& r) { return vector_view(r.get().points, 2, r.box); },
-          [](const PathRef& r, pyb::object a) { assign_rows(r.get().points, a, 2, "points"); },
+          [](const PathRef& r, pyb::object a) { assign_rows(*r.box, r.get().points, a, 2, "points", true); },
           "(3m+1, 2) float64 view of the control points, display pixels (x right, y down); segment "
           "s\n"
           "uses rows 3s..3s+3. Writes to the array change the path. Assigning an array of the "
@@ -128,17 +164,17 @@ void register_document(pyb::module_& m) {
           "invalid).")
       .def_property(
           "left_colors", [](const PathRef& r) { return vector_view(r.get().left, 4, r.box); },
-          [](const PathRef& r, pyb::object a) { assign_rows(r.get().left, a, 4, "left_colors"); },
+          [](const PathRef& r, pyb::object a) { assign_rows(*r.box, r.get().left, a, 4, "left_colors", false); },
           "(K, 4) float64 view of the left colour stops: u (position along the path, [0, m]), r, "
           "g, b\n"
           "(each [0, 255]). Keep rows sorted by u (normalize_stops sorts them).")
       .def_property(
           "right_colors", [](const PathRef& r) { return vector_view(r.get().right, 4, r.box); },
-          [](const PathRef& r, pyb::object a) { assign_rows(r.get().right, a, 4, "right_colors"); },
+          [](const PathRef& r, pyb::object a) { assign_rows(*r.box, r.get().right, a, 4, "right_colors", false); },
           "(K, 4) float64 view of the right colour stops: u, r, g, b (as left_colors).")
       .def_property(
           "blur", [](const PathRef& r) { return vector_view(r.get().blur, 2, r.box); },
-          [](const PathRef& r, pyb::object a) { assign_rows(r.get().blur, a, 2, "blur"); },
+          [](const PathRef& r, pyb::object a) { assign_rows(*r.box, r.get().blur, a, 2, "blur", false); },
           "(K, 2) float64 view of the blur stops: u ([0, m]) and sigma (canvas pixels, >= 0).")
       .def_property(
           "left_neumann", [](const PathRef& r) { return r.get().left_neumann; },
@@ -228,9 +264,13 @@ void register_document(pyb::module_& m) {
           "__delitem__",
           [](const PathList& l, pyb::ssize_t i) {
             auto& v = l.box->doc.paths;
-            v.erase(v.begin() + normalize_index(i, v.size()));
+            const int k = normalize_index(i, v.size());
+            refuse_with_live_views(*l.box, "delete path " + std::to_string(k));
+            check(delete_path(l.box->doc, k));  // the junctions follow
+            ++l.box->structure;
           },
-          "Removes a path (the later paths' indices shift down; Path objects refer by index).")
+          "Removes a path (the later paths' indices shift down, and the junctions follow; Path objects\n"
+          "refer by index). BufferError while numpy views of the document are alive.")
       .def("__iter__",
            [](const PathList& l) {
              pyb::list out;
@@ -240,11 +280,13 @@ void register_document(pyb::module_& m) {
            })
       .def(
           "append",
-          [](const PathList& l, const PathRef& p) { l.box->doc.paths.push_back(p.get()); },
+          [](const PathList& l, const PathRef& p) {
+            Path copy = p.get();  // before the push: p may be a path of this very list
+            l.box->doc.paths.push_back(std::move(copy));
+            structure_changed(*l.box);
+          },
           pyb::arg("path"),
-          "Appends a copy of `path`. Note: the document's junction structure (doc.junctions) is "
-          "not\n"
-          "updated; call doc.find_junctions() after changing which ends meet.");
+          "Appends a copy of `path`; the junction structure is then found again from the geometry.");
 
   // --- junctions ----------------------------------------------------------------------------
   pyb::class_<Junction>(m, "Junction", "Path ends that coincide (a copy; see Document.junctions).")
@@ -359,8 +401,8 @@ void register_document(pyb::module_& m) {
             const double* src = a.data();
             for (Path& p : b.doc.paths) {
               if (!p.points.empty())
-                std::memcpy(static_cast<void*>(p.points.data()), src,
-                            p.points.size() * sizeof(Vec2));
+                std::memmove(static_cast<void*>(p.points.data()), src,
+                             p.points.size() * sizeof(Vec2));
               src += 2 * p.points.size();
             }
           },

@@ -14,6 +14,19 @@ struct PyLocalEditor {
   DocPtr box;
   History history;
   std::unique_ptr<LocalEditor> editor;
+  std::uint64_t structure = 0;  ///< box->structure when the picker and the history were valid
+
+  /// After paths came or went, or a path's point count changed, in Python: the picker is
+  /// rebuilt and the history (whose steps name paths and points by index) cleared.
+  LocalEditor& synced() {
+    if (box->structure != structure) {
+      if (editor->dragging()) editor->cancel_drag();
+      history.clear();
+      editor->document_changed();
+      structure = box->structure;
+    }
+    return *editor;
+  }
 };
 
 pyb::tuple xy(Vec2 p) { return pyb::make_tuple(p.x, p.y); }
@@ -63,6 +76,7 @@ void register_edit(pyb::module_& m) {
              o.drag.keep_smooth = keep_smooth;
              o.drag.keep_angles = keep_angles;
              e->editor = std::make_unique<LocalEditor>(e->box->doc, e->history, o);
+             e->structure = e->box->structure;
              return e;
            }),
            pyb::arg("doc"), pyb::kw_only(), pyb::arg("mode") = "follow", pyb::arg("radius") = 8.0,
@@ -78,31 +92,31 @@ void register_edit(pyb::module_& m) {
           "document", [](const PyLocalEditor& e) { return e.box; }, "The document edited.")
       .def(
           "pick",
-          [](const PyLocalEditor& e, pyb::object q) { return e.editor->pick(to_vec2(q, "q")); },
+          [](PyLocalEditor& e, pyb::object q) { return e.synced().pick(to_vec2(q, "q")); },
           pyb::arg("q"), "What a click at q = (x, y) pixels would grab; does not edit.")
       .def(
           "begin_drag",
-          [](PyLocalEditor& e, pyb::object q) { return e.editor->begin_drag(to_vec2(q, "q")); },
+          [](PyLocalEditor& e, pyb::object q) { return e.synced().begin_drag(to_vec2(q, "q")); },
           pyb::arg("q"), "Picks at q and starts dragging it (nothing picked: no drag starts).")
       .def(
           "move_drag",
-          [](PyLocalEditor& e, pyb::object c) { e.editor->move_drag(to_vec2(c, "cursor")); },
+          [](PyLocalEditor& e, pyb::object c) { e.synced().move_drag(to_vec2(c, "cursor")); },
           pyb::arg("cursor"), "Moves the drag to cursor (x, y) pixels: the document changes.")
       .def(
-          "end_drag", [](PyLocalEditor& e) { return e.editor->end_drag(); },
+          "end_drag", [](PyLocalEditor& e) { return e.synced().end_drag(); },
           "Ends the drag as one undo step; returns whether it changed anything.")
       .def(
-          "cancel_drag", [](PyLocalEditor& e) { e.editor->cancel_drag(); },
+          "cancel_drag", [](PyLocalEditor& e) { e.synced().cancel_drag(); },
           "Ends the drag, document as at its start.")
       .def_property_readonly("dragging",
                              [](const PyLocalEditor& e) { return e.editor->dragging(); })
       .def(
           "drag",
           [](PyLocalEditor& e, pyb::object from, pyb::object to) {
-            const Pick p = e.editor->begin_drag(to_vec2(from, "from_"));
+            const Pick p = e.synced().begin_drag(to_vec2(from, "from_"));
             if (p.found()) {
-              e.editor->move_drag(to_vec2(to, "to"));
-              e.editor->end_drag();
+              e.synced().move_drag(to_vec2(to, "to"));
+              e.synced().end_drag();
             }
             return p;
           },
@@ -111,18 +125,24 @@ void register_edit(pyb::module_& m) {
           "the\n"
           "Pick (kind 'nothing' and no change when nothing was within the radius).")
       .def(
-          "undo", [](PyLocalEditor& e) { return e.editor->undo(); },
+          "undo", [](PyLocalEditor& e) { return e.synced().undo(); },
           "Undoes the last drag (bit for bit).")
       .def(
-          "redo", [](PyLocalEditor& e) { return e.editor->redo(); },
+          "redo", [](PyLocalEditor& e) { return e.synced().redo(); },
           "Re-applies the last undone drag.")
       .def_property_readonly("can_undo",
                              [](const PyLocalEditor& e) { return e.history.can_undo(); })
       .def_property_readonly("can_redo",
                              [](const PyLocalEditor& e) { return e.history.can_redo(); })
       .def(
-          "document_changed", [](PyLocalEditor& e) { e.editor->document_changed(); },
-          "Re-index after the document was changed elsewhere.");
+          "document_changed",
+          [](PyLocalEditor& e) {
+            e.synced();
+            e.editor->document_changed();
+          },
+          "Re-index after the document's points were moved elsewhere (through views, set_all_points,\n"
+          "a Deformer): the picker finds curves where they were until then. Paths added or deleted,\n"
+          "or a point count changed, are noticed without it (the history is then cleared).");
 }
 
 }  // namespace dcshape::py

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <mutex>
 
 #include "common.h"
 #include "dcshape/render/renderer.h"
@@ -126,9 +127,20 @@ struct PyRenderer {
 
   explicit PyRenderer(int threads) : renderer(std::make_unique<Renderer>(threads)) {}
 
-  // Renders into `frame` (call without the GIL): the frame has a buffer of the output's size
-  // from the free list, or none (render_into then allocates one).
-  void render(const Document& doc, const RenderOptions& ro) {
+  /// Held by a render from Python from before its frame is prepared until the pixels are taken:
+  /// two Python threads rendering with one Renderer take turns. Waited for without the GIL.
+  std::mutex busy;
+
+  /// The lock on `busy`, waited for with the GIL released (a thread holding it may need the GIL
+  /// to finish).
+  std::unique_lock<std::mutex> lock() {
+    pyb::gil_scoped_release nogil;
+    return std::unique_lock<std::mutex>(busy);
+  }
+
+  // Gives `frame` a buffer of the output's size from the free list, or none (render_into then
+  // allocates one). With the GIL held: the free list is also touched by frames' capsules.
+  void prepare(const Document& doc, const RenderOptions& ro) {
     int w = ro.window.width, h = ro.window.height;
     if (ro.window.empty()) {
       const Result<std::pair<int, int>> size = output_size(doc, ro);
@@ -148,8 +160,10 @@ struct PyRenderer {
           break;
         }
     }
-    check(renderer->render_into(doc, ro, frame));
   }
+
+  // Renders into `frame`, without the GIL (after prepare, under `busy`).
+  Status render_prepared(const Document& doc, const RenderOptions& ro) { return renderer->render_into(doc, ro, frame); }
 
   // The frame's pixels as an (H, W, 3) array that owns them; the frame is left without a buffer
   // (width 0, so that render_into cannot write into an empty one).
@@ -196,13 +210,19 @@ void register_render(pyb::module_& m) {
           throw pyb::value_error("render_warm: give at least one document and n >= 1");
         RenderOptions ro = options_from(width, height, 1.0, true, true, true, pyb::none());
         std::vector<double> times;
-        pyb::gil_scoped_release nogil;
-        for (int i = 0; i < n; ++i) {
-          const auto t0 = std::chrono::steady_clock::now();
-          r.render(docs[std::size_t(i) % docs.size()]->doc, ro);
-          times.push_back(
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        auto busy = r.lock();
+        r.prepare(docs.front()->doc, ro);  // the frame keeps its buffer through the loop
+        Status st;
+        {
+          pyb::gil_scoped_release nogil;
+          for (int i = 0; i < n && st; ++i) {
+            const auto t0 = std::chrono::steady_clock::now();
+            st = r.render_prepared(docs[std::size_t(i) % docs.size()]->doc, ro);
+            times.push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+          }
         }
+        check(st);
         return median_seconds(times);
       },
       pyb::arg("renderer"), pyb::arg("docs"), pyb::arg("n"), pyb::arg("width") = 0,
@@ -225,10 +245,14 @@ void register_render(pyb::module_& m) {
              bool antialias, bool warm_start, pyb::object window) {
             const RenderOptions ro =
                 options_from(width, height, scale, blur, antialias, warm_start, window);
+            auto busy = r.lock();
+            r.prepare(doc.doc, ro);
+            Status s;
             {
               pyb::gil_scoped_release nogil;
-              r.render(doc.doc, ro);
+              s = r.render_prepared(doc.doc, ro);
             }
+            check(s);
             return r.take_frame();
           },
           pyb::arg("doc"), pyb::kw_only(), pyb::arg("width") = 0, pyb::arg("height") = 0,
@@ -245,11 +269,19 @@ void register_render(pyb::module_& m) {
           "buffer of a dropped frame is reused for a later one. The GIL is released while "
           "rendering.")
       .def(
-          "stats", [](const PyRenderer& r) { return stats_dict(r.renderer->stats()); },
+          "stats",
+          [](PyRenderer& r) {
+            auto busy = r.lock();
+            return stats_dict(r.renderer->stats());
+          },
           "Of the last render: width, height, iterations, levels, converged, warm, crossings and\n"
           "raster_ms, setup_ms, solve_ms, finish_ms, total_ms (milliseconds).")
       .def(
-          "reset_warm_start", [](PyRenderer& r) { r.renderer->reset_warm_start(); },
+          "reset_warm_start",
+          [](PyRenderer& r) {
+            auto busy = r.lock();
+            r.renderer->reset_warm_start();
+          },
           "Forget the previous frame: the next render starts cold.")
       .def_property_readonly(
           "threads", [](PyRenderer& r) { return r.renderer->pool().size(); },

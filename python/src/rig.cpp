@@ -74,7 +74,8 @@ void register_rig(pyb::module_& m) {
              return h;
            }),
            pyb::arg("rest"), pyb::arg("translate") = pyb::make_tuple(0.0, 0.0),
-           pyb::arg("rotate_deg") = 0.0, pyb::arg("scale") = 1.0, pyb::arg("pin") = false)
+           pyb::arg("rotate_deg") = 0.0, pyb::arg("scale") = 1.0, pyb::arg("pin") = false,
+           "rest (x, y) and translate (dx, dy), pixels; rotate_deg, degrees; scale > 0; pin: never moves.")
       .def_property(
           "rest", [](const PointHandle& h) { return xy(h.rest); },
           [](PointHandle& h, pyb::object p) { h.rest = to_vec2(p, "rest"); },
@@ -103,7 +104,8 @@ void register_rig(pyb::module_& m) {
              if (!target.is_none()) c.target = to_vec2s(target, "target");
              return c;
            }),
-           pyb::arg("rest"), pyb::arg("target") = pyb::none())
+           pyb::arg("rest"), pyb::arg("target") = pyb::none(),
+           "rest: (C, 2) vertices, pixels, in order; target: (C, 2) posed vertices (None: at rest).")
       .def_property(
           "rest", [](const Cage& c) { return copy_vec2s(c.rest); },
           [](Cage& c, pyb::object a) { c.rest = to_vec2s(a, "rest"); },
@@ -147,7 +149,7 @@ void register_rig(pyb::module_& m) {
           "Poses point handle i in place (the arguments given).")
       .def_property_readonly("handle_count", &Rig::handle_count,
                              "Weight functions: cage vertices + point handles.")
-      .def_property_readonly("has_cage", &Rig::has_cage)
+      .def_property_readonly("has_cage", &Rig::has_cage, "True when the rig has a cage (its vertices are weight functions 0..).")
       .def(
           "handle_rest",
           [](const Rig& r, int i) {

@@ -69,6 +69,8 @@ def test_assigning_points_of_the_same_length_writes_in_place(poivron):
     view = path.points
     path.points = view + 1.0
     assert np.shares_memory(view, path.points)
+    del view  # a new length frees the old storage: only without views (BufferError otherwise)
+    gc.collect()
     path.points = np.zeros((4, 2))
     assert path.segment_count == 1 and len(poivron.paths[0].points) == 4
 
@@ -157,3 +159,26 @@ def test_dvg_and_mvg_load_and_save_by_extension(tmp_path):
     np.testing.assert_allclose(back.all_points(), poivron.all_points(), atol=1e-6)
     assert dcshape.save(poivron, str(tmp_path / "p.dvg")) is not None
     assert dcshape.load(str(tmp_path / "p.dvg")).format == "dvg"
+
+
+def test_a_live_view_blocks_what_would_free_its_memory(poivron):
+    """Views never dangle: a length change or a deletion waits until the views are gone."""
+    p = poivron.paths[0]
+    view = p.points
+    with pytest.raises(BufferError, match="numpy view"):
+        p.points = np.zeros((7, 2))
+    with pytest.raises(BufferError):
+        del poivron.paths[3]
+    p.points = view[::-1].copy()  # the same length: written in place, the view sees it
+    assert view[0, 0] == p.points[0, 0]
+    del view
+    gc.collect()
+    p.points = np.zeros((7, 2))  # no view left: allowed
+    del poivron.paths[3]
+    assert len(poivron.paths) == 37 and p.points.shape == (7, 2)
+
+
+def test_assigning_a_path_its_own_points_is_exact(poivron):
+    before = np.array(poivron.paths[1].points)
+    poivron.paths[1].points = poivron.paths[1].points
+    np.testing.assert_array_equal(poivron.paths[1].points, before)

@@ -51,3 +51,19 @@ def test_a_click_on_nothing_picks_nothing(poivron):
     pick = editor.drag((1, 1), (50, 50))
     assert not pick.found and pick.kind == "nothing" and pick.path == -1
     assert poivron == before and not editor.can_undo
+
+
+def test_an_editor_follows_paths_deleted_in_python():
+    """After paths are deleted, picks name existing paths and the stale history is dropped."""
+    doc = dcshape.load(str(POIVRON))
+    editor = dcshape.LocalEditor(doc)
+    last = doc.paths[len(doc.paths) - 1]
+    at = tuple(last.eval(0.5))
+    assert editor.drag(at, (at[0] + 5, at[1])).found
+    assert editor.can_undo
+    while len(doc.paths) > 1:
+        del doc.paths[len(doc.paths) - 1]
+    pick = editor.pick(at)
+    assert not pick.found or pick.path == 0
+    assert not editor.can_undo  # its steps named paths that are gone
+    assert not editor.undo()

@@ -103,3 +103,28 @@ def test_the_gil_is_released_while_rendering(poivron):
     stop.set()
     thread.join()
     assert seconds > 0.05 and gaps[0] < seconds / 2
+
+
+def test_two_threads_can_share_a_renderer(poivron):
+    """Renders from two threads take turns on one Renderer; every frame is a whole render."""
+    renderer = dcshape.Renderer()
+    ref = dcshape.render(poivron, 128, 128)
+    frames, errors = [], []
+
+    def work():
+        try:
+            for _ in range(6):
+                frames.append(renderer.render(poivron, width=128, height=128, warm_start=False))
+                if len(frames) > 4:
+                    frames.pop(0)  # dropped frames go back to the free list meanwhile
+        except Exception as e:  # noqa: BLE001 - reported below
+            errors.append(e)
+
+    threads = [threading.Thread(target=work) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    for f in frames:
+        assert np.abs(f - ref).max() <= 1.5 / 255

@@ -76,16 +76,17 @@ TEST_F(CliSvg, ChromiumShowsTheRenderUnderCurvesWhereThePathsAre) {
   std::printf("SVG in Chromium vs dcshape render: largest difference %d/255 over %d x %d pixels\n", worst, W, H);
   EXPECT_LE(worst, 2);
 
-  // Shown: the curves are drawn where the document's paths are (within 2 px of a sample).
+  // Shown: the curves are drawn where the document's paths are: every changed pixel's centre
+  // lies within 1.5 px of the path (a 1 px stroke, antialiased, touches pixels up to ~1.2 px away).
   dcshape::Result<dcshape::LoadedDocument> doc = dcshape::load_document(file);
   ASSERT_TRUE(doc.ok());
   std::vector<char> near(std::size_t(W) * H, 0);
   for (const dcshape::Path& p : doc->document.paths)
     for (int s = 0; s < p.segment_count(); ++s)
       for (const dcshape::Vec2& q : p.segment(s).sample(200))
-        for (int y = int(std::floor(q.y - 2.5)); y <= int(std::ceil(q.y + 2.5)); ++y)
-          for (int x = int(std::floor(q.x - 2.5)); x <= int(std::ceil(q.x + 2.5)); ++x)
-            if (x >= 0 && y >= 0 && x < W && y < H && std::hypot(x + 0.5 - q.x, y + 0.5 - q.y) <= 2.5)
+        for (int y = int(std::floor(q.y - 1.5)); y <= int(std::ceil(q.y + 1.5)); ++y)
+          for (int x = int(std::floor(q.x - 1.5)); x <= int(std::ceil(q.x + 1.5)); ++x)
+            if (x >= 0 && y >= 0 && x < W && y < H && std::hypot(x + 0.5 - q.x, y + 0.5 - q.y) <= 1.5)
               near[std::size_t(y) * W + x] = 1;
   const dcshape::Image8 shown = screenshot(at("shown.svg"), W, H);
   ASSERT_EQ(shown.width, W);

@@ -207,6 +207,10 @@ Status check_writable(const Document& doc, const std::string& path) {
 }  // namespace
 
 Status save_document(const Document& doc, const std::string& path) {
+  if (is_image_name(path))
+    return Error{"cannot save a document as '" + path +
+                 "': that is an image's name (dcshape render FILE -o OUT.png or OUT.svg makes images; documents are "
+                 ".xml, .dvg or .mvg)"};
   if (Result<FileFormat> named = format_for_extension(path); named && *named != FileFormat::kCurveSetXml) {
     Result<SavedDocument> saved = save_document_as(doc, path);
     if (!saved) return saved.error();
@@ -228,6 +232,18 @@ const char* format_name(FileFormat format) {
       return "mvg";
   }
   return "unknown";
+}
+
+bool is_image_name(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return false;
+  std::string ext = path.substr(dot);
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  for (const char* image : {".png", ".svg", ".jpg", ".jpeg", ".apng", ".webp", ".gif", ".mp4", ".webm"})
+    if (ext == image) return true;
+  return false;
 }
 
 Result<FileFormat> format_for_extension(const std::string& path) {

@@ -41,12 +41,17 @@ Result<LoadedDocument> parse_document(std::string_view bytes, const std::string&
                                       const ReadLimits& limits = {});
 
 /// Writes `doc` atomically in the format its extension names: .dvg and .mvg (case ignored) those
-/// formats, any other name CurveSetXML (the format that holds everything). On failure the file at
+/// formats, an image's name (is_image_name) refused, any other name CurveSetXML (the format
+/// that holds everything). On failure the file at
 /// `path` is left as it was. Fails without writing if the document could not be read back
 /// (canvas not positive, a path without 3m+1 ≥ 4 points, a non-finite number, a colour outside
 /// 0..255, a negative blur). What a .dvg or .mvg cannot hold is dropped silently here:
 /// save_document_as says what it was.
 Status save_document(const Document& doc, const std::string& path);
+
+/// True when `path`'s extension (case ignored) names an image or a video (.png, .svg, .jpg,
+/// .jpeg, .apng, .webp, .gif, .mp4, .webm): save_document refuses to write a document there.
+bool is_image_name(const std::string& path);
 
 /// The format save_document_as writes to `path`, from its extension (case ignored): .xml
 /// CurveSetXML, .dvg, .mvg. An Error naming the path and the extensions otherwise.

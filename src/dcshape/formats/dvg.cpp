@@ -221,12 +221,14 @@ Status DvgReader::tuples(Lexer& lex, int arity, const char* what, std::vector<do
         return error(sep.line, item + ": expected ',' or ')', found " + describe(sep));
       }
     }
-    // The Python sample's typo: "(0,5,0.5)" for (0.5, 0.5), a decimal comma in s.
+    // The Python sample's typo: "(0,5,0.5)" for (0.5, 0.5), a decimal comma in s. Blur lists
+    // only (where it occurs, and what dvg.h documents); elsewhere three numbers are an error.
     std::string repaired;
     const auto whole = [](std::string_view s) {
       return !s.empty() && std::all_of(s.begin(), s.end(), is_digit);
     };
-    if (arity == 2 && numbers.size() == 3 && whole(numbers[0].text) && whole(numbers[1].text)) {
+    if (arity == 2 && numbers.size() == 3 && std::string_view(what) == "blur point" && whole(numbers[0].text) &&
+        whole(numbers[1].text)) {
       repaired = std::string(numbers[0].text) + "." + std::string(numbers[1].text);
       warnings_.push_back(at_line(name_, numbers[0].line,
                                   "curve " + std::to_string(curve_) + ", " + item + ": read '(" +

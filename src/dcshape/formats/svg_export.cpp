@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <system_error>
 
 namespace dcshape {
 
@@ -13,8 +14,9 @@ namespace {
 void append_svg_number(std::string& out, double v) {
   v = std::round(v * 1000.0) / 1000.0;
   if (v == 0.0) v = 0.0;  // no "-0"
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  if (r.ec != std::errc()) r = std::to_chars(buf, buf + sizeof buf, v);  // |v| beyond 1e60: exponent form
   out.append(buf, r.ptr);
 }
 
