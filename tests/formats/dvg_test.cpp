@@ -193,10 +193,21 @@ TEST(Dvg, BundledExamplesAndMvgSamplesRoundTrip) {
   EXPECT_NE(lost.find("dvg has no junction structure: the 8 junctions"), std::string::npos) << lost;
 }
 
-TEST(Dvg, SharedSamplesReadWhenPresent) {
+TEST(Dvg, EveryBundledFileLoadsAndTheSharedSamplesWhenPresent) {
+  // The bundled files always (our own, in both spellings); harry75369's samples, which carry no
+  // licence and so are not bundled, as an extra when ../shared is beside the checkout.
+  int bundled = 0;
+  for (const auto& e : testing::fs::directory_iterator(testing::kDataDir / "formats" / "dvg")) {
+    if (e.path().extension() != ".dvg") continue;
+    Result<LoadedDocument> loaded = load_document(e.path().string());
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    EXPECT_EQ(loaded->format, FileFormat::kDvg) << e.path();
+    EXPECT_FALSE(loaded->document.paths.empty()) << e.path();
+    ++bundled;
+  }
+  EXPECT_EQ(bundled, 3);
   const testing::fs::path dir = testing::kSharedDatasets / "DiffusionCurves-harry75369";
-  if (!testing::fs::exists(dir))
-    GTEST_SKIP() << dir << " not present (an extra; the bundled files cover the format)";
+  if (!testing::fs::exists(dir)) return;
   Result<ForeignDocument> bare = parse_dvg(slurp(dir / "sample-01.dvg"), "sample-01.dvg");
   Result<ForeignDocument> python =
       parse_dvg(slurp(dir / "python-sample-01.dvg"), "python-sample-01.dvg");
@@ -268,6 +279,34 @@ TEST(Dvg, LoadDocumentDetectsDvgAndSaveAsWritesIt) {
   EXPECT_TRUE(xml->lost.empty());
   Result<FileFormat> none = format_for_extension(dir.file("noext"));
   testing::expect_error(none, {"noext", "it has no extension"});
+
+  // save_document goes by the name too: .dvg in that format, an image's name refused, any other
+  // name CurveSetXML.
+  ASSERT_TRUE(save_document(loaded->document, dir.file("plain.DVG")).ok());
+  Result<LoadedDocument> plain = load_document(dir.file("plain.DVG"));
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->format, FileFormat::kDvg);
+  for (const char* image : {"x.png", "x.SVG", "x.mp4"}) {
+    Status s = save_document(loaded->document, dir.file(image));
+    ASSERT_FALSE(s.ok()) << image;
+    EXPECT_NE(s.error().message.find("that is an image's name"), std::string::npos) << s.error().message;
+    EXPECT_FALSE(testing::fs::exists(dir.file(image))) << image;
+  }
+  ASSERT_TRUE(save_document(loaded->document, dir.file("noext")).ok());
+  Result<LoadedDocument> noext = load_document(dir.file("noext"));
+  ASSERT_TRUE(noext.ok());
+  EXPECT_EQ(noext->format, FileFormat::kCurveSetXml);
+}
+
+TEST(Dvg, TheDecimalCommaIsRepairedInBlurListsOnly) {
+  Result<ForeignDocument> blur = parse_dvg("[{control: [(0,0),(1,1)], blur: [(0,0),(0,5,0.5)]}]", "b.dvg");
+  ASSERT_TRUE(blur.ok()) << blur.error().message;
+  ASSERT_EQ(blur->warnings.size(), 2u);  // the canvas comment's absence, and the repair
+  EXPECT_NE(blur->warnings[1].find("as (0.5, 0.5)"), std::string::npos) << blur->warnings[1];
+  Result<ForeignDocument> control = parse_dvg("[{control: [(0,0),(0,5,0.5)]}]", "c.dvg");
+  ASSERT_FALSE(control.ok());
+  EXPECT_NE(control.error().message.find("control point 2: 3 numbers, expected 2"), std::string::npos)
+      << control.error().message;
 }
 
 }  // namespace
