@@ -1,12 +1,15 @@
 """dcshape: diffusion curve images (Orzan et al. 2008) reshaped by bounded biharmonic weights.
 
-The C++ library's documents, rendering, rigs, binding, global deformation and local editing;
+The C++ library's documents, rendering, rigs, binding, global deformation, local editing,
+authoring ops and keyframe animations;
 see docs/python.md. Coordinates are display pixels (x right, y down); colours of stops are
 0..255, rendered images float32 R, G, B in [0, 1]. Library failures raise dcshape.Error with
 the library's message verbatim.
 """
 
 from ._dcshape import (  # noqa: F401
+    Animation,
+    AnimationFrames,
     BindOptions,
     Binding,
     Cage,
@@ -24,6 +27,7 @@ from ._dcshape import (  # noqa: F401
     Renderer,
     Rig,
     _bench,
+    apply_ops,
     bind,
     check_rig,
     cluster_handles,
@@ -32,10 +36,12 @@ from ._dcshape import (  # noqa: F401
     ellipse_cage,
     grid_handles,
     load,
+    load_animation,
     load_binding,
     load_or_bind,
     load_rig,
     parse,
+    parse_animation,
     parse_rig,
     random_handles,
     read_png,

@@ -19,7 +19,9 @@
 #include "dcshape/formats/document_io.h"
 #include "dcshape/model/document.h"
 #include "dcshape/model/vec2.h"
+#include "dcshape/render/image.h"
 #include "dcshape/util/result.h"
+#include "dcshape/weights/binding.h"
 
 namespace dcshape::py {
 
@@ -79,6 +81,23 @@ pyb::array_t<double> rows_view(double* data, std::size_t n, std::size_t cols,
   return a;
 }
 
+/// A Python Binding: a binding and the report of the bind that made it.
+struct PyBinding {
+  std::shared_ptr<const Binding> binding;
+  BindReport report;
+  bool from_cache = false;
+};
+
+/// Raises BufferError when numpy views of `box`'s points or stops are alive: `change` (e.g.
+/// "delete path 3") would free storage they point into.
+void refuse_with_live_views(const DocumentBox& box, const std::string& change);
+
+/// An (H, W, C) float32 array over `owner`'s pixels, keeping it alive; writable unless `readonly`.
+pyb::array_t<float> image_view(const std::shared_ptr<Image>& owner, bool readonly);
+
+/// A new Python Document holding `doc` (format CurveSetXML, no warnings).
+DocPtr box_of_document(Document doc);
+
 /// Points as an (N, 2) float64 array (a copy) and back. `what` names the argument in errors.
 pyb::array_t<double> copy_vec2s(const std::vector<Vec2>& points);
 std::vector<Vec2> to_vec2s(const pyb::handle& points, const char* what);
@@ -96,5 +115,6 @@ void register_render(pyb::module_& m);
 void register_rig(pyb::module_& m);
 void register_deform(pyb::module_& m);
 void register_edit(pyb::module_& m);
+void register_animate(pyb::module_& m);
 
 }  // namespace dcshape::py

@@ -23,13 +23,6 @@ namespace dcshape::py {
 
 namespace {
 
-/// A binding and the report of the bind that made it.
-struct PyBinding {
-  std::shared_ptr<const Binding> binding;
-  BindReport report;
-  bool from_cache = false;
-};
-
 // A read-only column-major Eigen matrix (rows x cols) as a numpy view owned by `owner`.
 template <class Scalar>
 pyb::array_t<Scalar> matrix_view(const Scalar* data, pyb::ssize_t rows, pyb::ssize_t cols,

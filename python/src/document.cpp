@@ -60,14 +60,6 @@ pyb::array_t<double> vector_view(std::vector<T>& v, std::size_t cols, const DocP
   return rows_view(reinterpret_cast<double*>(v.data()), v.size(), cols, std::make_shared<CountedView>(box));
 }
 
-// BufferError when a change would free storage that live numpy views point into.
-void refuse_with_live_views(const DocumentBox& box, const std::string& change) {
-  if (box.live_views > 0)
-    throw pyb::buffer_error("cannot " + change + ": " + std::to_string(box.live_views) +
-                            " numpy view(s) of this document's points or stops are alive and would point into "
-                            "freed memory; delete them (or copy them with np.array(view)) first, or assign an "
-                            "array of the same length, which writes in place");
-}
 
 // After a path came, or a path's point count changed, from Python: the junction structure
 // (which names paths, joints and ends by index) is found again from the geometry, and
@@ -117,6 +109,21 @@ int normalize_index(pyb::ssize_t i, std::size_t n) {
 }
 
 }  // namespace
+
+// BufferError when a change would free storage that live numpy views point into.
+void refuse_with_live_views(const DocumentBox& box, const std::string& change) {
+  if (box.live_views > 0)
+    throw pyb::buffer_error("cannot " + change + ": " + std::to_string(box.live_views) +
+                            " numpy view(s) of this document's points or stops are alive and would point into "
+                            "freed memory; delete them (or copy them with np.array(view)) first, or assign an "
+                            "array of the same length, which writes in place");
+}
+
+DocPtr box_of_document(Document doc) {
+  auto box = std::make_shared<DocumentBox>();
+  box->doc = std::move(doc);
+  return box;
+}
 
 pyb::array_t<double> copy_vec2s(const std::vector<Vec2>& points) {
   pyb::array_t<double> a(std::vector<pyb::ssize_t>{pyb::ssize_t(points.size()), 2});

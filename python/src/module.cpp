@@ -1,5 +1,6 @@
 // The dcshape Python module (_dcshape, wrapped by the package dcshape/__init__.py): the
-// library's documents, rendering, rigs, binding, deformation and local editing.
+// library's documents, rendering, rigs, binding, deformation, local editing, authoring ops and
+// keyframe animations.
 //
 // Errors: every library Error (a Result or Status that failed) is raised as dcshape.Error, a
 // RuntimeError whose message is the library's verbatim ("poivron.xml:12: curve 3: ...");
@@ -27,4 +28,5 @@ PYBIND11_MODULE(_dcshape, m) {
   py::register_rig(m);
   py::register_deform(m);
   py::register_edit(m);
+  py::register_animate(m);
 }

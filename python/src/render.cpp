@@ -35,19 +35,6 @@ RenderOptions options_from(int width, int height, double scale, bool blur, bool 
   return ro;
 }
 
-// (H, W, C) float32 over an image kept alive by `owner`.
-pyb::array_t<float> image_view(const std::shared_ptr<Image>& owner, bool readonly) {
-  Image& img = *owner;
-  auto* keep = new std::shared_ptr<Image>(owner);
-  pyb::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<Image>*>(p); });
-  const std::size_t c = std::size_t(img.channels), w = std::size_t(img.width);
-  pyb::array_t<float> a({std::size_t(img.height), w, c},
-                        {w * c * sizeof(float), c * sizeof(float), sizeof(float)}, img.data.data(),
-                        base);
-  if (readonly)
-    pyb::detail::array_proxy(a.ptr())->flags &= ~pyb::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return a;
-}
 
 // An (H, W, 3 or 4) float array as an Image (a copy).
 Image image_from(const pyb::handle& obj) {
@@ -107,6 +94,20 @@ pyb::dict stats_dict(const RenderStats& s) {
 }
 
 }  // namespace
+
+// (H, W, C) float32 over an image kept alive by `owner`.
+pyb::array_t<float> image_view(const std::shared_ptr<Image>& owner, bool readonly) {
+  Image& img = *owner;
+  auto* keep = new std::shared_ptr<Image>(owner);
+  pyb::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<Image>*>(p); });
+  const std::size_t c = std::size_t(img.channels), w = std::size_t(img.width);
+  pyb::array_t<float> a({std::size_t(img.height), w, c},
+                        {w * c * sizeof(float), c * sizeof(float), sizeof(float)}, img.data.data(),
+                        base);
+  if (readonly)
+    pyb::detail::array_proxy(a.ptr())->flags &= ~pyb::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
 
 /// The Python Renderer: a C++ Renderer, the frame it renders into, and the pixel buffers of
 /// frames Python has dropped.
