@@ -33,7 +33,7 @@ cmake --preset asan >/dev/null
 cmake --build --preset asan
 run_tests asan
 
-# A short libFuzzer run of each reader (CurveSetXML, SceneXML, .dvg, .mvg, and the rig, replay,
-# animation and ops JSON files) from its committed seeds; about 4 minutes with the build. Longer runs: bash scripts/fuzz.sh 600.
-echo "== fuzzing (22 s per target)"
-bash scripts/fuzz.sh 22
+# A short libFuzzer run of each reader (CurveSetXML, SceneXML, rig JSON, replay JSON) from its committed seeds;
+# about 4 minutes with the build. Longer runs: bash scripts/fuzz.sh 600.
+echo "== fuzzing (26 s per target)"
+bash scripts/fuzz.sh 26
