@@ -35,6 +35,7 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)
 find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)  # libjpeg-turbo: the pictures `dcshape trace` reads (formats/picture.h)
 find_package(ZLIB REQUIRED)  # the PNG writer deflates in parallel strips itself
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 QUIET CONFIG)
@@ -42,6 +43,12 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 # CHOLMOD (SuiteSparse 5): Debian ships no CMake config for it, so find the library directly.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# OpenCV's core and imgproc (Debian's libopencv-imgproc-dev, without the rest of OpenCV): the
+# tracer's filters, pyramids and gradients (trace/). Debian ships OpenCV's CMake config only with
+# the whole of libopencv-dev, so the two libraries are found directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/imgproc.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+find_library(OPENCV_IMGPROC_LIBRARY opencv_imgproc REQUIRED)
 # CGAL 5 is header-only (meshing of the binding domain); Epick kernel, so GMP/MPFR only at link.
 find_package(CGAL REQUIRED)
 
@@ -78,11 +85,11 @@ add_library(dcshape_core STATIC ${DCSHAPE_CORE_SOURCES})
 add_library(dcshape::core ALIAS dcshape_core)
 target_include_directories(dcshape_core PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
                                               "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-target_include_directories(dcshape_core SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}")
+target_include_directories(dcshape_core SYSTEM PRIVATE "${CHOLMOD_INCLUDE_DIR}" "${OPENCV_INCLUDE_DIR}")
 # nlohmann_json is public: model/rig.h keeps a rig file's unknown keys as JSON.
 target_link_libraries(dcshape_core PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE pugixml::pugixml PNG::PNG ZLIB::ZLIB ${CHOLMOD_LIBRARY} CGAL::CGAL
-          PkgConfig::LIBAV)
+  PRIVATE pugixml::pugixml PNG::PNG JPEG::JPEG ZLIB::ZLIB ${CHOLMOD_LIBRARY} CGAL::CGAL
+          PkgConfig::LIBAV ${OPENCV_IMGPROC_LIBRARY} ${OPENCV_CORE_LIBRARY})
 target_compile_options(dcshape_core PRIVATE -Wall -Wextra -Wpedantic)
 if(NOT DCSHAPE_SANITIZE)
   target_compile_options(dcshape_core PRIVATE $<$<CONFIG:Release>:-O3>)

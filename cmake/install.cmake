@@ -48,7 +48,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libeigen3-dev (>= 3.4), libsuitesparse-dev, libcgal-dev, libgmp-dev, libmpfr-dev, libboost-dev, libpugixml-dev, libpng-dev, zlib1g-dev, nlohmann-json3-dev, libavcodec-dev, libavformat-dev, libswscale-dev, pkg-config")
+    "libeigen3-dev (>= 3.4), libsuitesparse-dev, libcgal-dev, libgmp-dev, libmpfr-dev, libboost-dev, libpugixml-dev, libpng-dev, libjpeg-dev, libopencv-imgproc-dev, zlib1g-dev, nlohmann-json3-dev, libavcodec-dev, libavformat-dev, libswscale-dev, pkg-config")
 # The Python module (python/CMakeLists.txt installs it) is for the python3 it was built with.
 if(DCSHAPE_PYTHON)
   math(EXPR _dcshape_py_next "${Python3_VERSION_MINOR} + 1")

@@ -22,16 +22,17 @@ cmake --build --preset fuzz
 
 out=build/fuzz
 mkdir -p "$out/artifacts" "$out/logs"
-# Bounds for one input: the largest seed is ~11 KB (XML), ~1 KB (JSON) or ~7 KB (.dvg, .mvg); a unit over 5 s is a
-# hang; the readers' limits keep memory proportional to the input, and 2 GiB leaves room for
-# libFuzzer's corpus and ASan's quarantine (about 0.5 GiB after 5 minutes).
-declare -A max_len=([curveset_xml]=16384 [scene_xml]=16384 [rig]=4096 [replay]=8192 [animation]=8192 [ops]=8192 [dvg]=8192 [mvg]=8192)
+# Bounds for one input: the largest seed is ~11 KB (XML), ~1 KB (JSON), ~7 KB (.dvg, .mvg) or ~1 KB
+# (pictures); a unit over 5 s is a hang; the readers' limits keep memory proportional to the input
+# (the picture target's to 4 Mi pixels), and 2 GiB leaves room for libFuzzer's corpus and ASan's
+# quarantine (about 0.5 GiB after 5 minutes).
+declare -A max_len=([curveset_xml]=16384 [scene_xml]=16384 [rig]=4096 [replay]=8192 [animation]=8192 [ops]=8192 [dvg]=8192 [mvg]=8192 [picture]=16384)
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 status=0
 summary=()
-for target in curveset_xml scene_xml rig replay animation ops dvg mvg; do
+for target in curveset_xml scene_xml rig replay animation ops dvg mvg picture; do
   work="$out/corpus/$target"
   mkdir -p "$work"
   cp -f fuzz/corpus/"$target"/* "$work/"

@@ -12,11 +12,12 @@ set -euo pipefail
 # (libavcodec with libx264 and libvpx, libavformat, libswscale) write the animations' videos;
 # chromium (headless) screenshots the SVG export in a test, a real browser's view of it; the
 # Python module (python/, docs/python.md): pybind11, Python's headers, numpy and pytest, all for
-# Debian's python3, and pip, venv and setuptools for its `pip install` test.
+# Debian's python3, and pip, venv and setuptools for its `pip install` test; the tracer
+# (dcshape trace): libjpeg-turbo for JPEG pictures and OpenCV's core and imgproc for its filters.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
+  libpugixml-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev libjpeg-dev libopencv-imgproc-dev
   libgtest-dev libbenchmark-dev
   libavcodec-dev libavformat-dev libswscale-dev
   clang libclang-rt-dev llvm

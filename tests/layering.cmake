@@ -1,6 +1,6 @@
 # The core library's folders are layers: a file in one includes from its own folder and the
 # folders below it only (model < formats < mesh < weights < deform < edit; render sits on model
-# and formats; animate on deform and render; util is below all). Run by ctest as SourceLayering:
+# and formats; animate on deform and render; trace on render; util is below all). Run by ctest as SourceLayering:
 #   cmake -DSOURCE_DIR=<repo>/src/dcshape -P tests/layering.cmake
 cmake_minimum_required(VERSION 3.25)
 
@@ -13,6 +13,7 @@ set(allowed_weights util model formats mesh weights)
 set(allowed_deform  util model formats mesh weights deform)
 set(allowed_edit    util model formats render mesh weights deform edit)
 set(allowed_animate util model formats render mesh weights deform animate)
+set(allowed_trace   util model formats render trace)
 
 set(violations "")
 file(GLOB folders LIST_DIRECTORIES true RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/*")

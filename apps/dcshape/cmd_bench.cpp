@@ -8,6 +8,7 @@
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/util/measure.h"
 #include "plot_png.h"
+#include "bench_trace.h"
 #include "table1.h"
 
 namespace dcshape::cli {
@@ -41,7 +42,22 @@ Runner add_bench_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "Write the rows as CSV here");
   cmd->add_option("--plot", args->plot, "Write a PNG plot of update and render time against segments");
   cmd->add_flag("--json", args->json, "Print one JSON object (machine, protocol, rows, paper) instead of Markdown");
-  return [args]() -> int {
+
+  auto* tcmd = bench->add_subcommand(
+      "trace", "The tracer against its targets: the original software's documents, photographs, sizes 256² to 2048²");
+  auto targs = std::make_shared<BenchTraceArgs>();
+  tcmd->add_option("--data", targs->data, "Also measure every .xml in this folder whose .png beside it is its canvas's render");
+  tcmd->add_option("--photos", targs->photos, "The photographs' folder (default: the bundled data/photos)");
+  tcmd->add_option("--budgets", targs->budgets, "Segment budgets for the photographs")->delimiter(',')->capture_default_str();
+  tcmd->add_option("--sizes", targs->sizes, "Picture sizes (square) for time and memory")->delimiter(',')->capture_default_str();
+  tcmd->add_option("--threads", targs->threads, "Worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  tcmd->add_flag("--skip-originals", targs->skip_originals, "Leave out the original software's documents");
+  tcmd->add_flag("--skip-photos", targs->skip_photos, "Leave out the photographs");
+  tcmd->add_flag("--skip-sizes", targs->skip_scaling, "Leave out time and memory by size");
+  tcmd->add_option("--markdown", targs->markdown, "Write the Markdown tables here");
+  tcmd->add_flag("--json", targs->json, "Print one JSON object instead of Markdown");
+  return [args, tcmd, targs]() -> int {
+    if (tcmd->parsed()) return run_bench_trace(*targs);
     std::vector<Table1Case> cases = table1_cases(std::string(DCSHAPE_DATA_DIR) + "/examples", args->data);
     if (!args->only.empty()) {
       std::vector<Table1Case> kept;

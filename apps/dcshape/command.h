@@ -32,6 +32,7 @@ Runner add_new_command(CLI::App& app);
 Runner add_apply_command(CLI::App& app);
 Runner add_group_command(CLI::App& app);
 Runner add_animate_command(CLI::App& app);
+Runner add_trace_command(CLI::App& app);
 
 /// The meshing and weight options shared by `bind` and `deform` (--samples, --merge-tolerance,
 /// --min-angle, --max-edge, --margin, --threads, --at-control-points).
@@ -56,6 +57,10 @@ Result<LoadedDocument> load_and_warn(const std::string& path);
 /// save_document, and for a .dvg or .mvg output each thing that format could not hold printed
 /// on stderr as a warning ("dcshape: warning: out.mvg: ..."), so that nothing is lost unsaid.
 Status save_and_warn(const Document& doc, const std::string& path);
+
+/// An Error unless the folder `path` would be written in exists and can be written: so that a
+/// command refuses an output it cannot write before doing any work.
+Status check_output_folder(const std::string& path);
 
 /// Prints one JSON object on stdout (what --json promises scripts).
 void print_json(const nlohmann::json& object);

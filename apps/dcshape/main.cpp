@@ -1,4 +1,9 @@
 // dcshape: the command-line tool. Each subcommand lives in its own file (cmd_*.cpp).
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
@@ -32,6 +37,18 @@ Status save_and_warn(const Document& doc, const std::string& path) {
   Result<SavedDocument> saved = save_document_as(doc, path);
   if (!saved) return saved.error();
   for (const std::string& l : saved->lost) std::cerr << "dcshape: warning: " << path << ": " << l << "\n";
+  return {};
+}
+
+Status check_output_folder(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    return Error{path + ": the folder " + folder.string() + " does not exist"};
+  if (::access(folder.c_str(), W_OK) != 0)
+    return Error{path + ": the folder " + folder.string() + " cannot be written (" + std::strerror(errno) + ")"};
+  if (fs::is_directory(path, ec)) return Error{path + ": is a folder"};
   return {};
 }
 
@@ -74,6 +91,7 @@ int main(int argc, char** argv) {
   runners["animate"] = add_animate_command(app);
   runners["new"] = add_new_command(app);
   runners["apply"] = add_apply_command(app);
+  runners["trace"] = add_trace_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -83,6 +83,18 @@ inline void spit(const fs::path& path, std::string_view bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
+/// The process's peak virtual memory (VmPeak of /proc/self/status), in KiB; -1 if unknown. An
+/// allocation raises it by its size even if its pages are never touched: run the code in a fresh
+/// process (a death test of style "threadsafe") to see whether it asked for a large buffer.
+inline long vm_peak_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmPeak:", 0) == 0) return std::strtol(line.c_str() + 7, nullptr, 10);
+  }
+  return -1;
+}
+
 /// `text` with every occurrence of `from` replaced by `to`; fails the test if there is none.
 inline std::string replaced(std::string text, std::string_view from, std::string_view to) {
   std::size_t at = text.find(from);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <utility>
 
 namespace dcshape {
@@ -296,6 +297,50 @@ TEST(Blur, WindowsWithSharedCoarseLevelsEqualTheWholeBlur) {
       EXPECT_LE(worst, 0.25 / 255);
     }
   }
+}
+
+// ⟨B x, y⟩ = ⟨x, Bᵀ y⟩ for random images and a σ field that spans every kind of level (0, the
+// full-resolution ones, several reduced ones), on odd sizes (the clamped taps, the rounded-up
+// halvings), with one thread and with two.
+TEST(Blur, TransposeSatisfiesTheDotProductTest) {
+  const int W = 97, H = 61;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  auto random_image = [&] {
+    Image img(W, H, 3);
+    for (float& v : img.data) v = unit(rng);
+    return img;
+  };
+  std::vector<float> sigma(std::size_t(W) * H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      sigma[std::size_t(y) * W + x] = x < 10 ? 0.0f : 20.0f * float(x) / W * (0.5f + 0.5f * std::sin(0.2f * y));
+  for (int threads : {1, 2}) {
+    ThreadPool pool(threads);
+    for (int trial = 0; trial < 3; ++trial) {
+      const Image x = random_image(), y = random_image();
+      Image bx = x, bty = y;
+      VariableBlur blur;
+      blur.apply(bx, sigma, &pool);
+      blur.apply_transpose(bty, sigma, &pool);
+      double lhs = 0, rhs = 0, scale = 0;
+      for (std::size_t i = 0; i < x.data.size(); ++i) {
+        lhs += double(bx.data[i]) * y.data[i];
+        rhs += double(x.data[i]) * bty.data[i];
+        scale += std::fabs(double(bx.data[i]) * y.data[i]);
+      }
+      EXPECT_NEAR(lhs, rhs, 1e-5 * scale) << "threads " << threads << ", trial " << trial;
+    }
+  }
+}
+
+// Below the blur's threshold (σ < 0.05 everywhere) the transpose, like the blur, is the identity.
+TEST(Blur, TransposeOfNoBlurIsTheIdentity) {
+  Image img(9, 7, 3);
+  for (std::size_t i = 0; i < img.data.size(); ++i) img.data[i] = float(i % 13) / 13.0f;
+  const Image before = img;
+  VariableBlur().apply_transpose(img, std::vector<float>(63, 0.01f));
+  EXPECT_EQ(img.data, before.data);
 }
 
 }  // namespace

@@ -601,6 +601,16 @@ Result<CurveFile> parse_curve_file(std::string_view text, const std::string& nam
     if (n == "nb_curves" || n == "image_width" || n == "image_height") {
       continue;
     }
+    if (n == kBackgroundAttribute) {
+      const std::optional<Rgb> c = parse_hex_rgb(a.value());
+      if (!c) {
+        return src.error(src.line(a, curves), std::string("attribute '") + kBackgroundAttribute +
+                                                  "' is " + quoted(a.value()) +
+                                                  ", expected a colour \"#rrggbb\"");
+      }
+      doc.background = *c;
+      continue;
+    }
     doc.kept_attributes.emplace_back(a.name(), a.value());
   }
 
@@ -742,7 +752,13 @@ std::string write_curveset_xml(const Document& doc) {
   append_attr(out, "image_width", doc.width);
   append_attr(out, "image_height", doc.height);
   append_attr(out, "nb_curves", static_cast<double>(doc.paths.size()));
-  append_kept(out, doc.kept_attributes, {"image_width", "image_height", "nb_curves", kJunctionsAttribute}, false);
+  if (doc.background != Rgb{}) {
+    out += ' ';
+    out += kBackgroundAttribute;
+    out += "=\"" + hex_rgb(doc.background) + "\"";
+  }
+  append_kept(out, doc.kept_attributes,
+              {"image_width", "image_height", "nb_curves", kJunctionsAttribute, kBackgroundAttribute}, false);
   // The junction structure, so that the file opens with the junctions the document has
   // (formats/junction_attributes.h).
   out += ' ';

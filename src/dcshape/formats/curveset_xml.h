@@ -8,7 +8,8 @@
 // - unknown attributes (lifetime, global_len, ...) and unknown child elements of <curve> are kept.
 // Extension: a colour set with boundary="Neumann" (as in SceneXML) marks a side without values,
 // so that a SceneXML document survives being saved as CurveSetXML. A <curve> may carry
-// dcshape_groups="stem,leaf" (Path::groups); the original software ignores it.
+// dcshape_groups="stem,leaf" (Path::groups), and <curve_set> dcshape_background="#rrggbb"
+// (Document::background, written when not black); the original software ignores both.
 //
 // Error messages read "file.xml:LINE: curve N, control point K: problem", where N and K count
 // from 1 in file order (N is path N−1 of the Document).
@@ -39,6 +40,9 @@ struct ReadLimits {
 /// taken (check_structure): a file edited elsewhere since dcshape wrote it gets its junctions
 /// found again.
 inline constexpr double kStoredJunctionTolerance = 2.0;
+
+/// The <curve_set> attribute that holds Document::background, "#rrggbb".
+inline constexpr const char* kBackgroundAttribute = "dcshape_background";
 
 /// The <curve> attribute that holds Path::groups, comma-separated.
 inline constexpr const char* kGroupsAttribute = "dcshape_groups";

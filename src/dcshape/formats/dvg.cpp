@@ -552,6 +552,10 @@ ForeignText write_dvg(const Document& doc) {
   }
   if (grouped > 0)
     out.lost.push_back("dvg has no groups: the groups of " + paths(grouped) + " are not written");
+  if (doc.background != Rgb{}) {
+    out.lost.push_back("dvg has no background colour: " + hex_rgb(doc.background) +
+                       " is not written (black when read)");
+  }
   if (kept > 0 || !doc.kept_attributes.empty()) {
     out.lost.push_back(
         "the CurveSetXML attributes and elements dcshape keeps for a round trip are not written");

@@ -654,6 +654,10 @@ ForeignText write_mvg(const Document& doc) {
     out.lost.push_back("mvg has no blur: the blur stops of " + paths(blurred) + " are not written");
   if (grouped > 0)
     out.lost.push_back("mvg has no groups: the groups of " + paths(grouped) + " are not written");
+  if (doc.background != Rgb{}) {
+    out.lost.push_back("mvg has no background colour: " + hex_rgb(doc.background) +
+                       " is not written (black when read)");
+  }
   if (kept > 0 || !doc.kept_attributes.empty()) {
     out.lost.push_back(
         "the CurveSetXML attributes and elements dcshape keeps for a round trip are not written");

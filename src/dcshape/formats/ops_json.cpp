@@ -36,25 +36,15 @@ Result<bool> bool_field(const json& o, const char* key, bool fallback, const std
   return o[key].get<bool>();
 }
 
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
 // [r, g, b] (0–255 each) or "#rrggbb".
 Result<Rgb> color_field(const json& o, const char* key, const std::string& name, const std::string& at) {
   const std::string where = at + "." + key;
   if (!o.contains(key)) return field_error(name, where, "missing (a colour: [r, g, b] 0-255, or \"#rrggbb\")");
   const json& v = o[key];
   if (v.is_string()) {
-    const std::string s = v.get<std::string>();
-    int d[6];
-    bool ok = s.size() == 7 && s[0] == '#';
-    for (int k = 0; ok && k < 6; ++k) ok = (d[k] = hex_digit(s[std::size_t(k + 1)])) >= 0;
-    if (!ok) return field_error(name, where, "expected \"#rrggbb\", found " + v.dump());
-    return Rgb{double(16 * d[0] + d[1]), double(16 * d[2] + d[3]), double(16 * d[4] + d[5])};
+    const std::optional<Rgb> c = parse_hex_rgb(v.get<std::string>());
+    if (!c) return field_error(name, where, "expected \"#rrggbb\", found " + v.dump());
+    return *c;
   }
   if (!v.is_array() || v.size() != 3) return field_error(name, where, "expected [r, g, b] (0-255) or \"#rrggbb\"");
   double c[3];

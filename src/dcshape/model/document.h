@@ -22,6 +22,12 @@ struct Document {
   /// has the junctions it was opened with (model/junction_structure.h). Empty for a document
   /// made in code: topology_of then finds it from the geometry.
   std::optional<JunctionStructure> junctions;
+  /// The colour of a canvas that no curve crosses: what an empty document (or one whose curves
+  /// all lie off the canvas) renders as. Where any curve crosses the canvas, every region takes
+  /// its colours from the curves and this is not seen. Black unless set (so files without it
+  /// render as before); saved as the <curve_set> attribute dcshape_background="#rrggbb" (true
+  /// R, G, B order; the original software ignores it). A traced flat picture is this alone.
+  Rgb background;
 
   int segment_count() const;
   int closed_path_count(double tol = 0.5) const;

@@ -50,6 +50,31 @@ bool Path::is_closed(double tol) const {
   return segment_count() > 0 && distance(points.front(), points.back()) <= tol;
 }
 
+std::optional<Rgb> parse_hex_rgb(std::string_view text) {
+  auto digit = [](char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  if (text.size() != 7 || text[0] != '#') return std::nullopt;
+  int d[6];
+  for (int k = 0; k < 6; ++k)
+    if ((d[k] = digit(text[std::size_t(k + 1)])) < 0) return std::nullopt;
+  return Rgb{double(16 * d[0] + d[1]), double(16 * d[2] + d[3]), double(16 * d[4] + d[5])};
+}
+
+std::string hex_rgb(const Rgb& c) {
+  static const char* kDigits = "0123456789abcdef";
+  std::string out = "#";
+  for (double v : {c.r, c.g, c.b}) {
+    const int i = std::isfinite(v) ? int(std::lround(std::clamp(v, 0.0, 255.0))) : 0;
+    out += kDigits[i / 16];
+    out += kDigits[i % 16];
+  }
+  return out;
+}
+
 Rgb interpolate_color(const std::vector<ColorStop>& stops, double u) {
   return interpolate(
       stops, u, Rgb{}, [](const ColorStop& s) { return s.color; },

@@ -8,7 +8,9 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -23,6 +25,12 @@ struct Rgb {
   double r = 0.0, g = 0.0, b = 0.0;
   bool operator==(const Rgb&) const = default;
 };
+
+/// "#rrggbb" (hexadecimal, either case) as an Rgb with integer channels; nullopt if `text` is
+/// not exactly that.
+std::optional<Rgb> parse_hex_rgb(std::string_view text);
+/// "#rrggbb" (lower case) of `c`, each channel rounded and clamped to 0..255.
+std::string hex_rgb(const Rgb& c);
 
 struct ColorStop {
   double u = 0.0;  ///< position along the path, [0, m]

@@ -1,5 +1,6 @@
 // Index: Gaussian kernels · separable passes on interleaved rows · 2 × 2 downsampling ·
-// level weights · the blur stack, added up level by level.
+// level weights · the blur stack, added up level by level · its transpose (apply_transpose:
+// the same chain backwards, plain loops).
 #include "dcshape/render/blur.h"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <tuple>
 #include <type_traits>
 
 namespace dcshape {
@@ -232,6 +234,63 @@ void blur_reduced_level(Image& L, int k, double& variance, ThreadPool* pool) {
   variance = sk * sk;
 }
 
+// The transpose of separable_blur(img, sigma): each clamped 1-D pass backwards, vertical first.
+// A forward pass reads sample clamp(i + t) with weight k[t]; its transpose adds k[t]·in[i] to
+// sample clamp(i + t). Every output sums its inputs in a fixed order (i, then t), whatever the
+// number of threads.
+void separable_blur_transpose(Image& img, double sigma, ThreadPool* pool) {
+  if (sigma <= 0.0) return;
+  const std::vector<float> k = gaussian_kernel(sigma);
+  const int r = static_cast<int>(k.size() / 2);
+  const int W = img.width, H = img.height, C = img.channels;
+  const int rowlen = W * C;
+  Image mid(W, H, C, pool);
+  // Vertical: threads take ranges of the row's floats, so that each writes its own columns.
+  rows(pool, rowlen, [&](int a, int b) {
+    for (int y = 0; y < H; ++y) {
+      const float* src = img.pixel(0, y);
+      for (int t = -r; t <= r; ++t) {
+        float* dst = mid.pixel(0, std::clamp(y + t, 0, H - 1));
+        const float kt = k[std::size_t(t + r)];
+        for (int i = a; i < b; ++i) dst[i] += kt * src[i];
+      }
+    }
+  });
+  rows(pool, H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const float* src = mid.pixel(0, y);
+      float* dst = img.pixel(0, y);
+      std::fill(dst, dst + rowlen, 0.0f);
+      for (int x = 0; x < W; ++x)
+        for (int t = -r; t <= r; ++t) {
+          const float kt = k[std::size_t(t + r)];
+          float* d = dst + std::size_t(std::clamp(x + t, 0, W - 1)) * C;
+          for (int c = 0; c < C; ++c) d[c] += kt * src[std::size_t(x) * C + c];
+        }
+    }
+  });
+}
+
+// The transpose of downsample(in, out): each average's quarter back to its four samples (the
+// clamped ones twice). `fine` is resized to fine_w × fine_h and overwritten.
+void downsample_transpose(const Image& coarse, int fine_w, int fine_h, Image& fine, ThreadPool* pool) {
+  const int C = coarse.channels;
+  fine = Image(fine_w, fine_h, C, pool);
+  // Coarse row y writes fine rows 2y and 2y + 1 only: rows in parallel without sharing a write.
+  rows(pool, coarse.height, [&](int ya, int yb) {
+    for (int y = ya; y < yb; ++y)
+      for (int x = 0; x < coarse.width; ++x) {
+        const int x0 = 2 * x, y0 = 2 * y;
+        const int x1 = std::min(x0 + 1, fine_w - 1), y1 = std::min(y0 + 1, fine_h - 1);
+        const float* s = coarse.pixel(x, y);
+        for (const auto& [fx, fy] : {std::pair{x0, y0}, std::pair{x1, y0}, std::pair{x0, y1}, std::pair{x1, y1}}) {
+          float* d = fine.pixel(fx, fy);
+          for (int c = 0; c < C; ++c) d[c] += 0.25f * s[c];
+        }
+      }
+  });
+}
+
 }  // namespace
 
 void gaussian_blur(Image& img, double sigma, ThreadPool* pool) {
@@ -446,6 +505,105 @@ void VariableBlur::apply(Image& img, const std::vector<float>& sigma, ThreadPool
     });
   }
   img.data.swap(result.data);
+}
+
+}  // namespace dcshape
+
+namespace dcshape {
+
+// The stack of apply() backwards. Forward, level 0 is the image, each full-resolution level k
+// is level k − 1 blurred by the step σ that brings its variance to σ_k², each reduced level the
+// 2 × 2 averages of the level before blurred likewise at its resolution; the result is Σ_k W_k ·
+// U_k(level k), with W_k the pixels' hat weights and U_k the bilinear read-back of a reduced
+// level. Backwards: each reduced level's share U_kᵀ(W_k r), carried down the reduced chain
+// (blurᵀ, then averagingᵀ) into the last full-resolution level, then down the full-resolution
+// chain, each level adding W_k r.
+void VariableBlur::apply_transpose(Image& img, const std::vector<float>& sigma, ThreadPool* pool) {
+  const int W = img.width, H = img.height, C = img.channels;
+  const std::size_t n = std::size_t(W) * H;
+  std::vector<float> pos(n);
+  float smax = 0.0f;
+  for (std::size_t i = 0; i < n; ++i) {
+    pos[i] = hat_position(sigma[i]);
+    smax = std::max(smax, sigma[i]);
+  }
+  if (smax < 0.05f) return;
+  std::vector<float> s{0.0f, 0.5f};
+  while (s.back() < smax) s.push_back(s.back() * 2.0f);
+  const std::size_t levels = s.size();
+  std::vector<int> f(levels, 1), lw(levels, W), lh(levels, H);
+  std::vector<double> step(levels, 0.0);  // the Gaussian that makes level k from level k − 1
+  double variance = 0.0;
+  for (std::size_t k = 1; k < levels; ++k) {
+    f[k] = blur_level_factor(int(k));
+    double v = variance;
+    if (f[k] > 1) {
+      const double fp = f[k - 1];
+      v += 0.25 * fp * fp;
+      lw[k] = (lw[k - 1] + 1) / 2;
+      lh[k] = (lh[k - 1] + 1) / 2;
+    }
+    const double d = double(s[k]) * s[k] - v;
+    step[k] = d > 0.0 ? std::sqrt(d) / f[k] : 0.0;
+    variance = double(s[k]) * s[k];
+  }
+  std::size_t first_reduced = 1;
+  while (first_reduced < levels && f[first_reduced] == 1) ++first_reduced;
+
+  const Image r = img;
+  auto add_weighted = [&](Image& out, std::size_t k) {
+    rows(pool, H, [&](int y0, int y1) {
+      for (int y = y0; y < y1; ++y)
+        weighted_row<true>(out.pixel(0, y), r.pixel(0, y), &pos[std::size_t(y) * W], int(k), W, C);
+    });
+  };
+
+  // The reduced chain, from the coarsest level down: its adjoint arrives at level
+  // first_reduced − 1 (full resolution) in `carried`.
+  Image carried;
+  bool have_carried = false;
+  for (std::size_t j = levels; j-- > first_reduced;) {
+    Image a(lw[j], lh[j], C);
+    if (have_carried) a.data.swap(carried.data);  // carried is this level's size
+    // U_jᵀ(W_j r): the bilinear taps of apply, scattered (serially: taps of neighbouring rows
+    // meet).
+    auto tap = [&](int x, int size) {
+      const float fx = (float(x) + 0.5f) / f[j] - 0.5f;
+      const int x0 = std::clamp(int(std::floor(fx)), 0, size - 1);
+      return std::tuple{x0, std::min(x0 + 1, size - 1), std::clamp(fx - x0, 0.0f, 1.0f)};
+    };
+    for (int y = 0; y < H; ++y) {
+      const auto [j0, j1, ty] = tap(y, lh[j]);
+      for (int x = 0; x < W; ++x) {
+        const float w = hat_weight(pos[std::size_t(y) * W + x], float(j));
+        if (w == 0.0f) continue;
+        const auto [i0, i1, tx] = tap(x, lw[j]);
+        const float* v = r.pixel(x, y);
+        float *d00 = a.pixel(i0, j0), *d10 = a.pixel(i1, j0), *d01 = a.pixel(i0, j1), *d11 = a.pixel(i1, j1);
+        for (int c = 0; c < C; ++c) {
+          const float wv = w * v[c];
+          d00[c] += wv * (1 - tx) * (1 - ty);
+          d10[c] += wv * tx * (1 - ty);
+          d01[c] += wv * (1 - tx) * ty;
+          d11[c] += wv * tx * ty;
+        }
+      }
+    }
+    separable_blur_transpose(a, step[j], pool);
+    downsample_transpose(a, lw[j - 1], lh[j - 1], carried, pool);
+    have_carried = true;
+  }
+
+  // The full-resolution chain: levels 0 … last.
+  const std::size_t last = std::min(first_reduced, levels) - 1;
+  Image acc(W, H, C, pool);
+  if (have_carried) acc.data.swap(carried.data);
+  add_weighted(acc, last);
+  for (std::size_t k = last; k >= 1; --k) {
+    separable_blur_transpose(acc, step[k], pool);
+    add_weighted(acc, k - 1);
+  }
+  img.data.swap(acc.data);
 }
 
 }  // namespace dcshape

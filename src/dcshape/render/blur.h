@@ -64,6 +64,12 @@ class VariableBlur {
   /// first shared level's input is added to it over window.tile and the image is left as it is
   /// (pass 1).
   void apply(Image& image, const std::vector<float>& sigma, ThreadPool* pool, const BlurWindow& window);
+  /// The transpose of apply(image, sigma) (a whole image, no shared levels), in place: for the
+  /// same σ field, ⟨apply(x), y⟩ = ⟨x, apply_transpose(y)⟩ for all images x and y (to float
+  /// round-off). The blur is linear in the image for a fixed σ, so a least-squares fit of
+  /// colours through the render needs it (trace/stop_operator.h). Plain loops: about 3 times
+  /// the cost of apply.
+  void apply_transpose(Image& image, const std::vector<float>& sigma, ThreadPool* pool = nullptr);
 
  private:
   // Scratch, kept between calls: the reduced-resolution levels and the result.

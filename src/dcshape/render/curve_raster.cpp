@@ -159,8 +159,10 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
     const bool other_has = pixel_left ? c.has_right : c.has_left;
     if (own_has) {
       const float w = 1.0f / theta;
+      const f4 value = pixel_left ? c.left : c.right;
       sys.dir[pixel] += w;
-      sys.rhs[pixel] += w * (pixel_left ? c.left : c.right);
+      sys.rhs[pixel] += w * value;
+      if (record_terms_) band.terms.push_back(DirichletTerm{std::uint32_t(pixel), w, value});
     }
     const float dist = theta * c.normal;
     if (dist < best.distance) {
@@ -192,6 +194,7 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
   // count_band and are now done in index order (once each, and walking the grid's arrays
   // forward instead of in path order).
   const std::size_t base = std::size_t(y0 + 1) * stride;
+  band.terms.clear();
   for (std::size_t w = 0; w < band.mark.size(); ++w) {
     std::uint64_t bits = band.mark[w];
     if (bits == 0) continue;
@@ -203,6 +206,15 @@ void CurveRasterizer::assemble_band(Band& band, int b, const RasterOptions& opt,
       bits &= bits - 1;
     }
   }
+}
+
+std::vector<DirichletTerm> CurveRasterizer::recorded_terms() const {
+  std::vector<DirichletTerm> all;
+  std::size_t n = 0;
+  for (const Band& band : bands_) n += band.terms.size();
+  all.reserve(n);
+  for (const Band& band : bands_) all.insert(all.end(), band.terms.begin(), band.terms.end());
+  return all;
 }
 
 void CurveRasterizer::release_memory() {

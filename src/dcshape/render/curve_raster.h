@@ -76,6 +76,17 @@ struct EdgeCoverage {
   }
 };
 
+/// One Dirichlet term of a pixel next to a cut link, as the rasterizer assembled it (recorded
+/// after set_record_terms(true)): weight·value was added to the pixel's rhs and weight to its
+/// dir. With colours that encode where they were taken (the position u, the path and the side,
+/// as trace/stop_operator.h's probe document does), these are what the render's derivative
+/// with respect to the colour stops is made of.
+struct DirichletTerm {
+  std::uint32_t pixel = 0;  ///< padded index (GridSystem::index)
+  float weight = 0.0f;      ///< 1/θ, θ the crossing's distance from the pixel centre (≥ min_theta)
+  f4 value = {0, 0, 0, 0};  ///< the side's value (R, G, B, blur) at the crossing
+};
+
 class CurveRasterizer {
  public:
   /// Rasterizes `doc` into `system` (reset to the output size if it differs; otherwise only
@@ -83,6 +94,13 @@ class CurveRasterizer {
   /// Channels: R, G, B in [0, 1] (file value / 255), blur σ in output pixels.
   void rasterize(const Document& doc, const RasterOptions& options, GridSystem& system,
                  EdgeCoverage& coverage, ThreadPool* pool = nullptr);
+
+  /// Record every Dirichlet term the following calls assemble (off by default: a render has
+  /// no use for them). recorded_terms() returns those of the last call.
+  void set_record_terms(bool on) { record_terms_ = on; }
+  /// The terms of the last call, in pixel order within each band of rows, the bands in order
+  /// (so in padded-index order); each pixel's terms in the order west, east, north, south link.
+  std::vector<DirichletTerm> recorded_terms() const;
 
   /// Number of link crossings found by the last call.
   std::size_t crossing_count() const { return crossing_count_; }
@@ -119,6 +137,7 @@ class CurveRasterizer {
     std::vector<Crossing> crossings;  // of its links, in path order per link
     std::vector<std::size_t> touched_pixels;  // next to a cut link, index order
     std::vector<std::uint64_t> mark;  // bitmap of those pixels (merge to assembly), zero between calls
+    std::vector<DirichletTerm> terms;  // the assembled terms, when recording
     void set_mark(std::size_t bit) { mark[bit >> 6] |= std::uint64_t(1) << (bit & 63); }
   };
   int band_of_row(int y) const { return row_band_[std::size_t(y)]; }
@@ -162,6 +181,7 @@ class CurveRasterizer {
   std::vector<LinkBest> best_;
   std::vector<std::size_t> changed_;
   bool reset_ = true;
+  bool record_terms_ = false;
   int width_ = 0, height_ = 0;
 };
 

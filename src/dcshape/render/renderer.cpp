@@ -348,6 +348,18 @@ Status Renderer::solve_frame(const Document& doc, const RenderOptions& options) 
   const bool many_changed = rasterizer_.changed_pixels().size() * 8 > std::size_t(W) * std::size_t(H);
   stats_.raster_ms = ms_since(t0);
   if (cancelled(options)) return stop_cancelled();
+  // No curve crosses the image: there is nothing to diffuse, and the picture is the document's
+  // background (a window always has its surroundings' colours instead). The solver's operator
+  // is not set up for this grid: the next frame builds it afresh.
+  if (stats_.crossings == 0 && options.surroundings == nullptr) {
+    const f4 bg = {float(doc.background.r / 255.0), float(doc.background.g / 255.0),
+                   float(doc.background.b / 255.0), 0.0f};
+    assign_big(solution_, system_.padded_size(), bg, pool_.get());
+    operator_ready_ = false;
+    stats_.solve = SolveStats{};
+    stats_.solve.converged = true;
+    return Status::success();
+  }
 
   const auto t1 = std::chrono::steady_clock::now();
   // Same hierarchy depth (coarsest size) and grid: only the pixels the curves touched in this
