@@ -11,7 +11,7 @@ set(allowed_render  util model formats render)
 set(allowed_mesh    util model formats mesh)
 set(allowed_weights util model formats mesh weights)
 set(allowed_deform  util model formats mesh weights deform)
-set(allowed_edit    util model formats render mesh weights deform edit)
+set(allowed_edit    util model formats render mesh weights deform edit trace)
 set(allowed_animate util model formats render mesh weights deform animate)
 set(allowed_trace   util model formats render trace)
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -305,6 +306,67 @@ int run_bench_trace(const BenchTraceArgs& args) {
       out["sizes"] = rows;
       md << "\n";
     }
+  }
+
+  // 4. The variants the design chose between, each against the tracer as it is.
+  if (args.ablations) {
+    struct Case {
+      std::string name, path;
+      int segments;
+    };
+    const std::string photos = args.photos.empty() ? data + "/photos" : args.photos;
+    const std::vector<Case> cases = {{"poivron 109", data + "/examples/poivron.png", 109},
+                                     {"lady_bug 150", data + "/examples/lady_bug.png", 150},
+                                     {"flower 338", data + "/examples/flower.png", 338},
+                                     {"astronaut 2000", photos + "/astronaut.png", 2000},
+                                     {"coffee 2000", photos + "/coffee.png", 2000},
+                                     {"hubble 2000", photos + "/hubble_deep_field.png", 2000},
+                                     {"lady_bug, no budget", data + "/examples/lady_bug.png", 0}};
+    struct Variant {
+      const char* name;
+      std::function<void(TraceOptions&)> set;
+    };
+    const std::vector<Variant> variants = {
+        {"as traced", [](TraceOptions&) {}},
+        {"colours sampled next to the curves, not fitted", [](TraceOptions& o) { o.fit_colours = false; }},
+        {"fitted in one run, clamped to 0…255 once", [](TraceOptions& o) { o.tuning.fit_rounds = 1; }},
+        {"no smoothness along the sides", [](TraceOptions& o) { o.tuning.smoothness = 0; }},
+        {"blur from two scales' gradients", [](TraceOptions& o) { o.tuning.blur_from_profile = false; }},
+        {"no blur", [](TraceOptions& o) { o.blur = false; }},
+        {"one tolerance for every edge", [](TraceOptions& o) { o.tuning.contrast_tolerance = false; }}};
+    md << "### Variants\n\nPSNR (dB) of the trace at the segment count given, and its colour stops, for each "
+          "variant of TraceOptions::tuning (the last case: as many segments as the variant draws).\n\n| variant |";
+    for (const Case& c : cases) md << " " << c.name << " |";
+    md << " its segments | stops (all cases) |\n|---|";
+    for (std::size_t i = 0; i <= cases.size() + 1; ++i) md << "---|";
+    md << "\n";
+    std::vector<Image> pictures;
+    for (const Case& c : cases) {
+      Result<Image8> png = read_png(c.path);
+      pictures.push_back(png ? to_image(*png) : Image{});
+    }
+    nlohmann::json rows = nlohmann::json::array();
+    for (const Variant& v : variants) {
+      std::fprintf(stderr, "bench trace: variant: %s...\n", v.name);
+      md << "| " << v.name << " |";
+      long long stops = 0;
+      nlohmann::json row = {{"variant", v.name}};
+      for (std::size_t i = 0; i < cases.size(); ++i) {
+        TraceOptions o = base;
+        o.max_segments = cases[i].segments;
+        v.set(o);
+        const TraceRun r = pictures[i].data.empty() ? TraceRun{} : traced_in_child(pictures[i], o);
+        all_ok = all_ok && r.ok;
+        stops += r.stops;
+        md << " " << fmt("%.2f", r.psnr) << " |";
+        if (cases[i].segments == 0) md << " " << r.segments << " |";
+        row[cases[i].name] = run_json(r);
+      }
+      md << " " << stops << " |\n";
+      rows.push_back(row);
+    }
+    out["variants"] = rows;
+    md << "\n";
   }
 
   if (!args.markdown.empty())

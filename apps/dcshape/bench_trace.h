@@ -18,6 +18,7 @@ struct BenchTraceArgs {
   std::string markdown;
   bool json = false;
   bool skip_originals = false, skip_photos = false, skip_scaling = false;
+  bool ablations = false;  ///< also the variants of docs/tracing.md (TraceOptions::tuning) on six cases
 };
 
 /// Runs the benchmark, prints Markdown (or JSON), returns the exit status (1 if a trace failed).

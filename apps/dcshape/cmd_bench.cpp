@@ -54,6 +54,7 @@ Runner add_bench_command(CLI::App& app) {
   tcmd->add_flag("--skip-originals", targs->skip_originals, "Leave out the original software's documents");
   tcmd->add_flag("--skip-photos", targs->skip_photos, "Leave out the photographs");
   tcmd->add_flag("--skip-sizes", targs->skip_scaling, "Leave out time and memory by size");
+  tcmd->add_flag("--ablations", targs->ablations, "Also trace six cases with each variant of the tracer's design (docs/tracing.md)");
   tcmd->add_option("--markdown", targs->markdown, "Write the Markdown tables here");
   tcmd->add_flag("--json", targs->json, "Print one JSON object instead of Markdown");
   return [args, tcmd, targs]() -> int {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "curve_overlay.h"
 #include "dcshape/command.h"
 #include "dcshape/formats/picture.h"
 #include "dcshape/trace/tracer.h"
@@ -24,7 +25,7 @@ Runner add_trace_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "trace", "Trace a picture (PNG or JPEG) into a diffusion curve image: curves on its edges, their colours fitted");
   struct Args {
-    std::string file, out, png, background = "#ffffff";
+    std::string file, out, png, overlay, background = "#ffffff";
     int max_segments = 0, threads = 0;
     double detail = kAutoDetail;
     long long max_pixels = 16LL * 1024 * 1024;
@@ -44,6 +45,7 @@ Runner add_trace_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-blur", args->no_blur, "sharp curves: no blur stops");
   cmd->add_option("--png", args->png, "also write the traced document's render here (PNG)");
+  cmd->add_option("--overlay", args->overlay, "also write the curves drawn over the (faded) picture here (PNG)");
   cmd->add_option("--background", args->background,
                   "what transparent pixels are traced over, #rrggbb")->capture_default_str();
   cmd->add_option("--max-pixels", args->max_pixels,
@@ -57,10 +59,12 @@ Runner add_trace_command(CLI::App& app) {
     if (!background) return fail("--background '" + args->background + "': expected a colour #rrggbb");
     if (is_image_name(args->out))
       return fail(args->out + ": -o names a picture; a traced document is written as .xml, .dvg or .mvg (the render: --png)");
-    if (!args->png.empty() && !ends_with_png(args->png)) return fail(args->png + ": --png writes a PNG (a name ending in .png)");
+    for (const auto& [flag, name] : {std::pair{"--png", args->png}, std::pair{"--overlay", args->overlay}}) {
+      if (name.empty()) continue;
+      if (!ends_with_png(name)) return fail(name + ": " + flag + " writes a PNG (a name ending in .png)");
+      if (Status s = check_output_folder(name); !s) return fail(s.error());
+    }
     if (Status s = check_output_folder(args->out); !s) return fail(s.error());
-    if (!args->png.empty())
-      if (Status s = check_output_folder(args->png); !s) return fail(s.error());
 
     PictureLimits limits;
     limits.max_pixels = args->max_pixels;
@@ -94,6 +98,13 @@ Runner add_trace_command(CLI::App& app) {
     if (Status s = save_and_warn(r->document, args->out); !s) return fail(s.error());
     if (!args->png.empty())
       if (Status s = write_png(to_rgb8(r->render), args->png); !s) return fail(s.error());
+    if (!args->overlay.empty()) {
+      Image flat(picture->width, picture->height, 3);
+      Picture composited = *picture;
+      flatten_alpha(composited, {float(background->r / 255), float(background->g / 255), float(background->b / 255)});
+      flat.data = std::move(composited.rgb);
+      if (Status s = write_png(curve_overlay(flat, r->document), args->overlay); !s) return fail(s.error());
+    }
 
     const TraceReport& rep = r->report;
     if (args->json) {
@@ -124,12 +135,14 @@ Runner add_trace_command(CLI::App& app) {
                           {"times_ms", times},
                           {"total_ms", rep.total_ms}};
       if (!args->png.empty()) j["png"] = args->png;
+      if (!args->overlay.empty()) j["overlay"] = args->overlay;
       print_json(j);
     } else {
       std::printf("traced        %s (%s %d x %d)\n", args->file.c_str(), picture->format.c_str(), rep.width, rep.height);
       std::printf("wrote         %s: %d paths, %d segments, %d junctions, %zu colour stops, %zu blur stops\n",
                   args->out.c_str(), rep.paths, rep.segments, rep.junctions, rep.color_stops, rep.blur_stops);
       if (!args->png.empty()) std::printf("wrote         %s (its render)\n", args->png.c_str());
+      if (!args->overlay.empty()) std::printf("wrote         %s (the curves over the picture)\n", args->overlay.c_str());
       std::printf("fidelity      PSNR %.2f dB, SSIM %.3f against the picture\n", rep.psnr, rep.ssim);
       std::printf("time          %.2f s\n", rep.total_ms / 1000.0);
     }

@@ -2,6 +2,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -58,6 +60,7 @@ std::string EditorApp::activity() const {
     return (gizmo_ == Gizmo::kRotate ? "turning handle " : gizmo_ == Gizmo::kScale ? "scaling handle " : "moving handle ") +
            std::to_string(session_->dragged_handle());
   }
+  if (tracing()) return trace_activity();
   if (export_) return "exporting " + export_path_;
   if (video_) return "exporting " + video_path_;
   if (playing_) return "playing";
@@ -68,7 +71,8 @@ bool EditorApp::animating(double* seconds) const {
   double wait = 1e9;
   auto soon = [&](double s) { wait = std::min(wait, std::max(0.0, s)); };
   // Binding and exporting report progress; a preview waits for its full-size frame.
-  if (session_->bind_state() == BindState::kRunning || export_ || video_ || image_dirty_ || image_preview_) soon(0.1);
+  if (session_->bind_state() == BindState::kRunning || export_ || video_ || tracing() || image_dirty_ || image_preview_)
+    soon(0.1);
   if (playing_)  // the next animation frame (the play loops: the time within the loop)
     if (const Timeline* tl = session_->timeline()) {
       const double fps = tl->animation.fps, loop = frame_count(tl->animation) / fps;
@@ -88,29 +92,12 @@ Status EditorApp::open(const std::string& path) {
   if (!d) return d.error();
   session_ = std::make_unique<EditorSession>(d->document);
   path_ = path;
-  playing_ = false;
-  scrubbing_ = false;
-  selected_stop_ = {};
-  join_from_.reset();
-  dragging_stop_ = eyedropper_ = pen_dragging_ = false;
-  pen_anchor_.clear();
-  pen_in_.clear();
-  pen_out_.clear();
-  selected_key_ = dragged_key_ = -1;
-  copied_pose_.reset();
+  traced_step_.reset();  // the steps it named are gone with the session
+  untitled_path_.clear();
   animation_path_.clear();
   animation_document_.clear();
   saved_timeline_.reset();
-  selected_handle_ = -1;
-  selected_cage_vertex_ = -1;
-  draft_.clear();
-  mesh_dirty_ = weights_dirty_ = true;
-  need_fit_ = true;
-  image_dirty_ = true;
-  renderer_ = std::make_unique<Renderer>(render_pool_);
-  // Thousands of curves cover the picture: their outlines and junction markers start hidden
-  // (P and J show them).
-  show_paths_ = show_junctions_ = d->document.segment_count() <= 1000;
+  reset_tool_state();
   std::string opened = "opened " + path;
   for (const std::string& w : d->warnings) opened += "; " + w;
   autosaved_generation_ = session_->generation();
@@ -124,6 +111,29 @@ Status EditorApp::open(const std::string& path) {
   return {};
 }
 
+void EditorApp::reset_tool_state() {
+  playing_ = false;
+  scrubbing_ = false;
+  selected_stop_ = {};
+  join_from_.reset();
+  dragging_stop_ = eyedropper_ = pen_dragging_ = false;
+  pen_anchor_.clear();
+  pen_in_.clear();
+  pen_out_.clear();
+  selected_key_ = dragged_key_ = -1;
+  copied_pose_.reset();
+  selected_handle_ = -1;
+  selected_cage_vertex_ = -1;
+  draft_.clear();
+  mesh_dirty_ = weights_dirty_ = true;
+  need_fit_ = true;
+  image_dirty_ = true;
+  renderer_ = std::make_unique<Renderer>(render_pool_);
+  // Thousands of curves cover the picture: their outlines and junction markers start hidden
+  // (P and J show them).
+  show_paths_ = show_junctions_ = session_->document().segment_count() <= 1000;
+}
+
 namespace {
 
 // A .json file that holds an animation (its "keys") rather than a rig.
@@ -133,9 +143,27 @@ bool is_animation_file(const std::string& path) {
   return j.is_object() && j.contains("keys");
 }
 
+// A picture for the Trace panel: named .png, .jpg or .jpeg (any case), or starting with a PNG
+// or JPEG signature (formats/picture.h tells them so too).
+bool is_picture_file(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") return true;
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  static const unsigned char png[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  return (in.gcount() == 8 && std::equal(head, head + 8, png)) ||
+         (in.gcount() >= 3 && head[0] == 0xFF && head[1] == 0xD8 && head[2] == 0xFF);
+}
+
 }  // namespace
 
 void EditorApp::request_open(const std::string& path) {
+  if (is_picture_file(path)) {  // to the Trace panel: the document is not touched
+    if (Status s = open_picture(path); !s) say_error(s.error().message);
+    return;
+  }
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".json" && is_animation_file(path)) {  // its document is opened: ask about changes first
     if (session_->modified() || animation_modified()) {
@@ -177,6 +205,9 @@ void EditorApp::run_pending() {
     recovery_.discard(path_);
     const bool animation = std::filesystem::path(pending_path_).extension() == ".json";
     if (Status s = animation ? open_animation(pending_path_) : open(pending_path_); !s) say_error(s.error().message);
+  } else if (p == Pending::kUseTrace) {
+    recovery_.discard(path_);
+    apply_trace();
   }
 }
 
@@ -307,8 +338,19 @@ Status EditorApp::load_rig(const std::string& path) {
 }
 
 bool EditorApp::busy() const {
-  return session_->bind_state() == BindState::kRunning || image_dirty_ || image_preview_ || export_ != nullptr ||
-         video_ != nullptr || last_view_change_ >= 0;
+  return session_->bind_state() == BindState::kRunning || tracing() || image_dirty_ || image_preview_ ||
+         export_ != nullptr || video_ != nullptr || last_view_change_ >= 0;
+}
+
+std::string EditorApp::busy_with() const {
+  std::vector<std::string> what;
+  if (session_->bind_state() == BindState::kRunning) what.push_back("binding");
+  if (tracing()) what.push_back("tracing");
+  if (export_ || video_) what.push_back("exporting");
+  if (image_dirty_ || image_preview_ || last_view_change_ >= 0) what.push_back("an image to render");
+  std::string text;
+  for (const std::string& w : what) text += (text.empty() ? "" : ", ") + w;
+  return text;
 }
 
 void EditorApp::fit() {
@@ -378,6 +420,7 @@ void EditorApp::frame(int window_w, int window_h) {
   last_frame_time_ = t;
 
   if (session_->poll()) image_dirty_ = true;
+  poll_trace();
   // The handle and cage tools keep the binding current: a stale binding starts binding by itself.
   if ((tool_ == Tool::kHandles || (tool_ == Tool::kCage && draft_.empty())) &&
       session_->bind_state() == BindState::kStale)
@@ -399,6 +442,7 @@ void EditorApp::frame(int window_w, int window_h) {
     if (!menu_open) handle_shortcuts();
     handle_canvas_input();
   }
+  follow_traced_step();  // after this frame's undo or redo
   play_frame();
   update_image();
   autosave();
@@ -424,6 +468,7 @@ void EditorApp::frame(int window_w, int window_h) {
   }
   draw_overlays();
   draw_path_panel(window_w);
+  draw_trace_panel();
   draw_path_context_menu();
   draw_timeline(window_w, window_h);
   draw_status(window_w, window_h);

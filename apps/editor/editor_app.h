@@ -43,9 +43,15 @@ class EditorApp {
   /// document written beside it as <name>.rest.xml).
   Status save_animation(const std::string& path);
   /// Opens a document (.xml) or an animation (.json with "keys"), asking first about unsaved
-  /// changes, or loads a rig (other .json): what File > Open, drag and drop and the command
-  /// line do.
+  /// changes, loads a rig (other .json), or shows a picture in the Trace panel (.png, .jpg,
+  /// .jpeg, or a PNG or JPEG signature: open_picture): what File > Open, drag and drop and the
+  /// command line do.
   void request_open(const std::string& path);
+  /// Reads the picture at `path` (PNG or JPEG, formats/picture.h; at most 16 Mpx, as `dcshape
+  /// trace`) and shows it in the Trace panel, ready to trace; the document is not touched.
+  /// File > Open image..., a dropped picture, --trace. Errors: the reader's ("x.png: it starts
+  /// with ..."), nothing changes.
+  Status open_picture(const std::string& path);
   /// Quits, asking first about unsaved changes (Ctrl+Q, closing the window).
   void request_quit();
 
@@ -65,8 +71,11 @@ class EditorApp {
   /// The view, for mapping replay positions given in canvas pixels.
   const View& view() const { return view_; }
   bool wants_quit() const { return quit_; }
-  /// True while binding runs or an image is pending (replays wait for them before a screenshot).
+  /// True while binding or a trace runs or an image is pending (replays wait for them before
+  /// a screenshot, and at a "wait" event).
   bool busy() const;
+  /// What busy() waits for, in words ("tracing", "binding", ...; "" when not busy), for messages.
+  std::string busy_with() const;
   EditorSession* session() { return session_.get(); }
   void set_tool(Tool t) { tool_ = t; }
   /// Resolution of the image while dragging, relative to the view's (0, 1]; ≤ 0: automatic
@@ -181,6 +190,37 @@ class EditorApp {
   std::shared_ptr<VideoJob> video_;
   std::string video_path_;
   int video_total_ = 0;  // frames of the export running
+  // The Trace panel (editor_trace.cpp): a picture traced on a worker thread (edit/trace_job.h)
+  // with the panel's options; the picture with the traced curves over it beside the traced
+  // render and the report's figures; "Use this document" makes the traced document the
+  // document, one undo step (asking first about unsaved changes).
+  struct TracePanel;
+  std::shared_ptr<TracePanel> trace_;  // made by the first open_picture, kept after Close
+  void draw_trace_panel();
+  void show_trace_panel_menu_item();  // View > Trace panel (once a picture was opened)
+  void start_trace();
+  void cancel_trace();
+  bool tracing() const;
+  std::string trace_activity() const;  // "tracing coffee.png" for the status bar (the panel has the rest)
+  void poll_trace();        // a finished trace: its result shown, a message
+  void use_trace();         // asks first about unsaved changes (Pending::kUseTrace)
+  void apply_trace();       // the traced document becomes the document
+  // "Use this document" replaced a document (from file `before`, maybe "") by a traced one that
+  // has no file yet: the file name follows undo and redo of that step (`after`: the name the
+  // traced document had when it was last undone).
+  struct NamedStep {
+    std::uint64_t step = 0;
+    std::string before, after;
+    bool applied = true;
+  };
+  std::optional<NamedStep> traced_step_;
+  void follow_traced_step();
+  // What Save as proposes for a document without a file: the traced picture's name, .xml.
+  std::string untitled_path_;
+  std::string save_as_proposal() const { return path_.empty() ? untitled_path_ : path_; }
+  // What Open image proposes: the last picture opened, else the document's folder.
+  std::string open_image_proposal() const;
+  void reset_tool_state();  // selections, drafts and drags that name the document's parts
   void draw_path_prompt();
   bool draw_file_list();  // true: a file was double-clicked
   void draw_confirm();
@@ -316,12 +356,12 @@ class EditorApp {
   void draw_messages();
   // Path prompt (Open / Save as / Export / rig): what it is for and the text typed.
   enum class Prompt { kNone, kOpen, kSaveAs, kExport, kLoadRig, kSaveRig, kSaveRecording, kGroupName, kLoadAnimation,
-                      kSaveAnimation, kExportVideo, kTiming };
+                      kSaveAnimation, kExportVideo, kTiming, kOpenImage };
   Prompt prompt_ = Prompt::kNone;
   char prompt_text_[1024] = {};
   double fps_ = 0, last_frame_time_ = 0;
-  // What waits for the answer to "unsaved changes": open `pending_path_`, or quit.
-  enum class Pending { kNone, kOpen, kQuit };
+  // What waits for the answer to "unsaved changes": open `pending_path_`, quit, or use the trace.
+  enum class Pending { kNone, kOpen, kQuit, kUseTrace };
   Pending pending_ = Pending::kNone;
   std::string pending_path_;
   // Recording and recovery.

@@ -40,13 +40,14 @@ void EditorApp::handle_shortcuts() {
     if (pressed(GLFW_KEY_S) && !io.KeyAlt) {
       if (path_.empty()) {
         prompt_ = Prompt::kSaveAs;
+        std::snprintf(prompt_text_, sizeof prompt_text_, "%s", save_as_proposal().c_str());
       } else {
         save(path_);
       }
     }
     if (pressed(GLFW_KEY_O)) {
-      prompt_ = Prompt::kOpen;
-      std::snprintf(prompt_text_, sizeof prompt_text_, "%s", path_.c_str());
+      prompt_ = io.KeyShift ? Prompt::kOpenImage : Prompt::kOpen;
+      std::snprintf(prompt_text_, sizeof prompt_text_, "%s", io.KeyShift ? open_image_proposal().c_str() : path_.c_str());
     }
     if (pressed(GLFW_KEY_Q)) request_quit();
     // Selection: all / none (Shift), invert, connected (linked through junctions).
@@ -119,6 +120,7 @@ void EditorApp::handle_shortcuts() {
     if (session_->dragging_handle()) session_->cancel_handle_drag();
     if (session_->dragging_local()) session_->cancel_local_drag();
     if (session_->bind_state() == BindState::kRunning) session_->cancel_bind();
+    if (tracing()) cancel_trace();
     area_ = Area::kNone;
     image_dirty_ = true;
   }

@@ -28,8 +28,9 @@ void EditorApp::draw_menu() {
   };
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open...", "Ctrl+O")) start_prompt(Prompt::kOpen, path_);
+    if (ImGui::MenuItem("Open image...", "Ctrl+Shift+O")) start_prompt(Prompt::kOpenImage, open_image_proposal());
     if (ImGui::MenuItem("Save", "Ctrl+S", false, !path_.empty())) save(path_);
-    if (ImGui::MenuItem("Save as...")) start_prompt(Prompt::kSaveAs, path_);
+    if (ImGui::MenuItem("Save as...")) start_prompt(Prompt::kSaveAs, save_as_proposal());
     if (ImGui::MenuItem("Export PNG..."))
       start_prompt(Prompt::kExport,
                    path_.empty() ? "out.png" : std::filesystem::path(path_).replace_extension(".png").string());
@@ -141,6 +142,7 @@ void EditorApp::draw_menu() {
     ImGui::MenuItem("Triangulation", "T", &show_mesh_);
     ImGui::MenuItem("Weights of the selected handle", "W", &show_weights_);
     ImGui::MenuItem("Messages", nullptr, &show_messages_);
+    show_trace_panel_menu_item();
     ImGui::MenuItem("Help", "F1", &show_help_);
     ImGui::EndMenu();
   }
@@ -304,8 +306,9 @@ void EditorApp::draw_help() {
       {"Ctrl+Alt+S / Ctrl+E", "save the animation / export the video (.mp4, .webm, .png, frames)"},
       {"Ctrl+Z / Ctrl+Shift+Z or Ctrl+Y", "undo / redo (one drag per step)"},
       {"Ctrl+S / Ctrl+O / Ctrl+Q", "save / open / quit"},
+      {"Ctrl+Shift+O", "open an image (PNG, JPEG) in the Trace panel; dropping one on the window does too"},
       {"R / D", "when an autosave is offered: recover it (one undo step) / discard it"},
-      {"Escape", "cancel the drag or the bind; close a menu"},
+      {"Escape", "cancel the drag, the bind or the trace; close a menu"},
       {"F1", "this help"}};
   for (const auto& r : rows) {
     ImGui::TextUnformatted(r[0]);
@@ -319,7 +322,7 @@ void EditorApp::draw_path_prompt() {
   if (prompt_ == Prompt::kNone) return;
   static const char* titles[] = {"", "Open file", "Save as", "Export PNG", "Load handles", "Save handles",
                                  "Save the recording", "Add the selection to a group", "Load animation",
-                                 "Save animation", "Export video", "Animation timing"};
+                                 "Save animation", "Export video", "Animation timing", "Open image"};
   const char* title = titles[int(prompt_)];
   ImGui::OpenPopup(title);
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -363,6 +366,7 @@ void EditorApp::draw_path_prompt() {
         case Prompt::kLoadAnimation: request_open(p); break;
         case Prompt::kSaveAnimation: s = save_animation(p); break;
         case Prompt::kExportVideo: start_video_export(p); break;
+        case Prompt::kOpenImage: s = open_picture(p); break;
         case Prompt::kTiming: {
           double fps = 0, duration = -1;
           if (std::sscanf(p.c_str(), " %lf , %lf", &fps, &duration) != 2)
@@ -397,6 +401,7 @@ bool EditorApp::draw_file_list() {
   const std::vector<std::string> want =
       prompt_ == Prompt::kExport        ? std::vector<std::string>{".png"}
       : prompt_ == Prompt::kExportVideo ? std::vector<std::string>{".mp4"}
+      : prompt_ == Prompt::kOpenImage   ? std::vector<std::string>{".png", ".jpg", ".jpeg", ".PNG", ".JPG", ".JPEG"}
       : prompt_ == Prompt::kLoadRig || prompt_ == Prompt::kSaveRig || prompt_ == Prompt::kSaveRecording ||
               prompt_ == Prompt::kLoadAnimation || prompt_ == Prompt::kSaveAnimation
           ? std::vector<std::string>{".json"}
@@ -440,7 +445,9 @@ void EditorApp::draw_confirm() {
     if (anim_changed)
       ImGui::Text("The animation%s has changes that are not saved.",
                   animation_path_.empty() ? "" : (" " + animation_path_).c_str());
-    ImGui::Text(pending_ == Pending::kQuit ? "Save them before quitting?" : "Save them before opening another file?");
+    ImGui::Text(pending_ == Pending::kQuit        ? "Save them before quitting?"
+                : pending_ == Pending::kUseTrace ? "Save them before the traced document replaces it? (Undo brings it back.)"
+                                                 : "Save them before opening another file?");
     bool close = false;
     if (ImGui::Button("Save")) {
       close = true;
@@ -456,6 +463,7 @@ void EditorApp::draw_confirm() {
       } else if (path_.empty()) {
         pending_ = Pending::kNone;
         prompt_ = Prompt::kSaveAs;
+        std::snprintf(prompt_text_, sizeof prompt_text_, "%s", save_as_proposal().c_str());
       } else if (save(path_)) {
         run_pending();
       } else {

@@ -1,6 +1,6 @@
-// dcshape-editor [FILE] [--rig RIG.json] [--replay EVENTS.json --screenshot OUT.png]
-// [--record EVENTS.json] [--frame-stats STATS.json] [--preview-scale S] [--recovery-dir DIR]
-// [--autosave-interval S]: the interactive editor (Dear ImGui over GLFW and OpenGL 3.3).
+// dcshape-editor [FILE] [--rig RIG.json] [--trace PICTURE] [--replay EVENTS.json --screenshot
+// OUT.png] [--record EVENTS.json] [--frame-stats STATS.json] [--preview-scale S] [--recovery-dir
+// DIR] [--autosave-interval S]: the interactive editor (Dear ImGui over GLFW and OpenGL 3.3).
 //
 // Index: options · the window · fast key taps (KeyLatch) · a replay's devices · recording ·
 // frame statistics · screenshot · the loop (waiting for events when nothing moves) · main.
@@ -8,6 +8,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui_internal.h>  // ImTextCharToUtf8
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include "dcshape/edit/replay.h"
 #include "dcshape/formats/atomic_file.h"
 #include "dcshape/render/image.h"
+#include "dcshape/formats/picture.h"
 #include "editor_app.h"
 
 namespace {
@@ -29,7 +31,7 @@ using dcshape::ReplayEvent;
 using Clock = std::chrono::steady_clock;
 
 struct Options {
-  std::string file, rig, replay, screenshot, record, stats, recovery_dir;
+  std::string file, rig, trace, replay, screenshot, record, stats, recovery_dir;
   int width = 1280, height = 800;
   double preview_scale = 0, autosave_interval = 30.0;
 };
@@ -123,7 +125,7 @@ void latch_keys(GLFWwindow* window) {
 
 // A replay's devices: its events of frame `frame`, written into ImGui's IO where the GLFW
 // backend writes the real devices' state. Returns the seconds of an idle event of this frame
-// (0 if none).
+// (0 if none); `wait` receives the limit of a wait event of this frame (unchanged if none).
 struct ReplayInput {
   dcshape::Vec2 mouse{-1, -1};
   bool down[3] = {false, false, false};
@@ -132,7 +134,7 @@ struct ReplayInput {
 };
 
 double apply_replay_frame(const dcshape::Replay& replay, std::size_t& next, int frame, ReplayInput& in,
-                          const dcshape::editor::EditorApp& editor) {
+                          const dcshape::editor::EditorApp& editor, double& wait) {
   ImGuiIO& io = ImGui::GetIO();
   for (int k : in.release) io.KeysDown[k] = false;
   in.release.clear();
@@ -147,6 +149,8 @@ double apply_replay_frame(const dcshape::Replay& replay, std::size_t& next, int 
       case ReplayEvent::Type::kMouseUp: in.down[e.button] = false; break;
       case ReplayEvent::Type::kScroll: wheel += float(e.delta); break;
       case ReplayEvent::Type::kIdle: idle += e.seconds; break;
+      case ReplayEvent::Type::kWait: wait = std::max(wait, e.seconds); break;
+      case ReplayEvent::Type::kText: io.AddInputCharactersUTF8(e.text.c_str()); break;
       case ReplayEvent::Type::kKey: {
         const int k = key_code(e.key);
         io.KeysDown[k] = true;
@@ -154,7 +158,7 @@ double apply_replay_frame(const dcshape::Replay& replay, std::size_t& next, int 
         break;
       }
     }
-    if (e.type != ReplayEvent::Type::kIdle) {
+    if (e.type != ReplayEvent::Type::kIdle && e.type != ReplayEvent::Type::kWait) {
       in.ctrl = e.ctrl;
       in.shift = e.shift;
       in.alt = e.alt;
@@ -177,6 +181,12 @@ void record_frame(dcshape::editor::EditorApp& editor) {
   rec.wheel = io.MouseWheel;
   for (const auto& [name, code] : named_keys())
     if (ImGui::IsKeyPressed(code, false)) rec.keys.push_back(name);
+  // The characters typed (Dear ImGui 1.86 keeps this frame's queue until EndFrame).
+  for (ImWchar c : io.InputQueueCharacters) {
+    char utf8[8] = {};
+    ImTextCharToUtf8(utf8, c);
+    rec.text += utf8;
+  }
   rec.ctrl = io.KeyCtrl;
   rec.shift = io.KeyShift;
   rec.alt = io.KeyAlt;
@@ -294,7 +304,8 @@ int fail(const std::string& message) {
 // The frame loop. Without a replay it waits for events whenever nothing moves (a user's idle
 // editor draws nothing: EditorApp::animating), drawing one more frame after each wake for
 // ImGui's hover states to settle. A replay runs its frames as fast as they go, on a clock of
-// 1/60 s a frame; its "idle" events hand the window to the waiting loop for real seconds.
+// 1/60 s a frame; its "idle" events hand the window to the waiting loop for real seconds, its
+// "wait" events until the editor is no longer busy (a trace, a bind, a render).
 int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o, const dcshape::Replay& replay) {
   const bool replaying = !o.replay.empty();
   FrameStats stats;
@@ -307,6 +318,10 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
   // playback or a fading message goes on at real speed in it).
   double idle_done = 0, idle_length = 0;
   Clock::time_point idle_start = start;
+  // A "wait" event in progress: its limit (real seconds) and the replay frame it stopped at.
+  bool waiting = false;
+  double wait_limit = 0;
+  int wait_frame = 0;
   if (replaying)
     editor.set_clock([&] {
       const double in_idle = std::chrono::duration<double>(Clock::now() - idle_start).count();
@@ -314,7 +329,7 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
     });
   int status = 0;
   for (; !editor.wants_quit(); ++frame) {
-    const bool idling = Clock::now() < idle_until;
+    const bool idling = Clock::now() < idle_until || waiting;
     if (!replaying || idling) {
       if (extra_frames > 0) {
         glfwPollEvents();
@@ -322,7 +337,9 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
       } else {
         double wait = 0;
         const bool moving = editor.animating(&wait);
-        const double until_idle_ends = std::chrono::duration<double>(idle_until - Clock::now()).count();
+        // A wait ends when the editor is done: it is looked at every 0.1 s at least.
+        const double until_idle_ends =
+            waiting ? 0.1 : std::chrono::duration<double>(idle_until - Clock::now()).count();
         if (replaying) wait = moving ? std::min(wait, until_idle_ends) : until_idle_ends;
         if (moving || replaying) glfwWaitEventsTimeout(std::clamp(wait, 0.0, 10.0));
         else glfwWaitEvents();
@@ -345,12 +362,21 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     if (replaying && !idling) {
-      const double idle = apply_replay_frame(replay, next_event, replay_frame, in, editor);
+      double wait = -1;
+      const double idle = apply_replay_frame(replay, next_event, replay_frame, in, editor, wait);
       if (idle > 0) {
         idle_done += idle_length;
         idle_length = idle;
         idle_start = Clock::now();
         idle_until = idle_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(idle));
+      } else if (wait >= 0) {
+        // The replay's clock runs in real time while it waits, as in an idle of unknown length.
+        idle_done += idle_length;
+        idle_length = wait;
+        idle_start = Clock::now();
+        waiting = true;
+        wait_limit = wait;
+        wait_frame = replay_frame;
       }
     }
     ImGui::NewFrame();
@@ -365,6 +391,21 @@ int run(GLFWwindow* window, dcshape::editor::EditorApp& editor, const Options& o
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glFinish();  // the drawing's own time (else it lands in the next call that waits for it)
     const Clock::time_point draw_end = Clock::now();
+    if (waiting) {
+      const double waited = std::chrono::duration<double>(Clock::now() - idle_start).count();
+      if (!editor.busy()) {
+        waiting = false;
+        idle_length = waited;
+      } else if (waited > wait_limit) {
+        char text[160];
+        std::snprintf(text, sizeof text, "the replay waited %.1f s at frame %d for the editor to finish (still busy: %s)",
+                      wait_limit, wait_frame, editor.busy_with().c_str());
+        status = fail(text);
+        if (!o.screenshot.empty())  // what it was doing
+          if (dcshape::Status s = write_screenshot(o.screenshot, fw, fh); !s) fail(s.error().message);
+        break;
+      }
+    }
     if (replaying && !idling && Clock::now() >= idle_until) {
       // A patient user: a bind started by this frame has finished before the next one.
       if (editor.session()->bind_state() == dcshape::BindState::kRunning) editor.session()->wait_for_bind();
@@ -407,6 +448,8 @@ int main(int argc, char** argv) {
   app.add_option("FILE", o.file,
                  "CurveSetXML or SceneXML file to open, or an animation file (.json): its document, rig and timeline");
   app.add_option("--rig", o.rig, "Point handles to start with (a rig file)");
+  app.add_option("--trace", o.trace,
+                 "A picture (PNG or JPEG) to show in the Trace panel, ready to trace (File > Open image... does the same)");
   app.add_option("--replay", o.replay, "Play recorded input events (JSON), then exit");
   app.add_option("--screenshot", o.screenshot, "With --replay: write the window as a PNG at the end");
   app.add_option("--record", o.record, "Record the input from the first frame to a replay file (written at exit)");
@@ -439,6 +482,10 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // A picture to trace that cannot be read is refused before a window opens (as a bad replay).
+  if (!o.trace.empty())
+    if (dcshape::Result<dcshape::Picture> p = dcshape::read_picture(o.trace); !p) return fail(p.error().message);
+
   if (!glfwInit()) return fail("cannot open a window (no display? try xvfb-run)");
   GLFWwindow* window = open_window(o.width, o.height, replaying);
   if (!window) {
@@ -457,6 +504,8 @@ int main(int argc, char** argv) {
         status = fail(s.error().message);
     if (status == 0 && !o.rig.empty())
       if (dcshape::Status s = editor.load_rig(o.rig); !s) status = fail(s.error().message);
+    if (status == 0 && !o.trace.empty())
+      if (dcshape::Status s = editor.open_picture(o.trace); !s) status = fail(s.error().message);
     if (status == 0) status = run(window, editor, o, replay);
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -1,7 +1,7 @@
 """dcshape: diffusion curve images (Orzan et al. 2008) reshaped by bounded biharmonic weights.
 
 The C++ library's documents, rendering, rigs, binding, global deformation, local editing,
-authoring ops and keyframe animations;
+authoring ops, keyframe animations and tracing (pictures into documents);
 see docs/python.md. Coordinates are display pixels (x right, y down); colours of stops are
 0..255, rendered images float32 R, G, B in [0, 1]. Library failures raise dcshape.Error with
 the library's message verbatim.
@@ -49,6 +49,7 @@ from ._dcshape import (  # noqa: F401
     save,
     save_rig,
     to_rgb8,
+    trace,
     write_png,
 )
 

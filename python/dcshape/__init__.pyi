@@ -1,7 +1,8 @@
 """Type stubs of dcshape (the C++ module _dcshape). Shapes are written (N, 2) etc.; coordinates
 are display pixels (x right, y down), stop colours 0..255, images float32 R, G, B in [0, 1]."""
 
-from typing import Callable, Iterator, Optional, Sequence, Tuple, Union
+import os
+from typing import Callable, Iterator, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -16,7 +17,7 @@ class Error(RuntimeError):
     """A failure reported by the library; str(e) is its message verbatim (names the file, the place)."""
 
 class Cancelled(Error):
-    """A bind cancelled by its progress callable (message 'cancelled')."""
+    """A bind or trace cancelled by its progress callable (messages 'cancelled', 'trace cancelled')."""
 
 # --- documents --------------------------------------------------------------------------------
 
@@ -83,6 +84,10 @@ class Document:
     def __init__(self, width: int = 0, height: int = 0) -> None: ...
     width: int
     height: int
+    background: Tuple[float, float, float]
+    """(r, g, b) 0..255: what a canvas no curve crosses renders as ((0, 0, 0) unless set; a traced
+    picture without edges is this alone). Set from any three numbers 0..255; saved in CurveSetXML
+    as dcshape_background="#rrggbb" (rounded)."""
     @property
     def paths(self) -> PathList: ...
     @property
@@ -378,3 +383,55 @@ class AnimationFrames:
     def frame_count(self) -> int: ...
     def document(self, frame: int) -> Document: ...
     def render(self, frame: int, *, width: int = 0, height: int = 0, scale: float = 1.0, blur: bool = True) -> F32: ...
+
+# --- tracing -------------------------------------------------------------------------------------
+
+# What trace() returns beside the document: `dcshape trace --json`'s keys, and the render (a stub
+# only: at run time a plain dict).
+_TraceReport = TypedDict(
+    "_TraceReport",
+    {
+        "paths": int,
+        "segments": int,
+        "closed_paths": int,
+        "junctions": int,
+        "color_stops": int,
+        "blur_stops": int,
+        "edge_pixels": int,  # pixels on an edge (after hysteresis)
+        "chains": int,  # chains of edge pixels linked, before the segment budget
+        "chains_kept": int,
+        "fit_iterations": int,  # LSQR iterations of both colour fits
+        "psnr": float,  # dB, the render against the picture (8-bit RGB); inf for a perfect trace
+        "ssim": float,  # mean SSIM over R, G, B
+        "times_ms": dict[str, float],  # {stage: ms}: edges, chains, curves, blur, colours, score
+        "total_ms": float,
+        "width": int,
+        "height": int,
+        "detail": float,  # the level used (0.5, or 1 with max_segments, when detail was None)
+        "render": U8,  # (H, W, 3): the document's render (what psnr and ssim compare), owning its memory
+    },
+)
+
+TraceProgress = Callable[[str, float], Optional[bool]]
+
+def trace(
+    image_or_path: Union[str, os.PathLike[str], npt.NDArray[np.uint8], npt.NDArray[np.uint16], F32, F64],
+    max_segments: int = 0,
+    detail: Optional[float] = None,
+    blur: bool = True,
+    threads: int = 0,
+    background: Union[Tuple[float, float, float], str] = (255, 255, 255),
+    progress: Optional[TraceProgress] = None,
+    fit_colours: bool = True,
+    max_pixels: int = 16 * 1024 * 1024,
+) -> Tuple[Document, _TraceReport]:
+    """Traces a picture into a document (canvas W x H = the picture's pixels), as `dcshape trace`.
+
+    image_or_path: a PNG or JPEG file (at most max_pixels width x height), or an array (H, W) grey,
+    (H, W, 3) RGB or (H, W, 4) RGBA (alpha composited over background), uint8 0..255, uint16
+    0..65535 or float32/float64 0..1 (clamped; NaN refused), any strides, at least 2 x 2.
+    max_segments >= 0 (0: no budget); detail 0..1 (None: 0.5, or 1 with max_segments);
+    background (r, g, b) 0..255 or '#rrggbb'. progress(stage, done) with stage 'edges', 'chains',
+    'curves', 'blur', 'colours' (per fit iteration), 'score', 'done' and done 0..1 non-decreasing:
+    False cancels (Cancelled), an exception propagates. The GIL is released while tracing.
+    Raises Error (naming the file), ValueError / TypeError for bad arguments."""

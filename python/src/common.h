@@ -2,7 +2,8 @@
 // document box Python objects share, and (N, 2) float64 views of std::vector<Vec2>-like storage.
 //
 // Index: ModuleError / raise / check · DocumentBox · PathRef · views (vec2_view, rows_view) and
-// copies (to_vec2s) · the registration functions of each part (module.cpp calls them).
+// copies (to_vec2s) · to_rgb · rgb8_array · the registration functions of each part (module.cpp
+// calls them).
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -95,8 +96,15 @@ void refuse_with_live_views(const DocumentBox& box, const std::string& change);
 /// An (H, W, C) float32 array over `owner`'s pixels, keeping it alive; writable unless `readonly`.
 pyb::array_t<float> image_view(const std::shared_ptr<Image>& owner, bool readonly);
 
+/// An (H, W, C) uint8 array that owns `img`'s pixels (moved in, no copy).
+pyb::array_t<std::uint8_t> rgb8_array(Image8&& img);
+
 /// A new Python Document holding `doc` (format CurveSetXML, no warnings).
 DocPtr box_of_document(Document doc);
+
+/// A colour given as (r, g, b), numbers 0..255, or "#rrggbb" (as the CLI's --background); `what`
+/// names the argument in errors (ValueError out of range, TypeError not a colour).
+Rgb to_rgb(const pyb::handle& colour, const char* what);
 
 /// Points as an (N, 2) float64 array (a copy) and back. `what` names the argument in errors.
 pyb::array_t<double> copy_vec2s(const std::vector<Vec2>& points);
@@ -116,5 +124,6 @@ void register_rig(pyb::module_& m);
 void register_deform(pyb::module_& m);
 void register_edit(pyb::module_& m);
 void register_animate(pyb::module_& m);
+void register_trace(pyb::module_& m);
 
 }  // namespace dcshape::py

@@ -125,6 +125,28 @@ DocPtr box_of_document(Document doc) {
   return box;
 }
 
+Rgb to_rgb(const pyb::handle& colour, const char* what) {
+  if (pyb::isinstance<pyb::str>(colour)) {
+    const std::string text = colour.cast<std::string>();
+    if (std::optional<Rgb> c = parse_hex_rgb(text)) return *c;
+    throw pyb::value_error(std::string(what) + ": '" + text + "' is not a colour #rrggbb");
+  }
+  std::vector<double> v;
+  try {
+    v = colour.cast<std::vector<double>>();
+  } catch (const pyb::cast_error&) {
+    throw pyb::type_error(std::string(what) + ": expected (r, g, b), numbers 0..255, or '#rrggbb'");
+  }
+  if (v.size() != 3)
+    throw pyb::value_error(std::string(what) + ": expected (r, g, b), three numbers 0..255, not " +
+                           std::to_string(v.size()));
+  for (double c : v)
+    if (!(c >= 0.0 && c <= 255.0))
+      throw pyb::value_error(std::string(what) + ": " + pyb::repr(colour).cast<std::string>() +
+                             " has a channel outside 0..255");
+  return Rgb{v[0], v[1], v[2]};
+}
+
 pyb::array_t<double> copy_vec2s(const std::vector<Vec2>& points) {
   pyb::array_t<double> a(std::vector<pyb::ssize_t>{pyb::ssize_t(points.size()), 2});
   if (!points.empty()) std::memcpy(a.mutable_data(), points.data(), points.size() * sizeof(Vec2));
@@ -341,6 +363,19 @@ void register_document(pyb::module_& m) {
       .def_property(
           "height", [](const DocumentBox& b) { return b.doc.height; },
           [](DocumentBox& b, int h) { b.doc.height = h; }, "Canvas rows, pixels.")
+      .def_property(
+          "background",
+          [](const DocumentBox& b) {
+            return pyb::make_tuple(b.doc.background.r, b.doc.background.g, b.doc.background.b);
+          },
+          [](DocumentBox& b, pyb::object colour) {
+            b.doc.background = to_rgb(colour, "background");
+          },
+          "(r, g, b) floats 0..255: the colour of a canvas no curve crosses (what an empty\n"
+          "document renders as; a traced picture without edges is this alone). (0, 0, 0) unless\n"
+          "set; set from three numbers 0..255 or '#rrggbb'. Saved in CurveSetXML as\n"
+          "dcshape_background=\"#rrggbb\" (channels rounded), which .dvg and .mvg cannot hold\n"
+          "(save() says so).")
       .def_property_readonly(
           "paths", [](const DocPtr& b) { return PathList{b}; },
           "The paths (a sequence of Path that refer to this document).")

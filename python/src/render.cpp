@@ -49,14 +49,6 @@ Image image_from(const pyb::handle& obj) {
   return img;
 }
 
-pyb::array_t<std::uint8_t> array_from(Image8&& img) {
-  auto* owner = new Image8(std::move(img));
-  pyb::capsule base(owner, [](void* p) { delete static_cast<Image8*>(p); });
-  const std::size_t c = std::size_t(owner->channels), w = std::size_t(owner->width);
-  return pyb::array_t<std::uint8_t>({std::size_t(owner->height), w, c}, {w * c, c, std::size_t(1)},
-                                    owner->data.data(), base);
-}
-
 Image8 image8_from(const pyb::handle& obj) {
   pyb::array a = pyb::array::ensure(obj);
   if (!a) throw pyb::value_error("image: expected an array");
@@ -94,6 +86,14 @@ pyb::dict stats_dict(const RenderStats& s) {
 }
 
 }  // namespace
+
+pyb::array_t<std::uint8_t> rgb8_array(Image8&& img) {
+  auto* owner = new Image8(std::move(img));
+  pyb::capsule base(owner, [](void* p) { delete static_cast<Image8*>(p); });
+  const std::size_t c = std::size_t(owner->channels), w = std::size_t(owner->width);
+  return pyb::array_t<std::uint8_t>({std::size_t(owner->height), w, c}, {w * c, c, std::size_t(1)},
+                                    owner->data.data(), base);
+}
 
 // (H, W, C) float32 over an image kept alive by `owner`.
 pyb::array_t<float> image_view(const std::shared_ptr<Image>& owner, bool readonly) {
@@ -322,7 +322,7 @@ void register_render(pyb::module_& m) {
           pyb::gil_scoped_release nogil;
           out = to_rgb8(img);
         }
-        return array_from(std::move(out));
+        return rgb8_array(std::move(out));
       },
       pyb::arg("image"),
       "An (H, W, 3 or 4) float image (values clamped to [0, 1]) rounded to (H, W, 3) uint8, as "
@@ -349,7 +349,7 @@ void register_render(pyb::module_& m) {
           pyb::gil_scoped_release nogil;
           r = read_png(path);
         }
-        return array_from(take(std::move(r)));
+        return rgb8_array(take(std::move(r)));
       },
       pyb::arg("path"),
       "Reads a PNG as (H, W, 3) uint8 RGB (alpha, palette, grey, 16-bit converted).");

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 import dcshape
-from conftest import EXAMPLES, POIVRON, POIVRON_RIG
+from conftest import DATA, EXAMPLES, POIVRON, POIVRON_RIG
 
 SCRIPTS = pathlib.Path(__file__).resolve().parents[1] / "examples"
 
@@ -41,3 +41,11 @@ def test_drag_animation_writes_frames_that_move(tmp_path):
     images = [dcshape.read_png(str(f)).astype(int) for f in frames]
     assert images[0].shape == (96, 96, 3)
     assert np.abs(images[0] - images[1]).max() > 10 and np.abs(images[1] - images[2]).max() > 10
+
+
+def test_trace_photo_writes_the_document_and_its_render(tmp_path):
+    r = run("trace_photo.py", DATA / "photos" / "coffee.png", tmp_path, "--max-segments", 200)
+    assert "PSNR" in r.stdout and "200 segments" in r.stdout
+    doc = dcshape.load(str(tmp_path / "coffee.xml"))
+    assert (doc.width, doc.height, doc.segment_count) == (512, 341, 200)
+    np.testing.assert_array_equal(dcshape.read_png(str(tmp_path / "coffee.png")), dcshape.to_rgb8(dcshape.render(doc)))

@@ -790,3 +790,160 @@ TEST_F(EditorReplay, PathMenuSplitsAndMergesWithUndo) {
 
 }  // namespace
 }  // namespace dcshape
+
+namespace dcshape {
+namespace {
+
+// Replay events in window pixels, typed text and waits (the Trace panel's tests).
+ReplayEvent in_window(int frame, ReplayEvent::Type type, Vec2 pos) {
+  ReplayEvent e;
+  e.frame = frame;
+  e.type = type;
+  e.has_pos = true;
+  e.pos = pos;
+  return e;
+}
+void click_window(std::vector<ReplayEvent>& ev, int frame, Vec2 pos) {
+  ev.push_back(in_window(frame, ReplayEvent::Type::kMouseMove, pos));
+  ev.push_back(in_window(frame + 1, ReplayEvent::Type::kMouseDown, pos));
+  ev.push_back(in_window(frame + 2, ReplayEvent::Type::kMouseUp, pos));
+}
+ReplayEvent typed(int frame, const std::string& text) {
+  ReplayEvent e;
+  e.frame = frame;
+  e.type = ReplayEvent::Type::kText;
+  e.text = text;
+  return e;
+}
+ReplayEvent wait_until_idle(int frame) {
+  ReplayEvent e;
+  e.frame = frame;
+  e.type = ReplayEvent::Type::kWait;
+  e.seconds = 120;
+  return e;
+}
+// Ctrl+Shift+O, the prompt's path replaced by `path` (Ctrl+A, typed), Enter: frames f … f + 6.
+void open_image(std::vector<ReplayEvent>& ev, int f, const std::string& path) {
+  ReplayEvent open = key_at(f, "O", true);
+  open.shift = true;
+  ev.push_back(open);
+  ev.push_back(key_at(f + 3, "A", true));
+  ev.push_back(typed(f + 4, path));
+  ev.push_back(key_at(f + 6, "Enter"));
+}
+// The Trace panel's widgets where it draws them (window pixels: the panel at (20, 30), the
+// default font), and "Unsaved changes"' Discard button, the dialog centred in 1280 × 800 and as
+// wide as its question (the longest line while the path is under ~40 characters).
+const Vec2 kMaxSegmentsField{100, 106}, kTraceButton{49, 152}, kUseButton{143, 152}, kDiscardButton{487, 427};
+
+std::vector<std::string> statuses_of(const std::string& stats_json) {
+  std::vector<std::string> seen;
+  const nlohmann::json j = nlohmann::json::parse(stats_json);
+  for (const nlohmann::json& f : j["frames"])
+    if (seen.empty() || seen.back() != f["status"].get<std::string>()) seen.push_back(f["status"].get<std::string>());
+  return seen;
+}
+bool any_contains(const std::vector<std::string>& texts, const std::string& part) {
+  return std::any_of(texts.begin(), texts.end(), [&](const std::string& t) { return t.find(part) != std::string::npos; });
+}
+
+// Issue 33 by replay: a handle (the document now has unsaved changes); File > Open image
+// (Ctrl+Shift+O) on coffee.png, the segment budget typed (300), Trace, a wait until the worker is
+// done, Use this document: "Unsaved changes" asks first, Discard; Ctrl+S asks for a name, the
+// picture's with .xml, Enter saves it; Ctrl+Z brings back poivron and its file name, Ctrl+S
+// saves p.xml. The saved trace is byte for byte `dcshape trace coffee.png --max-segments 300`'s
+// (the same options and thread count), so it renders at the PSNR the command line reports.
+TEST_F(EditorReplay, TraceAPictureUseItSaveItAndUndo) {
+  fs::copy_file(std::string(DCSHAPE_DATA_DIR) + "/photos/coffee.png", dir_ / "coffee.png");
+  std::vector<ReplayEvent> ev;
+  click_window(ev, 1, {900, 600});  // a handle on poivron's canvas, beside the panel
+  open_image(ev, 5, (dir_ / "coffee.png").string());
+  click_window(ev, 14, kMaxSegmentsField);
+  ev.push_back(key_at(18, "A", true));
+  ev.push_back(typed(19, "300"));
+  click_window(ev, 22, kTraceButton);
+  ev.push_back(wait_until_idle(26));
+  click_window(ev, 28, kUseButton);
+  click_window(ev, 33, kDiscardButton);
+  ev.push_back(key_at(38, "S", true));
+  ev.push_back(key_at(41, "Enter"));
+  ev.push_back(key_at(44, "Z", true));
+  ev.push_back(key_at(47, "S", true));
+  const std::string stats = (dir_ / "trace_stats.json").string();
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(std::system(editor_command(write_events(dir_ / "trace.json", ev, 1280, 800), (dir_ / "shot.png").string(),
+                                       "p.xml", "--frame-stats '" + stats + "'")
+                            .c_str()),
+            0)
+      << slurp((dir_ / "err.txt").string());
+  std::printf("the trace replay: %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const std::vector<std::string> said = statuses_of(slurp(stats));
+  EXPECT_TRUE(any_contains(said, "the trace of coffee.png is the document")) << ::testing::PrintToString(said);
+  EXPECT_TRUE(any_contains(said, "saved " + (dir_ / "coffee.xml").string()));
+  EXPECT_TRUE(any_contains(said, "saved " + (dir_ / "p.xml").string())) << "Ctrl+S after the undo did not save p.xml";
+
+  Result<LoadedDocument> traced = load_document((dir_ / "coffee.xml").string());
+  ASSERT_TRUE(traced.ok()) << traced.error().message;
+  EXPECT_EQ(traced->document.width, 512);
+  EXPECT_EQ(traced->document.height, 341);
+  EXPECT_LE(traced->document.segment_count(), 300);
+  const std::string cli = (dir_ / "cli.xml").string();
+  const testing::CliRun r =
+      testing::run_cli("trace '" + (dir_ / "coffee.png").string() + "' --max-segments 300 -o '" + cli + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(slurp((dir_ / "coffee.xml").string()), slurp(cli)) << "the editor's trace differs from dcshape trace's";
+  char psnr[32];
+  std::snprintf(psnr, sizeof psnr, "PSNR %.2f dB", nlohmann::json::parse(r.out)["psnr"].get<double>());
+  EXPECT_TRUE(any_contains(said, psnr)) << "the editor reported another PSNR than dcshape trace's " << psnr;
+
+  // The undo: poivron again, saved under its own name (the traced document had none).
+  Result<LoadedDocument> back = load_document((dir_ / "p.xml").string());
+  Result<LoadedDocument> original = load_document(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.xml");
+  ASSERT_TRUE(back.ok() && original.ok());
+  EXPECT_EQ(back->document, original->document);
+  EXPECT_NE(slurp((dir_ / "p.xml").string()).find("dcshape_junctions"), std::string::npos) << "p.xml was not written";
+}
+
+// `--trace coffee.png` opens the panel; Trace, then Escape at once: cancelled, said so, nothing
+// changed. Open image on a document: the picture reader's message. File > Open (what a drop
+// does) on a PNG without an extension: told by its signature, it goes to the panel, the
+// document stays. `--trace` on a document: the editor exits with the reader's message.
+TEST_F(EditorReplay, TraceCancelsWithEscapeAndOpenImageRefusesANonPicture) {
+  fs::copy_file(std::string(DCSHAPE_DATA_DIR) + "/photos/coffee.png", dir_ / "coffee.png");
+  fs::copy_file(std::string(DCSHAPE_DATA_DIR) + "/photos/coffee.png", dir_ / "picture");
+  std::vector<ReplayEvent> ev;
+  click_window(ev, 2, kTraceButton);
+  ev.push_back(key_at(6, "Escape"));
+  ev.push_back(wait_until_idle(7));
+  open_image(ev, 9, (dir_ / "p.xml").string());
+  ev.push_back(key_at(18, "O", true));  // File > Open..., the path replaced as in open_image
+  ev.push_back(key_at(21, "A", true));
+  ev.push_back(typed(22, (dir_ / "picture").string()));
+  ev.push_back(key_at(24, "Enter"));
+  ev.push_back(in_window(28, ReplayEvent::Type::kMouseMove, {900, 700}));
+  const std::string stats = (dir_ / "cancel_stats.json").string();
+  const std::string before = slurp((dir_ / "p.xml").string());
+  ASSERT_EQ(std::system(editor_command(write_events(dir_ / "cancel.json", ev, 1280, 800), (dir_ / "shot.png").string(),
+                                       "p.xml", "--trace '" + (dir_ / "coffee.png").string() + "' --frame-stats '" + stats + "'")
+                            .c_str()),
+            0)
+      << slurp((dir_ / "err.txt").string());
+  const std::vector<std::string> said = statuses_of(slurp(stats));
+  EXPECT_TRUE(any_contains(said, "trace of coffee.png cancelled"));
+  EXPECT_FALSE(any_contains(said, "traced coffee.png"));
+  EXPECT_TRUE(any_contains(said, (dir_ / "p.xml").string() + ": the file is not a PNG or JPEG picture"));
+  EXPECT_TRUE(any_contains(said, "opened the picture " + (dir_ / "picture").string())) << ::testing::PrintToString(said);
+  EXPECT_FALSE(any_contains(said, "opened " + (dir_ / "picture").string()));  // not as a document
+  EXPECT_EQ(slurp((dir_ / "p.xml").string()), before);
+
+  // A --trace that is not a picture is refused before any window opens: no display needed.
+  const int st = std::system(("ASAN_OPTIONS=detect_leaks=0 DISPLAY= '" + std::string(DCSHAPE_EDITOR_PATH) + "' '" +
+                              (dir_ / "p.xml").string() + "' --trace '" + (dir_ / "l.xml").string() + "' 2>'" +
+                              (dir_ / "err.txt").string() + "'").c_str());
+  EXPECT_EQ(WIFEXITED(st) ? WEXITSTATUS(st) : -1, 1) << slurp((dir_ / "err.txt").string());
+  EXPECT_NE(slurp((dir_ / "err.txt").string()).find("l.xml: the file is not a PNG or JPEG picture"), std::string::npos)
+      << slurp((dir_ / "err.txt").string());
+}
+
+}  // namespace
+}  // namespace dcshape

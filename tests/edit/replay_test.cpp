@@ -83,6 +83,47 @@ TEST(Replay, CanvasPositionsRoundTripAndBadFilesNameThePlace) {
   EXPECT_NE(bad.error().message.find("c.json: events[0].type"), std::string::npos) << bad.error().message;
 }
 
+// Typed text and waits for the editor to be idle (issue 33's trace replay types the picture's
+// path and the segment budget, then waits for the trace): parsed, written back unchanged, and
+// recorded; a wait without "seconds" waits at most kDefaultWaitSeconds; bad ones name the place.
+TEST(Replay, TextAndWaitEventsRoundTripAndAreChecked) {
+  const std::string text = R"({"version": 1, "events": [
+    {"frame": 2, "type": "text", "text": "/tmp/café 1.png"},
+    {"frame": 3, "type": "wait"},
+    {"frame": 4, "type": "wait", "seconds": 120.5},
+    {"frame": 5, "type": "key", "key": "Enter"}]})";
+  Result<Replay> r = parse_replay(text, "t.json");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  using T = ReplayEvent::Type;
+  ASSERT_EQ(r->events.size(), 4u);
+  EXPECT_EQ(r->events[0].type, T::kText);
+  EXPECT_EQ(r->events[0].text, "/tmp/café 1.png");
+  EXPECT_EQ(r->events[1].type, T::kWait);
+  EXPECT_EQ(r->events[1].seconds, kDefaultWaitSeconds);
+  EXPECT_EQ(r->events[2].seconds, 120.5);
+  Result<Replay> again = parse_replay(write_replay(*r), "u.json");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(write_replay(*again), write_replay(*r));
+  EXPECT_EQ(again->events[0].text, "/tmp/café 1.png");
+  EXPECT_EQ(again->events[2].seconds, 120.5);
+
+  ReplayRecorder rec(800, 600);
+  InputFrame in;
+  in.text = "300";
+  rec.frame(in);
+  ASSERT_EQ(rec.replay().events.size(), 2u);  // the mouse's first position, then the text
+  EXPECT_EQ(rec.replay().events[1].type, T::kText);
+  EXPECT_EQ(rec.replay().events[1].text, "300");
+
+  for (const char* bad : {R"({"frame": 1, "type": "text"})", R"({"frame": 1, "type": "text", "text": ""})",
+                          R"({"frame": 1, "type": "text", "text": 3})", R"({"frame": 1, "type": "wait", "seconds": -1})",
+                          R"({"frame": 1, "type": "wait", "seconds": 601})"}) {
+    Result<Replay> b = parse_replay(std::string(R"({"version": 1, "events": [)") + bad + "]}", "b.json");
+    ASSERT_FALSE(b.ok()) << bad;
+    EXPECT_NE(b.error().message.find("b.json: events[0]."), std::string::npos) << b.error().message;
+  }
+}
+
 TEST(Replay, DeeplyNestedFileIsRefusedBeforeParsing) {
   // Found by reasoning from the rig reader's fuzzing: nlohmann::json prints and copies
   // recursively, so 10^5 nested arrays in an unknown field would overflow the stack later.

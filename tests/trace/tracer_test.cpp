@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "dcshape/deform/affine.h"
 #include "dcshape/deform/deformer.h"
@@ -124,7 +125,14 @@ TEST(Trace, ATwoColourDiscIsOneClosedPathWithTheTwoColours) {
 
 // Every budget is kept, and the same picture and options give the same document.
 TEST(Trace, KeepsTheBudgetAndRepeatsItself) {
-  const Image picture = example_png("examples/lady_bug.png");
+  Result<LoadedDocument> loaded = load_document(std::string(DCSHAPE_DATA_DIR) + "/examples/lady_bug.xml");
+  ASSERT_TRUE(loaded.ok());
+  Renderer renderer(2);
+  RenderOptions half;
+  half.scale = 0.5;  // 256²: the budget's choices, four times as fast
+  Result<Image> rendered = renderer.render(loaded->document, half);
+  ASSERT_TRUE(rendered.ok());
+  const Image picture = *rendered;
   for (int budget : {1, 10, 60}) {
     TraceOptions o;
     o.max_segments = budget;
@@ -238,6 +246,47 @@ TEST(Trace, APictureWithAlphaIsTracedOverTheBackground) {
   r = trace(p, o);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r->document.background, (Rgb{10, 20, 30}));
+}
+
+// Pictures with every kind of trouble for the chains and fits (noise everywhere, a checkerboard's
+// crossings, one-pixel dots, thin strips, the smallest size): each traces to a document that
+// saves, reads back as itself, has a valid junction structure and renders.
+TEST(Trace, AnyPictureTracesToAValidDocument) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  auto make = [&](int W, int H, auto&& value) {
+    Image img(W, H, 3);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        for (int c = 0; c < 3; ++c) img.pixel(x, y)[c] = value(x, y, c);
+    return img;
+  };
+  const std::vector<std::pair<const char*, Image>> pictures = {
+      {"noise", make(64, 48, [&](int, int, int) { return unit(rng); })},
+      {"checkerboard", make(48, 48, [](int x, int y, int) { return ((x / 6 + y / 6) % 2) ? 0.9f : 0.1f; })},
+      {"dots", make(40, 30, [](int x, int y, int c) { return (x % 7 == 3 && y % 5 == 2) ? float(c) / 2 : 0.5f; })},
+      {"strip", make(3, 200, [](int, int y, int c) { return (y / 10) % 2 ? 0.2f : 0.3f * c; })},
+      {"smallest", make(2, 2, [](int x, int y, int) { return float(x ^ y); })},
+      {"gradient", make(50, 40, [](int x, int y, int c) { return (x + y + c * 9) / 100.0f; })}};
+  for (const auto& [name, picture] : pictures)
+    for (int budget : {0, 7}) {
+      TraceOptions o;
+      o.max_segments = budget;
+      o.threads = 1;
+      Result<TraceResult> r = trace(picture, o);
+      ASSERT_TRUE(r.ok()) << name << ": " << r.error().message;
+      const Document& doc = r->document;
+      if (budget > 0) EXPECT_LE(doc.segment_count(), budget) << name;
+      ASSERT_TRUE(doc.junctions.has_value());
+      EXPECT_TRUE(check_structure(doc, *doc.junctions, 1e-9).ok()) << name;
+      for (const Path& p : doc.paths)
+        for (Vec2 q : p.points) EXPECT_TRUE(is_finite(q)) << name;
+      Result<Document> back = parse_curveset_xml(write_curveset_xml(doc), std::string(name) + ".xml");
+      ASSERT_TRUE(back.ok()) << name << ": " << back.error().message;
+      EXPECT_EQ(back->paths, doc.paths) << name;
+      EXPECT_EQ(r->render.width, picture.width);
+      EXPECT_TRUE(std::isfinite(r->report.ssim)) << name;
+    }
 }
 
 }  // namespace

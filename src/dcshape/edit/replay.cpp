@@ -53,7 +53,9 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
     else if (type == "scroll") ev.type = ReplayEvent::Type::kScroll;
     else if (type == "key") ev.type = ReplayEvent::Type::kKey;
     else if (type == "idle") ev.type = ReplayEvent::Type::kIdle;
-    else return bad(where + ".type", "expected mouse_move, mouse_down, mouse_up, scroll, key or idle");
+    else if (type == "text") ev.type = ReplayEvent::Type::kText;
+    else if (type == "wait") ev.type = ReplayEvent::Type::kWait;
+    else return bad(where + ".type", "expected mouse_move, mouse_down, mouse_up, scroll, key, text, idle or wait");
     for (const char* k : {"pos", "canvas"}) {
       if (!e.contains(k)) continue;
       const json& p = e[k];
@@ -82,6 +84,19 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
         return bad(where + ".seconds", "expected a number of seconds in 0..60");
       ev.seconds = e["seconds"].get<double>();
     }
+    if (ev.type == ReplayEvent::Type::kWait) {
+      ev.seconds = kDefaultWaitSeconds;
+      if (e.contains("seconds")) {
+        if (!e["seconds"].is_number() || !(e["seconds"].get<double>() >= 0) || !(e["seconds"].get<double>() <= 600))
+          return bad(where + ".seconds", "expected the longest wait, a number of seconds in 0..600");
+        ev.seconds = e["seconds"].get<double>();
+      }
+    }
+    if (ev.type == ReplayEvent::Type::kText) {
+      if (!e.contains("text") || !e["text"].is_string() || e["text"].get<std::string>().empty())
+        return bad(where + ".text", "expected the characters typed, a string");
+      ev.text = e["text"].get<std::string>();
+    }
     if (ev.type == ReplayEvent::Type::kKey) {
       if (!e.contains("key") || !e["key"].is_string() || e["key"].get<std::string>().empty())
         return bad(where + ".key", "expected a key name");
@@ -108,7 +123,7 @@ Result<Replay> parse_replay(const std::string& text, const std::string& name) {
 
 std::string write_replay(const Replay& replay) {
   using nlohmann::json;
-  static const char* types[] = {"mouse_move", "mouse_down", "mouse_up", "scroll", "key", "idle"};
+  static const char* types[] = {"mouse_move", "mouse_down", "mouse_up", "scroll", "key", "idle", "text", "wait"};
   static const char* buttons[] = {"left", "right", "middle"};
   std::string out = "{\"version\": 1, \"window\": [" + std::to_string(replay.width) + ", " +
                     std::to_string(replay.height) + "], \"events\": [";
@@ -121,13 +136,14 @@ std::string write_replay(const Replay& replay) {
     if (e.type == ReplayEvent::Type::kMouseDown || e.type == ReplayEvent::Type::kMouseUp) j["button"] = buttons[e.button];
     if (e.type == ReplayEvent::Type::kScroll) j["delta"] = e.delta;
     if (e.type == ReplayEvent::Type::kKey) j["key"] = e.key;
-    if (e.type == ReplayEvent::Type::kIdle) j["seconds"] = e.seconds;
+    if (e.type == ReplayEvent::Type::kIdle || e.type == ReplayEvent::Type::kWait) j["seconds"] = e.seconds;
+    if (e.type == ReplayEvent::Type::kText) j["text"] = e.text;
     json mods = json::array();
     if (e.ctrl) mods.push_back("ctrl");
     if (e.shift) mods.push_back("shift");
     if (e.alt) mods.push_back("alt");
     if (!mods.empty()) j["mods"] = mods;
-    out += (i ? ",\n  " : "\n  ") + j.dump();
+    out += (i ? ",\n  " : "\n  ") + j.dump(-1, ' ', false, json::error_handler_t::replace);
   }
   out += "\n]}\n";
   return out;
@@ -170,6 +186,11 @@ void ReplayRecorder::frame(const InputFrame& in) {
   for (const std::string& k : in.keys) {
     ReplayEvent e = event(ReplayEvent::Type::kKey);
     e.key = k;
+    replay_.events.push_back(e);
+  }
+  if (!in.text.empty()) {
+    ReplayEvent e = event(ReplayEvent::Type::kText);
+    e.text = in.text;
     replay_.events.push_back(e);
   }
   last_ = in;

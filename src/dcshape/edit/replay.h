@@ -5,13 +5,19 @@
 // ReplayRecorder (input states frame by frame → events: the editor's "Record input").
 //
 // {"version": 1, "window": [w, h], "events": [{"frame": n, "type": "mouse_move" | "mouse_down" |
-//  "mouse_up" | "scroll" | "key" | "idle", "pos": [x, y] | "canvas": [x, y], "button": "left" |
-//  "right" | "middle", "delta": dy, "key": "Z", "mods": ["ctrl", "shift", "alt"],
-//  "seconds": s}]}
+//  "mouse_up" | "scroll" | "key" | "text" | "idle" | "wait", "pos": [x, y] | "canvas": [x, y],
+//  "button": "left" | "right" | "middle", "delta": dy, "key": "Z", "text": "300",
+//  "mods": ["ctrl", "shift", "alt"], "seconds": s}]}
 // Positions are window pixels ("pos") or canvas pixels ("canvas", mapped through the view at
 // that frame). Frames count from 0; events of a frame apply in file order. "idle" hands the
 // window to the editor's own event loop for `seconds` of real time with no input (it waits
 // for events as it does for a user; --frame-stats counts the frames it draws meanwhile).
+// "text" types characters (UTF-8) into the text field that has the keyboard, as a keyboard's
+// text input does ("key" presses keys: shortcuts, Enter). "wait" holds the replay until the
+// editor is idle (nothing runs that it would wait for before a screenshot: a bind, a trace,
+// an export, an image to render), drawing frames in its own loop meanwhile as for a user; it
+// waits at most `seconds` (default 60) of real time, after which the replay fails. Robust to
+// the machine's speed where a count of frames is not.
 #pragma once
 
 #include <string>
@@ -23,7 +29,7 @@
 namespace dcshape {
 
 struct ReplayEvent {
-  enum class Type { kMouseMove, kMouseDown, kMouseUp, kScroll, kKey, kIdle };
+  enum class Type { kMouseMove, kMouseDown, kMouseUp, kScroll, kKey, kIdle, kText, kWait };
   int frame = 0;
   Type type = Type::kMouseMove;
   bool has_pos = false;     ///< a position is given
@@ -31,10 +37,16 @@ struct ReplayEvent {
   Vec2 pos;
   int button = 0;           ///< 0 left, 1 right, 2 middle
   double delta = 0;         ///< scroll: wheel steps, positive zooms in
-  double seconds = 0;       ///< idle: how long, real seconds (0..60)
+  /// idle: how long, real seconds (0..60); wait: the longest it waits, real seconds (0..600,
+  /// default kDefaultWaitSeconds)
+  double seconds = 0;
   std::string key;          ///< key name as in the README's shortcut table ("Z", "Delete", "F1")
+  std::string text;         ///< text: the characters typed (UTF-8, not empty)
   bool ctrl = false, shift = false, alt = false;
 };
+
+/// How long a "wait" event without "seconds" waits at most, real seconds.
+inline constexpr double kDefaultWaitSeconds = 60.0;
 
 struct Replay {
   int width = 1280, height = 800;  ///< window size, pixels
@@ -55,12 +67,13 @@ struct InputFrame {
   bool down[3] = {false, false, false};  ///< left, right, middle
   double wheel = 0;               ///< wheel steps this frame
   std::vector<std::string> keys;  ///< keys pressed this frame (shortcut-table names)
+  std::string text;               ///< characters typed this frame (UTF-8)
   bool ctrl = false, shift = false, alt = false;
 };
 
 /// Turns input states, frame by frame, into replay events: a mouse_move when the mouse moved,
-/// mouse_down/up when a button changed, scroll when the wheel turned, key per key pressed, each
-/// carrying the modifiers held. Positions are window pixels ("pos"); frames count from the
+/// mouse_down/up when a button changed, scroll when the wheel turned, key per key pressed, text
+/// when characters were typed, each carrying the modifiers held. Positions are window pixels ("pos"); frames count from the
 /// first frame recorded.
 class ReplayRecorder {
  public:

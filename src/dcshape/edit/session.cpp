@@ -309,6 +309,33 @@ Status EditorSession::replace_all(const Document& doc, const Rig& rig, const std
   return {};
 }
 
+std::uint64_t EditorSession::replace_whole_document(Document doc, const std::string& label) {
+  commit_pose();
+  cancel_handle_drag();
+  if (local_->dragging()) local_->cancel_drag();
+  SessionStep s = begin_step(label.c_str());
+  s.whole_before = std::make_shared<const Document>(std::move(doc_));
+  s.whole_after = std::make_shared<const Document>(std::move(doc));
+  s.timeline_before = timeline_;
+  s.timeline_after = nullptr;
+  doc_ = *s.whole_after;
+  handles_.clear();
+  cage_ = Cage{};
+  region_.clear();
+  selection_.clear();
+  timeline_.reset();
+  live_ = false;
+  local_->document_changed();
+  commit_step(std::move(s));
+  return top_step();
+}
+
+bool EditorSession::step_applied(std::uint64_t id) const {
+  // Ids increase along the undo stack.
+  auto it = std::lower_bound(undo_.begin(), undo_.end(), id, [](const SessionStep& s, std::uint64_t v) { return s.id < v; });
+  return id != 0 && it != undo_.end() && it->id == id;
+}
+
 BindState EditorSession::bind_state() const {
   if (handles_.empty() && !has_cage()) return BindState::kNoHandles;
   if (job_ && !job_->done.load()) return BindState::kRunning;

@@ -311,6 +311,16 @@ class EditorSession {
   /// replace_document and set_rig together, as one undoable step labelled `label` (recovering
   /// an autosave: undo shows the file as opened). The same errors; nothing changes on one.
   Status replace_all(const Document& doc, const Rig& rig, const std::string& label = "recover");
+  /// Replaces the document by `doc` of any canvas size and number of paths, as opening another
+  /// file would, as one undoable step labelled `label` that holds both whole documents (a traced
+  /// picture's document: "use the trace"). The handles, cage and region, the animation and the
+  /// selection belong to the document before: they go with it, and undo brings them back. A
+  /// pose of set_time becomes a step of its own first, a drag is cancelled. Returns the step's
+  /// id (step_applied).
+  std::uint64_t replace_whole_document(Document doc, const std::string& label);
+  /// True while step `id` is applied: done or redone, and not undone (a step undone and then
+  /// dropped by a new step is never applied again).
+  bool step_applied(std::uint64_t id) const;
 
   // --- Recovery: everything needed to continue after a crash.
   /// The current document, handles and cage (the history is not kept).

@@ -52,8 +52,8 @@ Plan plan_for(const TraceOptions& o) {
   p.curves.tolerance = 1.6 - 1.0 * d;       // 1.6 … 0.6 px
   p.chains.min_pixels = int(std::lround(10 - 6 * d));
   p.knot_spacing = 10.0 - 6.0 * d;          // 10 … 4 px
-  p.thin_tolerance = (14.0 - 8.0 * d) / 255.0;
-  p.smoothness = 3.0 - 2.0 * d;
+  p.thin_tolerance = (o.tuning.stop_tolerance >= 0 ? o.tuning.stop_tolerance : 14.0 - 8.0 * d) / 255.0;
+  p.smoothness = o.tuning.smoothness >= 0 ? o.tuning.smoothness : 3.0 - 2.0 * d;
   return p;
 }
 
@@ -149,7 +149,9 @@ class Tracer {
       const double contrast = profiles_[c].contrast;
       BudgetChoice& choice = choices[c];
       choice.value = contrast * contrast * ch.length * (0.25 + life);
-      choice.tolerances.push_back(std::clamp(base * 0.075 / std::max(contrast, 0.01), 0.2, base));
+      choice.tolerances.push_back(options_.tuning.contrast_tolerance
+                                      ? std::clamp(base * 0.075 / std::max(contrast, 0.01), 0.2, base)
+                                      : base);
       if (options_.max_segments > 0)
         for (double f : {1.0, 1.6, 2.5, 4.0})
           if (base * f > choice.tolerances.back() * 1.2) choice.tolerances.push_back(base * f);
@@ -176,7 +178,17 @@ class Tracer {
   // sharp.
   void set_blur() {
     for (std::size_t i = 0; i < result_.document.paths.size(); ++i) {
-      const double sigma = profiles_[chain_of_path_[i]].sigma;
+      double sigma = profiles_[chain_of_path_[i]].sigma;
+      if (!options_.tuning.blur_from_profile) {
+        // The median over the chain's pixels of the two-scale estimate, less the render's own
+        // pixel-wide ramp.
+        const EdgeChain& ch = graph_.chains[chain_of_path_[i]];
+        std::vector<float> b;
+        for (std::size_t q : ch.pixels) b.push_back(edges_.blur[q]);
+        std::nth_element(b.begin(), b.begin() + std::ptrdiff_t(b.size() / 2), b.end());
+        const double m = b[b.size() / 2];
+        sigma = std::sqrt(std::max(0.0, m * m - 1.0 / 12.0));
+      }
       result_.document.paths[i].blur = {BlurStop{0.0, sigma >= 0.25 ? std::round(sigma * 10.0) / 10.0 : 0.0}};
     }
   }
@@ -201,7 +213,7 @@ class Tracer {
     ColorFitOptions fo;
     fo.cancel = options_.cancel;
     fo.iterations = plan_.fit_iterations;
-    fo.rounds = 3;
+    fo.rounds = std::max(1, options_.tuning.fit_rounds);
     fo.smoothness = plan_.smoothness;
     int done_before = 0;
     fo.on_iteration = [&](int it, double) {

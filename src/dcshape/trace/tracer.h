@@ -43,6 +43,25 @@ struct TraceOptions {
   int threads = 0;   ///< worker threads; 0: all cores
   /// What a transparent pixel of a Picture is composited over (R, G, B 0 … 255): white.
   Rgb background{255, 255, 255};
+  /// The expert's settings: what the detail level sets otherwise, and the variants the
+  /// benchmark compares (`dcshape bench trace --ablations`, docs/tracing.md). The defaults are
+  /// the tracer's.
+  struct Tuning {
+    /// Weight of the first colour fit's smoothness along each side (trace/color_fit.h); < 0:
+    /// 3 − 2·detail.
+    double smoothness = -1.0;
+    /// How closely the thinned stops keep the first fit's colours, levels of 255; < 0:
+    /// 14 − 8·detail.
+    double stop_tolerance = -1.0;
+    /// Fit strong edges tighter than the detail's tolerance (false: every chain at it).
+    bool contrast_tolerance = true;
+    /// The first fit's LSQR rounds, each from the last one's colours clamped to [0, 1] with the
+    /// knots pushed out of range held at their bound; 1: one run, clamped once at the end.
+    int fit_rounds = 3;
+    /// Each edge's blur from its profile across it (trace/edge_blur.h); false: from how its
+    /// gradient falls between the two finest scales (EdgeMap::blur), Orzan et al.'s cue.
+    bool blur_from_profile = true;
+  } tuning;
   /// If set: read between stages and after every colour-fit iteration; once true, trace()
   /// returns the error "trace cancelled".
   const std::atomic<bool>* cancel = nullptr;
