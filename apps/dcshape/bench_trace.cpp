@@ -331,6 +331,10 @@ int run_bench_trace(const BenchTraceArgs& args) {
         {"colours sampled next to the curves, not fitted", [](TraceOptions& o) { o.fit_colours = false; }},
         {"fitted in one run, clamped to 0…255 once", [](TraceOptions& o) { o.tuning.fit_rounds = 1; }},
         {"no smoothness along the sides", [](TraceOptions& o) { o.tuning.smoothness = 0; }},
+        {"no smoothness, one run clamped once", [](TraceOptions& o) {
+           o.tuning.smoothness = 0;
+           o.tuning.fit_rounds = 1;
+         }},
         {"blur from two scales' gradients", [](TraceOptions& o) { o.tuning.blur_from_profile = false; }},
         {"no blur", [](TraceOptions& o) { o.blur = false; }},
         {"one tolerance for every edge", [](TraceOptions& o) { o.tuning.contrast_tolerance = false; }}};

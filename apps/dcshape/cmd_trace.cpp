@@ -36,9 +36,8 @@ Runner add_trace_command(CLI::App& app) {
   cmd->add_option("-o,--output", args->out,
                   "the document to write: .xml (CurveSetXML), .dvg or .mvg by its extension; written atomically")
       ->required();
-  cmd->add_option("--max-segments", args->max_segments,
-                  "at most this many cubic segments in all (0: as many as --detail finds)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  auto* budget = cmd->add_option("--max-segments", args->max_segments,
+                                 "at most this many cubic segments in all, at least 1 (left out: as many as --detail finds)");
   cmd->add_option("--detail", args->detail,
                   "how much to keep, 0 (strong edges, loose curves) to 1 (faint edges, tight curves); "
                   "default 0.5, or 1 with --max-segments")
@@ -53,8 +52,11 @@ Runner add_trace_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--threads", args->threads, "worker threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", args->json, "Print one JSON object (the report: sizes, PSNR, SSIM, time by stage) on stdout");
-  return [args]() -> int {
-    // Every argument and both output names checked before any work.
+  return [args, budget]() -> int {
+    // Every argument and the output names checked before any work.
+    if (budget->count() > 0 && args->max_segments < 1)
+      return fail("--max-segments " + std::to_string(args->max_segments) +
+                  ": a budget of at least 1 segment (leave the option out for no limit)");
     const std::optional<Rgb> background = parse_hex_rgb(args->background);
     if (!background) return fail("--background '" + args->background + "': expected a colour #rrggbb");
     if (is_image_name(args->out))

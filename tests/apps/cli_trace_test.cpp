@@ -127,13 +127,15 @@ TEST(CliTrace, BadPicturesAreRefusedAndNothingIsWritten) {
            {traced_quoted(kCoffee) + " -o " + traced_quoted(s.path / "out.xml") + " --png " + traced_quoted(s.path / "out.jpg"), "PNG"},
            {traced_quoted(kCoffee) + " -o " + traced_quoted(s.path / "no" / "out.xml"), "does not exist"},
            {traced_quoted(kCoffee) + out + " --background red", "#rrggbb"},
+           {traced_quoted(kCoffee) + out + " --max-segments 0", "at least 1 segment"},
+           {traced_quoted(kCoffee) + out + " --max-segments -3", "at least 1 segment"},
        }) {
     const CliRun r = run_cli("trace " + c.args);
     EXPECT_EQ(r.status, 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(s.files(), before) << c.args;
   }
-  for (const std::string& usage : {std::string(" --detail 2"), std::string(" --max-segments -3"), std::string(" --threads x")}) {
+  for (const std::string& usage : {std::string(" --detail 2"), std::string(" --max-segments x"), std::string(" --threads x")}) {
     const CliRun r = run_cli("trace " + traced_quoted(kCoffee) + out + usage);
     EXPECT_EQ(r.status, 2) << usage << "\n" << r.err;
     EXPECT_EQ(s.files(), before) << usage;

@@ -1,5 +1,6 @@
 // TraceJob: the tracer on a worker thread as the editor's Trace panel drives it — its result is
-// a direct trace()'s, cancel() and a second start() return at once, failures carry the tracer's
+// a direct trace()'s, cancel() and a second start() return without waiting for the worker (held
+// at a gate in its progress callback, so no clock decides), failures carry the tracer's
 // message, and a job destroyed mid-trace joins its workers.
 #include "dcshape/edit/trace_job.h"
 
@@ -9,6 +10,9 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <condition_variable>
+#include <mutex>
+#include <string>
 #include <thread>
 
 namespace dcshape {
@@ -115,56 +119,95 @@ TEST(TraceJob, ATraceCompletesAndEqualsADirectTrace) {
   EXPECT_EQ(job.result(), r);
 }
 
-// cancel() returns at once with the state cancelled; the worker ends soon after (the tracer's
-// next check), and wait() measures when.
-TEST(TraceJob, CancelStopsItQuickly) {
+// A gate the worker's progress callback stops at the first time it reports a stage, until
+// the test opens it (or a 30 s watchdog does, marking the test failed): a test can then act
+// while the worker is known to be inside that stage, with no clock involved.
+class Gate {
+ public:
+  explicit Gate(std::string stage) : stage_(std::move(stage)) {}
+  // The progress callback: holds the worker at the first call in the gate's stage.
+  void at(const std::string& stage) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    last_ = stage;
+    if (stage != stage_ || reached_) return;
+    reached_ = true;
+    changed_.notify_all();
+    if (!changed_.wait_for(lock, std::chrono::seconds(30), [&] { return open_; })) timed_out_ = true;
+  }
+  void wait_reached() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait_for(lock, std::chrono::seconds(30), [&] { return reached_; });
+  }
+  void open() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = true;
+    changed_.notify_all();
+  }
+  bool reached() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return reached_;
+  }
+  bool timed_out() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return timed_out_;
+  }
+  std::string last() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return last_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::string stage_, last_;
+  bool reached_ = false, open_ = false, timed_out_ = false;
+};
+
+// cancel() returns while the worker is held inside the colour fit (so it does not wait for
+// it), with the state cancelled at once; once let go, the worker stops at the tracer's next
+// check: it reports no later stage, and its result is dropped.
+TEST(TraceJob, CancelReturnsAtOnceAndTheWorkerStopsAtItsNextCheck) {
   TraceJob job;
-  Result<Picture> picture = read_picture(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.png");
-  ASSERT_TRUE(picture.ok());
+  const Picture picture = small_poivron();
+  auto gate = std::make_shared<Gate>("colours");
   TraceOptions o;
   o.threads = 2;
-  job.start(*picture, o);  // 512², no budget: about a second and a half
-  // Into the colour fit (its iterations are checked one by one), or wherever it got in 2 s.
-  const Clock::time_point t0 = Clock::now();
-  while (job.status().stage != "colours" && job.state() == TraceJobState::kRunning && seconds_since(t0) < 2)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  ASSERT_EQ(job.state(), TraceJobState::kRunning) << "the trace ended before it could be cancelled";
-  const std::string stage = job.status().stage;
-  const Clock::time_point c0 = Clock::now();
-  job.cancel();
-  const double cancel_ms = 1000 * seconds_since(c0);
+  o.progress = [gate](const std::string& stage, double) { gate->at(stage); };
+  job.start(picture, o);
+  gate->wait_reached();
+  ASSERT_TRUE(gate->reached());
+  EXPECT_EQ(job.state(), TraceJobState::kRunning);
+  job.cancel();  // the worker is held at the gate: returning proves cancel() does not wait
   const TraceJobStatus s = job.status();
   EXPECT_EQ(s.state, TraceJobState::kCancelled);
   EXPECT_EQ(job.result(), nullptr);
+  gate->open();
   job.wait();
-  const double ended_ms = 1000 * seconds_since(c0);
-  std::printf("cancelled in stage '%s': cancel() returned in %.3f ms, the worker ended %.0f ms after it\n", stage.c_str(),
-              cancel_ms, ended_ms);
-  EXPECT_LT(cancel_ms, 5.0);
-  EXPECT_LT(ended_ms, 500.0);
+  EXPECT_FALSE(gate->timed_out()) << "cancel() waited for the worker";
+  EXPECT_EQ(gate->last(), "colours") << "the cancelled trace went on to a later stage";
   EXPECT_EQ(job.state(), TraceJobState::kCancelled);  // what the worker returned does not change it
   EXPECT_EQ(job.result(), nullptr);
 }
 
-// A second start while the first runs: start() does not wait for the first worker, the state is
-// the second trace's, and its result is the second picture's (the first is dropped).
+// A second start while the first trace is held at its gate: start() returns (it does not wait
+// for the first worker), the state is the second trace's, and its result is the second
+// picture's (the first is dropped).
 TEST(TraceJob, ASecondStartReplacesTheFirst) {
   Result<Picture> big = read_picture(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.png");
   ASSERT_TRUE(big.ok());
   const Picture small = small_poivron();
   TraceJob job;
+  auto gate = std::make_shared<Gate>("edges");
   TraceOptions first;
   first.threads = 2;
+  first.progress = [gate](const std::string& stage, double) { gate->at(stage); };
   job.start(*big, first);
-  const Clock::time_point t0 = Clock::now();
-  while (job.status().stage.empty() && seconds_since(t0) < 2) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  const Clock::time_point s0 = Clock::now();
+  gate->wait_reached();
   job.start(small, budget_options());
-  const double start_ms = 1000 * seconds_since(s0);
-  std::printf("a start over a running trace returned in %.2f ms\n", start_ms);
-  EXPECT_LT(start_ms, 50.0) << "start() waited for the first trace";
+  EXPECT_FALSE(gate->timed_out()) << "start() waited for the first trace";
   TraceJobStatus s = job.status();
   EXPECT_EQ(s.run, 2u);
+  gate->open();
   s = poll_until_ended(job);
   ASSERT_EQ(s.state, TraceJobState::kDone) << s.error;
   std::shared_ptr<const TraceResult> r = job.result();
@@ -174,6 +217,7 @@ TEST(TraceJob, ASecondStartReplacesTheFirst) {
   EXPECT_LE(r->report.segments, 100);
   job.wait();  // the first worker, cancelled, has ended too
   EXPECT_EQ(job.result(), r);
+  EXPECT_EQ(gate->last(), "edges") << "the replaced trace went on";
 }
 
 // A picture the tracer refuses (1 × 1): the state is failed, with the tracer's message.
@@ -193,24 +237,32 @@ TEST(TraceJob, AFailureIsReportedWithTheTracersMessage) {
 }
 
 // Destroying a job while its trace runs (and with a cancelled one still ending) cancels and
-// joins: no crash, no thread left behind (under the sanitizers too), and soon.
+// joins: no crash, no thread left behind (under the sanitizers too); neither worker goes on to
+// a later stage than the one it was in.
 TEST(TraceJob, DestroyingARunningJobIsSafe) {
-  Result<Picture> picture = read_picture(std::string(DCSHAPE_DATA_DIR) + "/examples/poivron.png");
-  ASSERT_TRUE(picture.ok());
-  double destroy_ms = 0;
+  const Picture picture = small_poivron();
+  auto first = std::make_shared<Gate>("edges"), second = std::make_shared<Gate>("edges");
   {
     auto job = std::make_unique<TraceJob>();
     TraceOptions o;
     o.threads = 2;
-    job->start(*picture, o);
-    job->start(*picture, o);  // the first, cancelled, still ending
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    const Clock::time_point t0 = Clock::now();
-    job.reset();
-    destroy_ms = 1000 * seconds_since(t0);
+    o.progress = [first](const std::string& stage, double) { first->at(stage); };
+    job->start(picture, o);
+    first->wait_reached();
+    o.progress = [second](const std::string& stage, double) { second->at(stage); };
+    job->start(picture, o);  // the first, cancelled, still held
+    second->wait_reached();
+    std::thread opener([&] {
+      first->open();
+      second->open();
+    });
+    job.reset();  // cancels the second, joins both
+    opener.join();
   }
-  std::printf("destroying a job with a running trace and a cancelled one: %.0f ms\n", destroy_ms);
-  EXPECT_LT(destroy_ms, 1000.0);
+  EXPECT_FALSE(first->timed_out());
+  EXPECT_FALSE(second->timed_out());
+  EXPECT_EQ(first->last(), "edges");
+  EXPECT_EQ(second->last(), "edges");
 }
 
 }  // namespace

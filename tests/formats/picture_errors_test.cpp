@@ -147,10 +147,9 @@ TEST_F(PictureRefusal, WidthOrHeightOfZero) {
                {"wide0.jpg:", "width or height of 0"});
 }
 
-// A 16-byte header's claim of 10^10 pixels is refused from the header: at once, before any
-// buffer of that size (40 GB of floats) could be asked for.
-TEST_F(PictureRefusal, HugeHeaderRefusedQuicklyFromTheHeader) {
-  const auto start = std::chrono::steady_clock::now();
+// A 16-byte header's claim of 10^10 pixels is refused from the header, before any buffer of
+// that size (40 GB of floats) could be asked for (PictureHugeHeader below checks the memory).
+TEST_F(PictureRefusal, HugeHeaderRefusedFromTheHeader) {
   const std::string png = png_with_size(fixture_bytes("rgb8.png"), 100000, 100000);
   const std::string path = write("huge.png", png);
   expect_error(read_picture(path),
@@ -162,9 +161,6 @@ TEST_F(PictureRefusal, HugeHeaderRefusedQuicklyFromTheHeader) {
   // Also with libpng's own checks passed: a valid 2^31−1 × 1 strip header.
   expect_error(decode(png_with_size(fixture_bytes("grey1.png"), 0x7FFFFFFF, 1), "strip.png"),
                {"strip.png:", "2147483647 × 1", "more than the limit"});
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 0.5);
 }
 
 // In a fresh process (the test binary run again: a death test of style "threadsafe"), those

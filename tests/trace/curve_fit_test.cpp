@@ -30,7 +30,7 @@ double fit_error(const std::vector<Vec2>& pts, const FittedPath& f) {
 double joint_turn(const FittedPath& f, int j) {
   const Vec2 in = f.points[std::size_t(3 * j)] - f.points[std::size_t(3 * j - 1)];
   const Vec2 out = f.points[std::size_t(3 * j + 1)] - f.points[std::size_t(3 * j)];
-  return std::acos(std::clamp(dot(in, out) / (norm(in) * norm(out)), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  return std::fabs(std::atan2(cross(in, out), dot(in, out))) * 180.0 / std::numbers::pi;  // exact near 0
 }
 
 // Points on a known cubic come back as a path through them within the tolerance, from the
@@ -69,7 +69,7 @@ TEST(CurveFit, AClosedSmoothChainIsAClosedSmoothPath) {
   ASSERT_EQ(f.smooth_joint.size(), std::size_t(m - 1));
   for (int j = 1; j < m; ++j) {
     EXPECT_TRUE(f.smooth_joint[std::size_t(j - 1)]);
-    EXPECT_LT(joint_turn(f, j), 1e-6);
+    EXPECT_LT(joint_turn(f, j), 1e-9);
   }
   // The seam (the closing point) is smooth too: its two handles are opposite.
   const Vec2 out = f.points[1] - f.points[0], in = f.points[f.points.size() - 1] - f.points[f.points.size() - 2];
