@@ -8,6 +8,8 @@ import json
 import os
 import pathlib
 import subprocess
+import threading
+import time
 
 import pytest
 
@@ -50,3 +52,28 @@ def poivron_rig():
 def poivron_binding():
     """The bundled rig bound to poivron with the default options (what `dcshape deform` binds)."""
     return dcshape.bind(dcshape.load(str(POIVRON)), dcshape.load_rig(str(POIVRON_RIG)))
+
+
+def pause_while(work):
+    """Runs work() while a Python thread spins, and returns (the seconds work took, the
+    spinner's longest pause). With the GIL released during work the pause stays far below the
+    work's time; with it held the spinner would stop for all of it."""
+    gaps, stop = [0.0], threading.Event()
+
+    def spin():
+        last = time.perf_counter()
+        while not stop.is_set():
+            now = time.perf_counter()
+            gaps[0] = max(gaps[0], now - last)
+            last = now
+
+    thread = threading.Thread(target=spin)
+    thread.start()
+    time.sleep(0.02)
+    gaps[0] = 0.0
+    start = time.perf_counter()
+    work()
+    seconds = time.perf_counter() - start
+    stop.set()
+    thread.join()
+    return seconds, gaps[0]

@@ -1,13 +1,12 @@
 """Rendering from Python: the CLI's PNG pixel for pixel, warm frames, views (tests/render)."""
 
 import threading
-import time
 
 import numpy as np
 import pytest
 
 import dcshape
-from conftest import POIVRON
+from conftest import POIVRON, pause_while
 
 
 def test_render_is_the_command_lines_png(poivron, cli, tmp_path):
@@ -84,25 +83,8 @@ def test_render_errors_are_dcshape_errors(poivron):
 def test_the_gil_is_released_while_rendering(poivron):
     # A Python thread keeps running during a long render: its longest pause stays well below the
     # render's time (with the GIL held it would pause for all of it).
-    gaps, stop = [0.0], threading.Event()
-
-    def spin():
-        last = time.perf_counter()
-        while not stop.is_set():
-            now = time.perf_counter()
-            gaps[0] = max(gaps[0], now - last)
-            last = now
-
-    thread = threading.Thread(target=spin)
-    thread.start()
-    time.sleep(0.02)
-    gaps[0] = 0.0
-    start = time.perf_counter()
-    dcshape.render(poivron, 1024)
-    seconds = time.perf_counter() - start
-    stop.set()
-    thread.join()
-    assert seconds > 0.05 and gaps[0] < seconds / 2
+    seconds, pause = pause_while(lambda: dcshape.render(poivron, 1024))
+    assert seconds > 0.05 and pause < seconds / 2
 
 
 def test_two_threads_can_share_a_renderer(poivron):

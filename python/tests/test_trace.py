@@ -4,13 +4,12 @@ import concurrent.futures
 import math
 import pathlib
 import threading
-import time
 
 import numpy as np
 import pytest
 
 import dcshape
-from conftest import DATA
+from conftest import DATA, pause_while
 
 COFFEE = DATA / "photos" / "coffee.png"
 REPORT_KEYS = {
@@ -179,25 +178,8 @@ def test_progress_reports_each_stage_and_can_cancel():
 def test_the_gil_is_released_while_tracing():
     # A Python thread keeps running during a trace: its longest pause stays well below the
     # trace's time (with the GIL held it would pause for all of it).
-    gaps, stop = [0.0], threading.Event()
-
-    def spin():
-        last = time.perf_counter()
-        while not stop.is_set():
-            now = time.perf_counter()
-            gaps[0] = max(gaps[0], now - last)
-            last = now
-
-    thread = threading.Thread(target=spin)
-    thread.start()
-    time.sleep(0.02)
-    gaps[0] = 0.0
-    start = time.perf_counter()
-    dcshape.trace(COFFEE, max_segments=300, fit_colours=False, threads=1)
-    seconds = time.perf_counter() - start
-    stop.set()
-    thread.join()
-    assert seconds > 0.1 and gaps[0] < seconds / 2
+    seconds, pause = pause_while(lambda: dcshape.trace(COFFEE, max_segments=300, fit_colours=False, threads=1))
+    assert seconds > 0.1 and pause < seconds / 2
 
 
 def test_document_background_round_trips(tmp_path):
