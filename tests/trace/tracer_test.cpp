@@ -9,6 +9,8 @@
 
 #include "dcshape/deform/affine.h"
 #include "dcshape/deform/deformer.h"
+#include "dcshape/edit/history.h"
+#include "dcshape/edit/local_edit.h"
 #include "dcshape/formats/curveset_xml.h"
 #include "dcshape/formats/document_io.h"
 #include "dcshape/model/junctions.h"
@@ -39,8 +41,8 @@ Image render_of(const Document& doc) {
 }
 
 // A picture dcshape rendered from a known document traces back to one whose render is within
-// 30 dB of it (poivron: 33.7 dB with 110 segments, its own 109; lady_bug 34.7 dB with 211
-// segments, its own 150), and within the budget when one is given.
+// 30 dB of it (measured: poivron 36.8 dB with 235 segments, its own 109; lady_bug 39.7 dB with
+// 383, its own 150), and within 28 dB under a budget of the document's own segment count.
 TEST(Trace, ARenderTracesBackToItsPicture) {
   for (const char* name : {"poivron.xml", "lady_bug.xml"}) {
     Result<LoadedDocument> loaded = load_document(std::string(DCSHAPE_DATA_DIR) + "/examples/" + name);
@@ -148,7 +150,7 @@ TEST(Trace, KeepsTheBudgetAndRepeatsItself) {
 }
 
 // A traced document is like any other: it saves and reads back as itself, its junctions are
-// the structure it was made with, it binds, deforms, refits and renders.
+// the structure it was made with, it binds, deforms, refits, renders and takes local edits.
 TEST(Trace, ATracedDocumentBindsDeformsAndSaves) {
   const Image picture = example_png("photos/coffee.png");
   TraceOptions o;
@@ -186,6 +188,27 @@ TEST(Trace, ATracedDocumentBindsDeformsAndSaves) {
     }
   Renderer renderer(2);
   EXPECT_TRUE(renderer.render(*moved).ok());
+
+  // A local edit: a junction of the trace dragged 6 px keeps every end there together; undo
+  // gives the trace back exactly.
+  Document edited = doc;
+  History history;
+  LocalEditor editor(edited, history, LocalEditor::Options{});
+  const Topology before = topology_of(edited);
+  ASSERT_FALSE(before.junctions.empty());
+  const Junction& j = before.junctions[before.junctions.size() / 2];
+  const Pick pick = editor.begin_drag(j.position);
+  ASSERT_TRUE(pick.found());
+  editor.move_drag(pick.position + Vec2{6, 3});
+  EXPECT_TRUE(editor.end_drag());
+  EXPECT_NE(edited.paths, doc.paths);
+  for (const Junction& k : topology_of(edited).junctions)
+    for (const PathEnd& e : k.ends) {
+      const Path& p = edited.paths[std::size_t(e.path)];
+      EXPECT_LT(distance(e.at_end ? p.points.back() : p.points.front(), k.position), 1e-6);
+    }
+  EXPECT_TRUE(editor.undo());
+  EXPECT_EQ(edited.paths, doc.paths);
 }
 
 TEST(Trace, RefusesWhatItCannotTrace) {
