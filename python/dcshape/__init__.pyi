@@ -416,7 +416,7 @@ TraceProgress = Callable[[str, float], Optional[bool]]
 
 def trace(
     image_or_path: Union[str, os.PathLike[str], npt.NDArray[np.uint8], npt.NDArray[np.uint16], F32, F64],
-    max_segments: int = 0,
+    max_segments: Optional[int] = None,
     detail: Optional[float] = None,
     blur: bool = True,
     threads: int = 0,
@@ -430,7 +430,7 @@ def trace(
     image_or_path: a PNG or JPEG file (at most max_pixels width x height), or an array (H, W) grey,
     (H, W, 3) RGB or (H, W, 4) RGBA (alpha composited over background), uint8 0..255, uint16
     0..65535 or float32/float64 0..1 (clamped; NaN refused), any strides, at least 2 x 2.
-    max_segments >= 0 (0: no budget); detail 0..1 (None: 0.5, or 1 with max_segments);
+    max_segments >= 1 (None: no budget); detail 0..1 (None: 0.5, or 1 with max_segments);
     background (r, g, b) 0..255 or '#rrggbb'. progress(stage, done) with stage 'edges', 'chains',
     'curves', 'blur', 'colours' (per fit iteration), 'score', 'done' and done 0..1 non-decreasing:
     False cancels (Cancelled), an exception propagates. The GIL is released while tracing.

@@ -30,13 +30,21 @@ constexpr const char* kAccepted =
 // --- arguments ------------------------------------------------------------------------------
 
 // The options, every argument checked before any work (ValueError naming it).
-TraceOptions options_from(int max_segments, const pyb::object& detail, bool blur, int threads,
+TraceOptions options_from(const pyb::object& max_segments, const pyb::object& detail, bool blur, int threads,
                           const pyb::object& background, bool fit_colours) {
   TraceOptions o;
-  if (max_segments < 0)
-    throw pyb::value_error("max_segments is " + std::to_string(max_segments) +
-                           ": expected 0 (no limit) or a positive number of segments");
-  o.max_segments = max_segments;
+  if (!max_segments.is_none()) {
+    long long n = 0;
+    try {
+      n = max_segments.cast<long long>();
+    } catch (const pyb::cast_error&) {
+      throw pyb::type_error("max_segments: expected a whole number of segments, or None (no limit)");
+    }
+    if (n < 1 || n > (1LL << 30))
+      throw pyb::value_error("max_segments is " + std::to_string(n) +
+                             ": a budget of at least 1 segment (None: no limit)");
+    o.max_segments = int(n);
+  }
   if (!detail.is_none()) {
     double d = 0.0;
     try {
@@ -205,7 +213,7 @@ pyb::dict report_dict(const TraceReport& r) {
 void register_trace(pyb::module_& m) {
   m.def(
       "trace",
-      [](pyb::object image_or_path, int max_segments, pyb::object detail, bool blur, int threads,
+      [](pyb::object image_or_path, pyb::object max_segments, pyb::object detail, bool blur, int threads,
          pyb::object background, pyb::object progress, bool fit_colours, long long max_pixels) {
         ProgressState st;
         st.callable = progress;
@@ -264,7 +272,7 @@ void register_trace(pyb::module_& m) {
         report["render"] = rgb8_array(std::move(render));
         return pyb::make_tuple(box_of_document(std::move(result.document)), report);
       },
-      pyb::arg("image_or_path"), pyb::arg("max_segments") = 0, pyb::arg("detail") = pyb::none(),
+      pyb::arg("image_or_path"), pyb::arg("max_segments") = pyb::none(), pyb::arg("detail") = pyb::none(),
       pyb::arg("blur") = true, pyb::arg("threads") = 0,
       pyb::arg("background") = pyb::make_tuple(255, 255, 255), pyb::arg("progress") = pyb::none(),
       pyb::arg("fit_colours") = true, pyb::arg("max_pixels") = 16LL * 1024 * 1024,
@@ -277,7 +285,7 @@ void register_trace(pyb::module_& m) {
       "(H, W, 4) RGBA (alpha composited over background), rows from the top, dtype uint8\n"
       "(0..255), uint16 (0..65535) or float32/float64 (0..1; values outside clamped, NaN\n"
       "refused); any strides; at least 2 x 2 pixels. The document's canvas is W x H pixels.\n"
-      "max_segments: the most cubic segments in all, >= 0 (0: as many as detail finds).\n"
+      "max_segments: the most cubic segments in all, >= 1; None: as many as detail finds.\n"
       "detail: 0 (strong edges, loose curves) .. 1 (faint edges, tight curves); None: 0.5,\n"
       "or 1 with max_segments. blur: fit each edge's blur (False: sharp curves).\n"
       "fit_colours: colour stops by least squares through the renderer (False: sampled\n"

@@ -119,6 +119,8 @@ def test_bad_pictures_and_arguments_raise_saying_what_is_accepted(tmp_path):
         dcshape.trace(nan)
     with pytest.raises(ValueError, match="max_segments is -1"):
         dcshape.trace(grey, max_segments=-1)
+    with pytest.raises(ValueError, match="max_segments is 0: a budget of at least 1 segment"):
+        dcshape.trace(grey, max_segments=0)
     with pytest.raises(ValueError, match="detail is 2: expected a number from 0"):
         dcshape.trace(grey, detail=2)
     with pytest.raises(ValueError, match="background"):
